@@ -1,0 +1,113 @@
+cmake_minimum_required(VERSION 3.25)
+project(smoothrt VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SMOOTHRT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SMOOTHRT_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(SMOOTHRT_VULKAN "Build the Vulkan compute backend" ON)
+
+find_package(glm REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(GTest REQUIRED)
+find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
+
+# The same arithmetic on every backend: never fuse a*b+c, never fast-math.
+# The kernel needs it; the host gets it too so tessellation does not depend
+# on the compiler's mood either.
+add_compile_options(-ffp-contract=off -fno-fast-math)
+if(SMOOTHRT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+set(SMOOTHRT_WARNINGS -Wall -Wextra -Werror -Wdouble-promotion -Wno-error=double-promotion)
+
+# --- core library: everything before "trace", plus the CPU reference -------
+file(GLOB SMOOTHRT_CORE_SOURCES CONFIGURE_DEPENDS
+  host/mesh/*.cpp host/smooth/*.cpp host/tessellate/*.cpp host/bvh/*.cpp
+  host/scene/*.cpp host/image/*.cpp host/render/*.cpp host/util/*.cpp cpu_ref/*.cpp)
+add_library(smoothrt_core STATIC ${SMOOTHRT_CORE_SOURCES})
+target_include_directories(smoothrt_core PUBLIC host ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(smoothrt_core SYSTEM PUBLIC ${STB_INCLUDE_DIR})
+target_compile_options(smoothrt_core PRIVATE ${SMOOTHRT_WARNINGS})
+target_compile_definitions(smoothrt_core PUBLIC SMOOTHRT_VERSION="${PROJECT_VERSION}"
+  GLM_FORCE_XYZW_ONLY)
+target_link_libraries(smoothrt_core PUBLIC glm::glm tinyobjloader::tinyobjloader
+  nlohmann_json::nlohmann_json Threads::Threads)
+
+# Third-party single-header implementations live in their own target so our
+# warning flags do not apply to them.
+add_library(smoothrt_thirdparty STATIC host/thirdparty/stb_impl.cc)
+target_include_directories(smoothrt_thirdparty SYSTEM PUBLIC ${STB_INCLUDE_DIR})
+target_link_libraries(smoothrt_core PUBLIC smoothrt_thirdparty)
+
+# --- Vulkan backend ---------------------------------------------------------
+if(SMOOTHRT_VULKAN)
+  find_package(Vulkan REQUIRED)
+  find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+  file(GLOB SMOOTHRT_KERNEL_SOURCES CONFIGURE_DEPENDS shaders/kernel/*.glsl)
+  set(SPIRV_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/trace_spv.h)
+  add_custom_command(
+    OUTPUT ${SPIRV_HEADER}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.2 -I${CMAKE_CURRENT_SOURCE_DIR}/shaders
+            -I${CMAKE_CURRENT_SOURCE_DIR}/host --vn kTraceSpirv
+            -o ${SPIRV_HEADER} ${CMAKE_CURRENT_SOURCE_DIR}/shaders/trace.comp
+    DEPENDS shaders/trace.comp ${SMOOTHRT_KERNEL_SOURCES} host/gpu_layout/gpu_layout.h
+    COMMENT "Compiling trace.comp to SPIR-V")
+  add_custom_target(smoothrt_shaders DEPENDS ${SPIRV_HEADER})
+  file(GLOB SMOOTHRT_VULKAN_SOURCES CONFIGURE_DEPENDS host/vulkan/*.cpp)
+  add_library(smoothrt_vulkan STATIC ${SMOOTHRT_VULKAN_SOURCES})
+  add_dependencies(smoothrt_vulkan smoothrt_shaders)
+  target_compile_options(smoothrt_vulkan PRIVATE ${SMOOTHRT_WARNINGS})
+  target_link_libraries(smoothrt_vulkan PUBLIC smoothrt_core Vulkan::Vulkan)
+  target_compile_definitions(smoothrt_vulkan PUBLIC SMOOTHRT_HAVE_VULKAN=1)
+endif()
+
+# --- command-line program ---------------------------------------------------
+file(GLOB SMOOTHRT_CLI_SOURCES CONFIGURE_DEPENDS host/cli/*.cpp)
+add_executable(smoothrt ${SMOOTHRT_CLI_SOURCES})
+target_compile_options(smoothrt PRIVATE ${SMOOTHRT_WARNINGS})
+target_link_libraries(smoothrt PRIVATE smoothrt_core CLI11::CLI11)
+if(SMOOTHRT_VULKAN)
+  target_link_libraries(smoothrt PRIVATE smoothrt_vulkan)
+endif()
+
+# --- tests ------------------------------------------------------------------
+enable_testing()
+file(GLOB SMOOTHRT_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+add_executable(smoothrt_tests ${SMOOTHRT_TEST_SOURCES})
+target_compile_options(smoothrt_tests PRIVATE ${SMOOTHRT_WARNINGS})
+target_link_libraries(smoothrt_tests PRIVATE smoothrt_core GTest::gtest GTest::gtest_main)
+if(SMOOTHRT_VULKAN)
+  target_link_libraries(smoothrt_tests PRIVATE smoothrt_vulkan)
+endif()
+target_compile_definitions(smoothrt_tests PRIVATE
+  SMOOTHRT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  SMOOTHRT_BINARY="$<TARGET_FILE:smoothrt>")
+add_dependencies(smoothrt_tests smoothrt)
+include(GoogleTest)
+gtest_discover_tests(smoothrt_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# --- micro-benchmarks (not part of ctest) -----------------------------------
+if(SMOOTHRT_BENCHMARKS)
+  find_package(benchmark QUIET)
+  file(GLOB SMOOTHRT_BENCH_SOURCES CONFIGURE_DEPENDS tests/bench/*.cpp)
+  if(benchmark_FOUND AND SMOOTHRT_BENCH_SOURCES)
+    add_executable(smoothrt_microbench ${SMOOTHRT_BENCH_SOURCES})
+    target_compile_options(smoothrt_microbench PRIVATE ${SMOOTHRT_WARNINGS})
+    target_link_libraries(smoothrt_microbench PRIVATE smoothrt_core benchmark::benchmark)
+    target_compile_definitions(smoothrt_microbench PRIVATE
+      SMOOTHRT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  endif()
+endif()

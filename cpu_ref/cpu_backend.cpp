@@ -1,0 +1,88 @@
+#include "cpu_ref/cpu_backend.h"
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "cpu_ref/kernel_prelude.h"
+
+namespace smoothrt {
+namespace {
+
+unsigned resolve_threads(unsigned requested) {
+  if (requested > 0) return requested;
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw > 0 ? hw : 1;
+}
+
+}  // namespace
+
+std::string CpuBackend::device_name() const {
+  return "CPU reference (" + std::to_string(resolve_threads(0)) + " threads available)";
+}
+
+TraceResult CpuBackend::trace(const PackedScene& scene, const TraceOptions& options) {
+  const gpu::FrameParams& frame = scene.frame;
+  TraceResult result;
+  result.width = frame.width;
+  result.height = frame.height;
+  result.pixels.resize(std::size_t(frame.width) * frame.height);
+
+  const kernel::KernelContext ctx{scene.nodes.data(),     scene.tri_geom.data(),
+                                  scene.tri_shade.data(), scene.materials.data(),
+                                  scene.lights.data(),    scene.samples.data(),
+                                  frame};
+  const std::uint32_t tile = options.tile_size > 0 ? options.tile_size : 32;
+  const std::uint32_t tiles_x = (frame.width + tile - 1) / tile;
+  const std::uint32_t tiles_y = (frame.height + tile - 1) / tile;
+  const std::uint32_t tile_count = tiles_x * tiles_y;
+  std::atomic<std::uint32_t> next_tile{0}, done_tiles{0};
+  std::atomic<std::uint64_t> rays{0};
+
+  // Every pixel is independent and written by exactly one thread, so the
+  // bytes do not depend on the thread count or the tile size.
+  auto worker = [&] {
+    std::uint64_t local_rays = 0;
+    for (std::uint32_t t = next_tile++; t < tile_count; t = next_tile++) {
+      const std::uint32_t x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
+      const std::uint32_t x1 = std::min(x0 + tile, frame.width);
+      const std::uint32_t y1 = std::min(y0 + tile, frame.height);
+      for (std::uint32_t y = y0; y < y1; ++y)
+        for (std::uint32_t x = x0; x < x1; ++x) {
+          std::uint32_t pixel_rays = 0;
+          result.pixels[std::size_t(y) * frame.width + x] =
+              kernel::render_pixel(ctx, x, y, pixel_rays);
+          local_rays += pixel_rays;
+        }
+      ++done_tiles;
+    }
+    rays += local_rays;
+  };
+
+  const auto start = std::chrono::steady_clock::now();
+  const unsigned thread_count = std::min<unsigned>(resolve_threads(options.threads),
+                                                   std::max<std::uint32_t>(tile_count, 1));
+  std::vector<std::thread> threads;
+  for (unsigned i = 1; i < thread_count; ++i) threads.emplace_back(worker);
+  if (options.progress) {
+    // The calling thread reports progress while the workers run.
+    std::thread last(worker);
+    while (done_tiles.load() < tile_count) {
+      options.progress(double(done_tiles.load()) / tile_count);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    last.join();
+    options.progress(1.0);
+  } else {
+    worker();
+  }
+  for (auto& t : threads) t.join();
+  result.trace_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  result.rays = rays.load();
+  const std::uint64_t samples = frame.mode == gpu::kModePrimary ? 1 : frame.spp;
+  result.primary_rays = std::uint64_t(frame.width) * frame.height * samples;
+  return result;
+}
+
+}  // namespace smoothrt

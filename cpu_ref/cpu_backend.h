@@ -1,0 +1,15 @@
+// The CPU reference: the kernel compiled as C++, run over tiles on threads.
+#pragma once
+
+#include "render/trace_backend.h"
+
+namespace smoothrt {
+
+class CpuBackend final : public TraceBackend {
+ public:
+  std::string name() const override { return "cpu"; }
+  std::string device_name() const override;
+  TraceResult trace(const PackedScene& scene, const TraceOptions& options) override;
+};
+
+}  // namespace smoothrt

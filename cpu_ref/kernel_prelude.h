@@ -1,0 +1,63 @@
+// Compiles shaders/kernel/*.glsl as C++. GLM supplies GLSL's types and
+// built-ins; the macros below give the kernel's parameter directions and
+// buffer reads a meaning in C++. They are defined after every standard and GLM
+// header (std::ios_base has members named in/out) and undefined at the end.
+#pragma once
+
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "gpu_layout/gpu_layout.h"
+
+namespace smoothrt::kernel {
+
+using namespace smoothrt::gpu;
+using glm::floatBitsToUint;
+using glm::uintBitsToFloat;
+using std::floor;
+using std::sqrt;
+
+// The buffers one kernel invocation reads; the GLSL build reads the same
+// arrays as storage buffers.
+struct KernelContext {
+  const BvhNode* nodes;
+  const TriGeom* tri_geom;
+  const TriShade* tri_shade;
+  const Material* materials;
+  const Light* lights;
+  const vec2* samples;
+  FrameParams frame;
+};
+
+#define IN(T) const T&
+#define OUT(T) T&
+#define INOUT(T) T&
+#define precise
+#define KCTX_DECL const KernelContext &ctx,
+#define KCTX ctx,
+#define FRAME ctx.frame
+#define NODE(i) ctx.nodes[i]
+#define TRI_GEOM(i) ctx.tri_geom[i]
+#define TRI_SHADE(i) ctx.tri_shade[i]
+#define MATERIAL(i) ctx.materials[i]
+#define LIGHT(i) ctx.lights[i]
+#define SAMPLE(i) ctx.samples[i]
+
+#include "../shaders/kernel/render_pixel.glsl"
+
+#undef IN
+#undef OUT
+#undef INOUT
+#undef precise
+#undef KCTX_DECL
+#undef KCTX
+#undef FRAME
+#undef NODE
+#undef TRI_GEOM
+#undef TRI_SHADE
+#undef MATERIAL
+#undef LIGHT
+#undef SAMPLE
+
+}  // namespace smoothrt::kernel

@@ -1,0 +1,160 @@
+// The std430 structs that cross the CPU/GPU boundary, written once in the
+// common subset of C++/GLM and GLSL. The C++ side checks every size and
+// offset below; GLSL includes the same text inside its buffer blocks.
+//
+// vec3 followed by a 4-byte scalar packs into 16 bytes in std430 exactly as
+// glm::vec3 + uint32_t does in C++, which is why every vec3 here is paired.
+#ifndef SMOOTHRT_GPU_LAYOUT_H
+#define SMOOTHRT_GPU_LAYOUT_H
+
+#ifdef __cplusplus
+#include <cstddef>
+#include <cstdint>
+#include <glm/glm.hpp>
+namespace smoothrt::gpu {
+using uint = std::uint32_t;
+using glm::uvec2;
+using glm::vec2;
+using glm::vec3;
+using glm::vec4;
+#define SMOOTHRT_CONST inline constexpr
+#else
+#define SMOOTHRT_CONST const
+#endif
+
+// Workgroup shape of trace.comp; the host's dispatch arithmetic uses the same numbers.
+SMOOTHRT_CONST uint kWorkgroupSizeX = 8u;
+SMOOTHRT_CONST uint kWorkgroupSizeY = 8u;
+
+// Leaf encoding in BvhNode::prim_first_and_count: low bits count, high bits first.
+SMOOTHRT_CONST uint kLeafCountBits = 4u;
+SMOOTHRT_CONST uint kLeafCountMask = 15u;  // a leaf holds at most 15 triangles
+SMOOTHRT_CONST uint kMaxLeafSize = 15u;
+
+SMOOTHRT_CONST uint kNoPrim = 0xFFFFFFFFu;  // primid of a miss
+
+// FrameParams::mode
+SMOOTHRT_CONST uint kModeColor = 0u;    // Whitted shading, all bounces and shadows
+SMOOTHRT_CONST uint kModePrimary = 1u;  // AOVs only: primary rays, no shading
+
+// Light::type
+SMOOTHRT_CONST uint kLightPoint = 0u;
+SMOOTHRT_CONST uint kLightDirectional = 1u;
+
+// One node of the depth-first BVH array (Smits 1998). A node's first child
+// follows it; `skip` is the index of the next node after its whole subtree
+// (the array's length for the last subtree), so a missed box jumps there.
+struct BvhNode {
+  vec3 bmin;                 // offset  0
+  uint skip;                 // offset 12
+  vec3 bmax;                 // offset 16
+  uint prim_first_and_count; // offset 28: leaf: first << 4 | count (1..15); interior: 0
+};                           // total 32 bytes
+
+// What Möller-Trumbore reads: one vertex and the two edges leaving it.
+struct TriGeom {
+  vec3 v0;        // offset  0
+  uint prim_id;   // offset 12: index in the object's `tessellate` output order
+  vec3 e1;        // offset 16: v1 - v0
+  uint material;  // offset 28: index into the material array
+  vec3 e2;        // offset 32: v2 - v0
+  uint object;    // offset 44: index of the scene object
+};                // total 48 bytes
+
+// Shading data, touched only once per hit: the three vertex normals.
+struct TriShade {
+  vec3 n0;    // offset  0
+  float pad0; // offset 12
+  vec3 n1;    // offset 16
+  float pad1; // offset 28
+  vec3 n2;    // offset 32
+  float pad2; // offset 44
+};            // total 48 bytes
+
+struct Material {
+  vec3 diffuse;             // offset  0: linear RGB albedo
+  uint specular_exponent;   // offset 12: integer Blinn-Phong exponent (built by squaring)
+  vec3 specular;            // offset 16
+  float mirror;             // offset 28: perfect-mirror reflectance in [0,1]
+  vec3 checker_color;       // offset 32: second colour of the checkerboard
+  float checker_scale;      // offset 44: checker cell size in world units; 0 disables
+};                          // total 48 bytes
+
+struct Light {
+  vec3 position;   // offset  0: point light position, or the direction light travels
+  uint type;       // offset 12: kLightPoint / kLightDirectional
+  vec3 radiance;   // offset 16: colour x intensity (point lights fall off as 1/d^2)
+  float pad0;      // offset 28
+};                 // total 32 bytes
+
+// Everything one frame needs besides the scene buffers. The camera basis and
+// tan(vfov/2) are computed on the host once so both backends read the same bits.
+struct FrameParams {
+  vec3 cam_eye;          // offset   0
+  uint width;            // offset  12
+  vec3 cam_forward;      // offset  16: f of SPEC section 4
+  uint height;           // offset  28
+  vec3 cam_right;        // offset  32: r
+  uint spp;              // offset  44
+  vec3 cam_up;           // offset  48: u
+  uint max_bounces;      // offset  60
+  vec3 background;       // offset  64: linear RGB radiance of a miss
+  uint light_count;      // offset  76
+  vec3 ambient;          // offset  80: ambient radiance times diffuse albedo
+  uint mode;             // offset  92: kModeColor / kModePrimary
+  float tan_half_vfov;   // offset  96
+  float aspect;          // offset 100: width / height
+  uint node_count;       // offset 104
+  uint tri_count;        // offset 108
+  float ray_epsilon;     // offset 112: secondary-ray offset, scaled to the scene
+  uint pad0;             // offset 116
+  uint pad1;             // offset 120
+  uint pad2;             // offset 124
+};                       // total 128 bytes
+
+// One pixel of output: the averaged colour and the first sample's AOVs.
+struct PixelOut {
+  vec3 color;    // offset  0: linear RGB, mean over the samples
+  uint primid;   // offset 12: kNoPrim on a miss
+  vec3 normal;   // offset 16: shading normal at the first hit (0 on a miss)
+  float depth;   // offset 28: t of the first hit along the unit primary ray (+inf on miss)
+};               // total 32 bytes
+
+// The tile a dispatch covers (push constants on Vulkan, arguments on the CPU).
+struct TileParams {
+  uint x0;      // offset  0
+  uint y0;      // offset  4
+  uint width;   // offset  8
+  uint height;  // offset 12
+};              // total 16 bytes
+
+#ifdef __cplusplus
+static_assert(sizeof(BvhNode) == 32 && offsetof(BvhNode, skip) == 12 &&
+              offsetof(BvhNode, bmax) == 16 && offsetof(BvhNode, prim_first_and_count) == 28);
+static_assert(sizeof(TriGeom) == 48 && offsetof(TriGeom, prim_id) == 12 &&
+              offsetof(TriGeom, e1) == 16 && offsetof(TriGeom, material) == 28 &&
+              offsetof(TriGeom, e2) == 32 && offsetof(TriGeom, object) == 44);
+static_assert(sizeof(TriShade) == 48 && offsetof(TriShade, n1) == 16 &&
+              offsetof(TriShade, n2) == 32);
+static_assert(sizeof(Material) == 48 && offsetof(Material, specular_exponent) == 12 &&
+              offsetof(Material, specular) == 16 && offsetof(Material, mirror) == 28 &&
+              offsetof(Material, checker_color) == 32 && offsetof(Material, checker_scale) == 44);
+static_assert(sizeof(Light) == 32 && offsetof(Light, type) == 12 &&
+              offsetof(Light, radiance) == 16);
+static_assert(sizeof(FrameParams) == 128 && offsetof(FrameParams, width) == 12 &&
+              offsetof(FrameParams, cam_forward) == 16 && offsetof(FrameParams, height) == 28 &&
+              offsetof(FrameParams, cam_right) == 32 && offsetof(FrameParams, spp) == 44 &&
+              offsetof(FrameParams, cam_up) == 48 && offsetof(FrameParams, max_bounces) == 60 &&
+              offsetof(FrameParams, background) == 64 && offsetof(FrameParams, light_count) == 76 &&
+              offsetof(FrameParams, ambient) == 80 && offsetof(FrameParams, mode) == 92 &&
+              offsetof(FrameParams, tan_half_vfov) == 96 && offsetof(FrameParams, aspect) == 100 &&
+              offsetof(FrameParams, node_count) == 104 && offsetof(FrameParams, tri_count) == 108 &&
+              offsetof(FrameParams, ray_epsilon) == 112);
+static_assert(sizeof(PixelOut) == 32 && offsetof(PixelOut, primid) == 12 &&
+              offsetof(PixelOut, normal) == 16 && offsetof(PixelOut, depth) == 28);
+static_assert(sizeof(TileParams) == 16);
+}  // namespace smoothrt::gpu
+#endif
+
+#undef SMOOTHRT_CONST
+#endif  // SMOOTHRT_GPU_LAYOUT_H

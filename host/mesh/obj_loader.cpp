@@ -1,0 +1,193 @@
+// OBJ parsing is tinyobjloader's; this file adds what it does not do: line
+// numbers for every error, rejection of non-finite coordinates and binary
+// data, and the repairs of mesh_cleanup.
+#include "mesh/obj_loader.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <tiny_obj_loader.h>
+
+#include "mesh/mesh_cleanup.h"
+#include "util/errors.h"
+
+namespace smoothrt {
+namespace {
+
+// Where each `v` and `f` statement sits in the file, found by a first pass
+// over the raw text, so errors found after tinyobjloader's parse can name a line.
+struct LineIndex {
+  std::vector<std::uint32_t> vertex_lines;
+  std::vector<std::uint32_t> face_lines;
+};
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+// Checks the coordinates of one `v` line: tinyobjloader reads "nan" as 0 and
+// cannot report overflow, so the numbers are checked here with strtod.
+void check_vertex_line(const std::string& name, std::uint32_t line_no, const char* p,
+                       const char* end) {
+  int coords = 0;
+  while (p < end && coords < 3) {
+    while (p < end && is_space(*p)) ++p;
+    if (p >= end || *p == '#') break;
+    const char* token_end = p;
+    while (token_end < end && !is_space(*token_end)) ++token_end;
+    std::string token(p, token_end);
+    char* parsed_end = nullptr;
+    errno = 0;
+    double value = std::strtod(token.c_str(), &parsed_end);
+    if (parsed_end == token.c_str() || *parsed_end != '\0')
+      throw InputError(name, line_no, "vertex coordinate '" + token + "' is not a number");
+    if (!std::isfinite(value) || !std::isfinite(static_cast<float>(value)))
+      throw InputError(name, line_no,
+                       "vertex coordinate '" + token + "' is not a finite single-precision number");
+    ++coords;
+    p = token_end;
+  }
+  if (coords < 3) throw InputError(name, line_no, "a 'v' line needs three coordinates");
+}
+
+// Counts the vertex references of one `f` line.
+int count_face_refs(const char* p, const char* end) {
+  int refs = 0;
+  while (p < end) {
+    while (p < end && is_space(*p)) ++p;
+    if (p >= end || *p == '#') break;
+    ++refs;
+    while (p < end && !is_space(*p)) ++p;
+  }
+  return refs;
+}
+
+LineIndex index_lines(const std::string& text, const std::string& name) {
+  LineIndex index;
+  std::uint32_t line_no = 0;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    ++line_no;
+    std::size_t eol = text.find('\n', pos);
+    if (eol == std::string::npos) eol = text.size();
+    const char* p = text.data() + pos;
+    const char* end = text.data() + eol;
+    for (const char* c = p; c < end; ++c) {
+      auto byte = static_cast<unsigned char>(*c);
+      if (byte == 0 || (byte < 0x20 && !is_space(*c)))
+        throw InputError(name, line_no, "binary data, not a Wavefront OBJ text file");
+    }
+    while (p < end && is_space(*p)) ++p;
+    if (end - p >= 2 && p[0] == 'v' && is_space(p[1])) {
+      index.vertex_lines.push_back(line_no);
+      check_vertex_line(name, line_no, p + 2, end);
+    } else if (end - p >= 2 && p[0] == 'f' && is_space(p[1])) {
+      index.face_lines.push_back(line_no);
+      int refs = count_face_refs(p + 2, end);
+      if (refs < 3)
+        throw InputError(name, line_no,
+                         "a face needs at least 3 vertices, this one has " + std::to_string(refs));
+    }
+    pos = eol + 1;
+  }
+  return index;
+}
+
+// tinyobjloader's error text names a line as "line N."; pull it out so our
+// message has the file:line: form of every other error.
+std::size_t line_in_tinyobj_message(const std::string& message) {
+  std::size_t at = message.find("line ");
+  if (at == std::string::npos) return 0;
+  return std::strtoul(message.c_str() + at + 5, nullptr, 10);
+}
+
+}  // namespace
+
+LoadedMesh parse_obj(const std::string& text, const std::string& name,
+                     const ObjLoadOptions& options) {
+  // tinyobjloader does not expect a byte-order mark; drop it before either pass.
+  const std::string body = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? text.substr(3) : text;
+  LineIndex index = index_lines(body, name);
+  if (index.face_lines.empty()) throw InputError(name, 0, "no faces ('f' lines) in the file");
+
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+  std::string warn, err;
+  std::istringstream stream(body);
+  std::istringstream empty;  // materials are the scene file's business: mtllib is ignored
+  tinyobj::MaterialStreamReader material_reader(empty);
+  bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream,
+                             &material_reader, /*triangulate=*/false);
+  if (!ok || (!err.empty() && err.find("line") != std::string::npos)) {
+    std::string what = err.empty() ? "cannot parse the file" : err;
+    while (!what.empty() && (what.back() == '\n' || what.back() == '.')) what.pop_back();
+    if (what.find("zero value for face index") != std::string::npos)
+      what = "face index 0 is not valid (OBJ indices start at 1)";
+    throw InputError(name, line_in_tinyobj_message(err), what);
+  }
+
+  PolyMesh mesh;
+  const std::size_t vertex_count = attrib.vertices.size() / 3;
+  if (vertex_count != index.vertex_lines.size())
+    throw InputError(name, 0, "the 'v' lines could not all be read");
+  mesh.positions.resize(vertex_count);
+  for (std::size_t v = 0; v < vertex_count; ++v)
+    mesh.positions[v] = {attrib.vertices[3 * v], attrib.vertices[3 * v + 1],
+                         attrib.vertices[3 * v + 2]};
+
+  // Shapes come in file order, and so do their faces, so the k-th face seen
+  // here is the k-th `f` line of the file.
+  std::size_t face_no = 0;
+  std::vector<std::uint32_t> corners;
+  for (const tinyobj::shape_t& shape : shapes) {
+    std::size_t offset = 0;
+    for (unsigned char count : shape.mesh.num_face_vertices) {
+      std::uint32_t line = face_no < index.face_lines.size() ? index.face_lines[face_no] : 0;
+      corners.clear();
+      for (std::size_t c = 0; c < count; ++c) {
+        int vi = shape.mesh.indices[offset + c].vertex_index;
+        if (vi < 0 || static_cast<std::size_t>(vi) >= vertex_count) {
+          // tinyobjloader resolved negative indices relative to the vertices
+          // read so far; report the index the way the file wrote it.
+          throw InputError(name, line,
+                           "vertex index out of range (the face refers to vertex " +
+                               std::to_string(vi + 1) + " of " + std::to_string(vertex_count) +
+                               ")");
+        }
+        corners.push_back(static_cast<std::uint32_t>(vi));
+      }
+      mesh.add_face(corners, line);
+      offset += count;
+      ++face_no;
+    }
+  }
+  if (face_no != index.face_lines.size())
+    throw InputError(name, 0, "the 'f' lines could not all be read");
+
+  LoadedMesh loaded;
+  loaded.mesh = std::move(mesh);
+  clean_mesh(loaded.mesh, options.weld, loaded.diagnostics);
+  if (loaded.mesh.face_count() == 0)
+    throw InputError(name, 0, "every face is degenerate (zero area or repeated vertices)");
+  return loaded;
+}
+
+LoadedMesh load_obj(const std::string& path, const ObjLoadOptions& options) {
+  std::error_code ec;
+  auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) throw InputError(path, 0, "no such file");
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(path, 0, "not a regular file (a directory, device or FIFO)");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
+  std::ostringstream buffer;
+  buffer << file.rdbuf();
+  if (file.bad()) throw InputError(path, 0, "read error");
+  return parse_obj(buffer.str(), path, options);
+}
+
+}  // namespace smoothrt

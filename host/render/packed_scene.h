@@ -1,0 +1,21 @@
+// The buffers both backends trace: built once on the host, uploaded as-is
+// to the GPU or read in place by the CPU reference.
+#pragma once
+
+#include <vector>
+
+#include "gpu_layout/gpu_layout.h"
+
+namespace smoothrt {
+
+struct PackedScene {
+  std::vector<gpu::BvhNode> nodes;       // depth-first, skip-linked
+  std::vector<gpu::TriGeom> tri_geom;    // in BVH leaf order
+  std::vector<gpu::TriShade> tri_shade;  // parallel to tri_geom
+  std::vector<gpu::Material> materials;  // never empty
+  std::vector<gpu::Light> lights;
+  std::vector<glm::vec2> samples;        // sub-pixel offsets, one per sample (SPEC section 4)
+  gpu::FrameParams frame{};
+};
+
+}  // namespace smoothrt

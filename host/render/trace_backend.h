@@ -1,0 +1,38 @@
+// What a backend does: trace a packed scene into one PixelOut per pixel.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "render/packed_scene.h"
+
+namespace smoothrt {
+
+struct TraceOptions {
+  unsigned threads = 0;          // CPU only; 0 = all cores
+  std::uint32_t tile_size = 32;  // pixels per tile side; any value gives the same bytes
+  // Called with the finished fraction (0..1) from the calling thread, at most
+  // a few times a second; may be empty.
+  std::function<void(double)> progress;
+};
+
+struct TraceResult {
+  std::uint32_t width = 0, height = 0;
+  std::vector<gpu::PixelOut> pixels;  // row-major, row 0 the top
+  std::uint64_t rays = 0;             // every ray traced: primary, shadow and mirror
+  std::uint64_t primary_rays = 0;
+  double upload_ms = 0.0;             // 0 on the CPU
+  double trace_ms = 0.0;
+};
+
+class TraceBackend {
+ public:
+  virtual ~TraceBackend() = default;
+  virtual std::string name() const = 0;         // "cpu" or "vulkan"
+  virtual std::string device_name() const = 0;  // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+  virtual TraceResult trace(const PackedScene& scene, const TraceOptions& options) = 0;
+};
+
+}  // namespace smoothrt

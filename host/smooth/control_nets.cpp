@@ -1,0 +1,189 @@
+#include "smooth/control_nets.h"
+
+#include <cmath>
+
+#include "smooth/vertex_normals.h"
+
+namespace smoothrt {
+namespace {
+
+// Cubic Bernstein basis at u.
+std::array<double, 4> bernstein3(double u) {
+  const double v = 1.0 - u;
+  return {v * v * v, 3.0 * u * v * v, 3.0 * u * u * v, u * u * u};
+}
+
+bool patch_has_quad(const PatchMesh& pm, const HalfEdgeMesh& topo, std::uint32_t h) {
+  return pm.patch_size(topo.half_edges[h].face) == 4;
+}
+
+}  // namespace
+
+glm::dvec3 quad_edge_handle(const glm::dvec3& pa, const SmartEdge& edge, double tangent_scale) {
+  return pa + edge.tangent * (edge.length * tangent_scale);
+}
+
+glm::dvec3 pn_edge_handle(const glm::dvec3& pa, const glm::dvec3& pb, const glm::dvec3& na) {
+  const glm::dvec3 e = pb - pa;
+  return pa + (e - glm::dot(e, na) * na) / 3.0;
+}
+
+std::vector<EdgeCurve> build_edge_curves(const PatchMesh& pm, const HalfEdgeMesh& topo,
+                                         const SmartEdges& se, double tangent_scale) {
+  const std::size_t edge_count = topo.edge_vertices.size();
+  std::vector<bool> touches_quad(edge_count, false);
+  std::vector<std::uint32_t> lo_half_edge(edge_count, kNoHalfEdge);  // a half-edge leaving lo
+  std::vector<std::uint32_t> hi_half_edge(edge_count, kNoHalfEdge);  // a half-edge leaving hi
+  for (std::uint32_t h = 0; h < topo.half_edges.size(); ++h) {
+    const HalfEdge& he = topo.half_edges[h];
+    if (patch_has_quad(pm, topo, h)) touches_quad[he.edge] = true;
+    auto& slot = he.origin == topo.edge_vertices[he.edge][0] ? lo_half_edge : hi_half_edge;
+    if (slot[he.edge] == kNoHalfEdge) slot[he.edge] = h;
+  }
+
+  std::vector<EdgeCurve> curves(edge_count);
+  for (std::size_t e = 0; e < edge_count; ++e) {
+    const std::uint32_t lo = topo.edge_vertices[e][0], hi = topo.edge_vertices[e][1];
+    const glm::dvec3 pa = pm.positions[lo], pb = pm.positions[hi];
+    const glm::dvec3 na = pm.normals[lo], nb = pm.normals[hi];
+    EdgeCurve& c = curves[e];
+    c.quad_rule = touches_quad[e];
+    c.points[0] = pa;
+    c.points[3] = pb;
+    if (c.quad_rule) {
+      // A boundary edge may be seen from one side only; its smart edge from
+      // the other end is the same formula with the ends swapped.
+      const SmartEdge from_lo = lo_half_edge[e] != kNoHalfEdge ? se.along[lo_half_edge[e]]
+                                                               : make_smart_edge(pa, pb, na);
+      const SmartEdge from_hi = hi_half_edge[e] != kNoHalfEdge ? se.along[hi_half_edge[e]]
+                                                               : make_smart_edge(pb, pa, nb);
+      c.points[1] = quad_edge_handle(pa, from_lo, tangent_scale);
+      c.points[2] = quad_edge_handle(pb, from_hi, tangent_scale);
+      // Makes the PN normal along this edge the normalised linear blend the
+      // quad's bilinear normals give (METHOD.md).
+      c.normal_mid = na + nb;
+    } else {
+      c.points[1] = pn_edge_handle(pa, pb, na);
+      c.points[2] = pn_edge_handle(pb, pa, nb);
+      const glm::dvec3 d = pb - pa;
+      const double dd = glm::dot(d, d);
+      const double v = dd > 0.0 ? 2.0 * glm::dot(d, na + nb) / dd : 0.0;
+      c.normal_mid = normalize_or(na + nb - v * d, na + nb);
+    }
+    c.normal_start = na;
+    c.normal_end = nb;
+  }
+  return curves;
+}
+
+std::array<glm::dvec3, 4> curve_points_from(const EdgeCurve& c, bool from_lo) {
+  if (from_lo) return c.points;
+  return {c.points[3], c.points[2], c.points[1], c.points[0]};
+}
+
+ControlNets build_control_nets(const PatchMesh& pm, const HalfEdgeMesh& topo,
+                               const SmartEdges& se, const std::vector<EdgeCurve>& curves,
+                               double tangent_scale) {
+  ControlNets nets;
+  nets.patch_slot.resize(pm.patch_count());
+  const double diagonal_scale = tangent_scale * std::sqrt(2.0);
+  for (std::uint32_t f = 0; f < pm.patch_count(); ++f) {
+    const std::uint32_t h0 = topo.face_offsets[f];
+    const std::uint32_t* v = pm.patch(f);
+    // Edge k of the patch runs corner k -> corner k+1.
+    auto edge = [&](std::uint32_t k) {
+      const HalfEdge& he = topo.half_edges[h0 + k];
+      return curve_points_from(curves[he.edge], he.origin == topo.edge_vertices[he.edge][0]);
+    };
+    auto mid_normal = [&](std::uint32_t k) {
+      return curves[topo.half_edges[h0 + k].edge].normal_mid;
+    };
+    if (pm.patch_size(f) == 4) {
+      QuadPatch q;
+      const auto e0 = edge(0), e1 = edge(1), e2 = edge(2), e3 = edge(3);
+      for (int i = 0; i < 4; ++i) {
+        q.c[i][0] = e0[i];          // corner 0 -> 1 along s at t = 0
+        q.c[3][i] = e1[i];          // corner 1 -> 2 along t at s = 1
+        q.c[3 - i][3] = e2[i];      // corner 2 -> 3 against s at t = 1
+        q.c[0][3 - i] = e3[i];      // corner 3 -> 0 against t at s = 0
+      }
+      // Interior points along the diagonal pseudo-edges, scale x sqrt(2).
+      auto inner = [&](std::uint32_t corner) {
+        return quad_edge_handle(pm.positions[v[corner]], se.diagonal[h0 + corner], diagonal_scale);
+      };
+      q.c[1][1] = inner(0);
+      q.c[2][1] = inner(1);
+      q.c[2][2] = inner(2);
+      q.c[1][2] = inner(3);
+      for (int k = 0; k < 4; ++k) q.corner_normals[k] = pm.normals[v[k]];
+      nets.patch_slot[f] = static_cast<std::uint32_t>(nets.quads.size());
+      nets.quads.push_back(q);
+    } else {
+      TriPatch p;
+      const auto e0 = edge(0), e1 = edge(1), e2 = edge(2);
+      p.b300 = e0[0];
+      p.b210 = e0[1];
+      p.b120 = e0[2];
+      p.b030 = e1[0];
+      p.b021 = e1[1];
+      p.b012 = e1[2];
+      p.b003 = e2[0];
+      p.b102 = e2[1];
+      p.b201 = e2[2];
+      const glm::dvec3 E = (p.b210 + p.b120 + p.b021 + p.b012 + p.b102 + p.b201) / 6.0;
+      const glm::dvec3 V = (p.b300 + p.b030 + p.b003) / 3.0;
+      p.b111 = E + (E - V) / 2.0;
+      p.n200 = pm.normals[v[0]];
+      p.n020 = pm.normals[v[1]];
+      p.n002 = pm.normals[v[2]];
+      p.n110 = mid_normal(0);
+      p.n011 = mid_normal(1);
+      p.n101 = mid_normal(2);
+      nets.patch_slot[f] = static_cast<std::uint32_t>(nets.triangles.size());
+      nets.triangles.push_back(p);
+    }
+  }
+  return nets;
+}
+
+glm::dvec3 evaluate_position(const QuadPatch& q, double s, double t) {
+  const auto bs = bernstein3(s), bt = bernstein3(t);
+  glm::dvec3 p(0.0);
+  for (int i = 0; i < 4; ++i) {
+    glm::dvec3 column(0.0);
+    for (int j = 0; j < 4; ++j) column += bt[j] * q.c[i][j];
+    p += bs[i] * column;
+  }
+  return p;
+}
+
+glm::dvec3 evaluate_normal(const QuadPatch& q, double s, double t) {
+  const auto& n = q.corner_normals;
+  return (1.0 - s) * (1.0 - t) * n[0] + s * (1.0 - t) * n[1] + s * t * n[2] + (1.0 - s) * t * n[3];
+}
+
+glm::dvec3 evaluate_position(const TriPatch& p, double a0, double a1, double a2) {
+  return p.b300 * (a0 * a0 * a0) + p.b030 * (a1 * a1 * a1) + p.b003 * (a2 * a2 * a2) +
+         p.b210 * (3.0 * a0 * a0 * a1) + p.b120 * (3.0 * a0 * a1 * a1) +
+         p.b021 * (3.0 * a1 * a1 * a2) + p.b012 * (3.0 * a1 * a2 * a2) +
+         p.b102 * (3.0 * a0 * a2 * a2) + p.b201 * (3.0 * a0 * a0 * a2) +
+         p.b111 * (6.0 * a0 * a1 * a2);
+}
+
+glm::dvec3 evaluate_normal(const TriPatch& p, double a0, double a1, double a2) {
+  // Vlachos et al.: n(u,v) = sum over i+j+k = 2 of n_ijk w^i u^j v^k.
+  return p.n200 * (a0 * a0) + p.n020 * (a1 * a1) + p.n002 * (a2 * a2) + p.n110 * (a0 * a1) +
+         p.n011 * (a1 * a2) + p.n101 * (a0 * a2);
+}
+
+glm::dvec3 evaluate_position(const EdgeCurve& c, double u) {
+  const auto b = bernstein3(u);
+  return b[0] * c.points[0] + b[1] * c.points[1] + b[2] * c.points[2] + b[3] * c.points[3];
+}
+
+glm::dvec3 evaluate_normal(const EdgeCurve& c, double u) {
+  const double v = 1.0 - u;
+  return c.normal_start * (v * v) + c.normal_end * (u * u) + c.normal_mid * (u * v);
+}
+
+}  // namespace smoothrt

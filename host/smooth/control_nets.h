@@ -1,0 +1,69 @@
+// Control nets of the smooth surface: one cubic curve per edge, shared by
+// every face on it, then a bicubic Bezier net per quad (the paper, section
+// 3.1) and a Curved PN net per triangle (Vlachos et al. 2001).
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "mesh/half_edge.h"
+#include "smooth/patch_mesh.h"
+#include "smooth/smart_edges.h"
+
+namespace smoothrt {
+
+// The boundary curve of an edge, in its canonical direction (lower vertex
+// index first). An edge that touches a quad uses the quad rule for its
+// handles, an edge between triangles only the PN rule (METHOD.md, "Mixed
+// meshes"), so a quad and a triangle on one edge meet exactly.
+struct EdgeCurve {
+  std::array<glm::dvec3, 4> points;  // P_lo, handle at lo, handle at hi, P_hi
+  glm::dvec3 normal_start, normal_mid, normal_end;  // quadratic normal control points
+  bool quad_rule;
+};
+
+// Edge handle of the quad rule: Pa + T * |Pb - Pa| * k.
+glm::dvec3 quad_edge_handle(const glm::dvec3& pa, const SmartEdge& edge, double tangent_scale);
+// Edge handle of the PN rule: Pa + (e - (e.Na) Na) / 3, i.e. b210 of Vlachos.
+glm::dvec3 pn_edge_handle(const glm::dvec3& pa, const glm::dvec3& pb, const glm::dvec3& na);
+
+std::vector<EdgeCurve> build_edge_curves(const PatchMesh& patches, const HalfEdgeMesh& topology,
+                                         const SmartEdges& smart_edges, double tangent_scale);
+
+// The edge curve's control points (or normal controls) seen from `from`.
+std::array<glm::dvec3, 4> curve_points_from(const EdgeCurve& curve, bool from_lo);
+
+struct QuadPatch {
+  glm::dvec3 c[4][4];          // c[i][j]: i along s (corner 0 -> 1), j along t (0 -> 3)
+  std::array<glm::dvec3, 4> corner_normals;  // bilinear shading normals (the paper, 3.1)
+};
+
+struct TriPatch {
+  // b[i][j] holds b_{i j k}, k = 3 - i - j; i counts toward corner 0, j toward corner 1.
+  glm::dvec3 b300, b030, b003, b210, b120, b021, b012, b102, b201, b111;
+  glm::dvec3 n200, n020, n002, n110, n011, n101;
+};
+
+// Index into either array, by patch: quads and triangles keep their own lists.
+struct ControlNets {
+  std::vector<QuadPatch> quads;
+  std::vector<TriPatch> triangles;
+  std::vector<std::uint32_t> patch_slot;  // per patch: index into quads or triangles
+};
+
+ControlNets build_control_nets(const PatchMesh& patches, const HalfEdgeMesh& topology,
+                               const SmartEdges& smart_edges,
+                               const std::vector<EdgeCurve>& curves, double tangent_scale);
+
+// Point and unnormalised shading normal on a patch.
+glm::dvec3 evaluate_position(const QuadPatch& q, double s, double t);
+glm::dvec3 evaluate_normal(const QuadPatch& q, double s, double t);
+// Barycentric weights a0, a1, a2 of corners 0, 1, 2.
+glm::dvec3 evaluate_position(const TriPatch& p, double a0, double a1, double a2);
+glm::dvec3 evaluate_normal(const TriPatch& p, double a0, double a1, double a2);
+glm::dvec3 evaluate_position(const EdgeCurve& c, double u);
+glm::dvec3 evaluate_normal(const EdgeCurve& c, double u);
+
+}  // namespace smoothrt

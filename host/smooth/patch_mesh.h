@@ -1,0 +1,39 @@
+// The faces the surface is made of: every input face becomes triangle and
+// quad patches, according to the smoothing mode.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "mesh/poly_mesh.h"
+#include "smooth/smoothing_options.h"
+
+namespace smoothrt {
+
+struct PatchMesh {
+  // Input vertices first (same indices), then one centroid per n-gon.
+  std::vector<glm::dvec3> positions;
+  std::vector<glm::dvec3> normals;  // blended vertex normals
+  std::vector<std::uint32_t> face_offsets{0};
+  std::vector<std::uint32_t> face_vertices;  // 3 or 4 corners per patch
+  std::vector<std::uint32_t> source_face;    // input face of each patch
+
+  std::size_t patch_count() const { return face_offsets.size() - 1; }
+  std::uint32_t patch_size(std::size_t p) const { return face_offsets[p + 1] - face_offsets[p]; }
+  const std::uint32_t* patch(std::size_t p) const { return face_vertices.data() + face_offsets[p]; }
+};
+
+// Splits the input faces into patches:
+//  - triangles stay triangles;
+//  - quads stay quads, except in `pn` mode, where they are split along the
+//    diagonal from corner 0 to corner 2;
+//  - an n-gon (n > 4) becomes a fan of n triangles around its centroid, whose
+//    normal is the n-gon's own. Its boundary edges are untouched, so it meets
+//    its neighbours on their edge curves and stays crack-free.
+// `normals` are the blended normals of the input vertices.
+PatchMesh build_patch_mesh(const PolyMesh& mesh, const std::vector<glm::dvec3>& normals,
+                           const std::vector<std::int8_t>& face_orientation, SmoothingMode mode);
+
+}  // namespace smoothrt

@@ -1,0 +1,29 @@
+#include "smooth/smooth_surface.h"
+
+#include "smooth/vertex_normals.h"
+
+namespace smoothrt {
+
+HalfEdgeMesh analyse_input_topology(const PolyMesh& mesh, MeshDiagnostics& diagnostics) {
+  HalfEdgeMesh topo = build_half_edge_mesh(mesh.face_offsets, mesh.face_vertices);
+  diagnostics.boundary_edges = topo.boundary_edges;
+  diagnostics.nonmanifold_edges = topo.nonmanifold_edges;
+  diagnostics.inconsistent_edges = topo.inconsistent_edges;
+  return topo;
+}
+
+SmoothSurface build_smooth_surface(const PolyMesh& mesh, const HalfEdgeMesh& input_topology,
+                                   const SmoothOptions& options) {
+  SmoothSurface s;
+  const auto normals =
+      blended_vertex_normals(mesh, input_topology.face_orientation, options.weighting);
+  s.patches = build_patch_mesh(mesh, normals, input_topology.face_orientation, options.mode);
+  s.topology = build_half_edge_mesh(s.patches.face_offsets, s.patches.face_vertices);
+  s.smart_edges = build_smart_edges(s.patches, s.topology);
+  s.curves = build_edge_curves(s.patches, s.topology, s.smart_edges, options.tangent_scale);
+  s.nets = build_control_nets(s.patches, s.topology, s.smart_edges, s.curves,
+                              options.tangent_scale);
+  return s;
+}
+
+}  // namespace smoothrt

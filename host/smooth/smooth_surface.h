@@ -1,0 +1,30 @@
+// The whole smoothing step: input polygons -> patches -> smart edges ->
+// edge curves -> control nets.
+#pragma once
+
+#include "mesh/half_edge.h"
+#include "mesh/poly_mesh.h"
+#include "smooth/control_nets.h"
+#include "smooth/patch_mesh.h"
+#include "smooth/smart_edges.h"
+#include "smooth/smoothing_options.h"
+
+namespace smoothrt {
+
+struct SmoothSurface {
+  PatchMesh patches;
+  HalfEdgeMesh topology;  // of the patches
+  SmartEdges smart_edges;
+  std::vector<EdgeCurve> curves;
+  ControlNets nets;
+};
+
+// The input mesh's own connectivity decides the face orientations used for
+// the blended normals and fills the edge counts of `diagnostics`.
+HalfEdgeMesh analyse_input_topology(const PolyMesh& mesh, MeshDiagnostics& diagnostics);
+
+// Builds the smooth surface of a non-flat mode.
+SmoothSurface build_smooth_surface(const PolyMesh& mesh, const HalfEdgeMesh& input_topology,
+                                   const SmoothOptions& options);
+
+}  // namespace smoothrt

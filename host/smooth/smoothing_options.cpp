@@ -1,0 +1,30 @@
+#include "smooth/smoothing_options.h"
+
+namespace smoothrt {
+
+std::optional<SmoothingMode> parse_smoothing_mode(const std::string& name) {
+  if (name == "flat") return SmoothingMode::Flat;
+  if (name == "bezier") return SmoothingMode::Bezier;
+  if (name == "pn") return SmoothingMode::Pn;
+  if (name == "auto") return SmoothingMode::Auto;
+  return std::nullopt;
+}
+
+std::optional<NormalWeighting> parse_normal_weighting(const std::string& name) {
+  if (name == "uniform") return NormalWeighting::Uniform;
+  if (name == "area") return NormalWeighting::Area;
+  if (name == "angle") return NormalWeighting::Angle;
+  return std::nullopt;
+}
+
+const char* to_string(SmoothingMode mode) {
+  switch (mode) {
+    case SmoothingMode::Flat: return "flat";
+    case SmoothingMode::Bezier: return "bezier";
+    case SmoothingMode::Pn: return "pn";
+    case SmoothingMode::Auto: return "auto";
+  }
+  return "auto";
+}
+
+}  // namespace smoothrt

@@ -1,0 +1,32 @@
+// Uniform tessellation of the smooth surface (SPEC section 3).
+#pragma once
+
+#include <cstdint>
+
+#include "mesh/half_edge.h"
+#include "mesh/poly_mesh.h"
+#include "smooth/smooth_surface.h"
+#include "tessellate/tri_mesh.h"
+
+namespace smoothrt {
+
+inline constexpr std::uint32_t kMaxLevel = 256;
+
+// Samples every quad patch at (i/L, j/L) and every triangle patch at the
+// barycentric lattice (i/L, j/L, 1 - i/L - j/L). Vertices are written in three
+// blocks: the corners (input vertex order), L-1 per edge (edge id order,
+// computed from the edge curve alone so neighbours meet exactly), then each
+// patch's interior. Triangles come patch by patch in input face order.
+TriMesh tessellate(const SmoothSurface& surface, std::uint32_t level);
+
+// The input polygons as they are, with face normals: triangles unchanged,
+// quads split along the corner 0 -> 2 diagonal, n-gons fanned around their
+// centroid. The level does not apply.
+TriMesh tessellate_flat(const PolyMesh& mesh, const HalfEdgeMesh& input_topology);
+
+// Number of triangles `tessellate` will produce, without producing them (for
+// limits and progress).
+std::uint64_t predicted_triangle_count(const PolyMesh& mesh, SmoothingMode mode,
+                                       std::uint32_t level);
+
+}  // namespace smoothrt

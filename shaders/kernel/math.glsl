@@ -1,0 +1,60 @@
+// Arithmetic both backends must do bit for bit alike. Every helper here is
+// written out by hand rather than taken from GLSL or GLM:
+//  - dot/cross/normalize: glslang does not mark built-in dot/cross as
+//    NoContraction, and GLM's normalize multiplies by 1/sqrt where GPUs divide;
+//  - min/max: GLSL and GLM disagree on NaN operands, a ternary does not;
+//  - pow: only integer exponents, built from multiplications, because
+//    transcendental functions differ by tens of ulp between drivers and libm.
+// `precise` stops a GPU compiler from fusing a*b+c; the C++ build gets the
+// same guarantee from -ffp-contract=off.
+#ifndef SMOOTHRT_KERNEL_MATH_GLSL
+#define SMOOTHRT_KERNEL_MATH_GLSL
+
+float k_min(float a, float b) { return a < b ? a : b; }
+float k_max(float a, float b) { return a > b ? a : b; }
+
+float k_dot(IN(vec3) a, IN(vec3) b) {
+  precise float r = a.x * b.x + a.y * b.y + a.z * b.z;
+  return r;
+}
+
+vec3 k_cross(IN(vec3) a, IN(vec3) b) {
+  precise float x = a.y * b.z - a.z * b.y;
+  precise float y = a.z * b.x - a.x * b.z;
+  precise float z = a.x * b.y - a.y * b.x;
+  return vec3(x, y, z);
+}
+
+float k_length(IN(vec3) v) { return sqrt(k_dot(v, v)); }
+
+// v / |v|, or v itself when it has no length (never NaN from 0/0).
+vec3 k_normalize(IN(vec3) v) {
+  float len = k_length(v);
+  if (len > 0.0f) {
+    return vec3(v.x / len, v.y / len, v.z / len);
+  }
+  return v;
+}
+
+// a + b * s, unfused.
+vec3 k_madd(IN(vec3) a, IN(vec3) b, float s) {
+  precise vec3 r = a + b * s;
+  return r;
+}
+
+// x^e for an integer exponent, by squaring.
+float k_pow_int(float x, uint e) {
+  float result = 1.0f;
+  float base = x;
+  uint rest = e;
+  while (rest > 0u) {
+    if ((rest & 1u) != 0u) {
+      result = result * base;
+    }
+    base = base * base;
+    rest = rest >> 1u;
+  }
+  return result;
+}
+
+#endif

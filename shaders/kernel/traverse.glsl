@@ -1,0 +1,99 @@
+// Stackless traversal of the depth-first BVH array with the Kay-Kajiya slab
+// test, and Möller-Trumbore ray/triangle intersection.
+#ifndef SMOOTHRT_KERNEL_TRAVERSE_GLSL
+#define SMOOTHRT_KERNEL_TRAVERSE_GLSL
+
+#include "ray.glsl"
+
+// Barycentric tolerance: a ray through a shared edge hits at least one of the
+// two triangles despite rounding, so closed meshes do not leak.
+const float kBaryEpsilon = 1.0e-7f;
+
+// Does the ray meet the box within [0, t_max]?
+bool slab_hit(IN(Ray) r, IN(vec3) bmin, IN(vec3) bmax, float t_max) {
+  precise vec3 t0 = bmin * r.inv_dir - r.origin_term;
+  precise vec3 t1 = bmax * r.inv_dir - r.origin_term;
+  float t_near = k_max(k_max(k_min(t0.x, t1.x), k_min(t0.y, t1.y)),
+                       k_max(k_min(t0.z, t1.z), 0.0f));
+  float t_far = k_min(k_min(k_max(t0.x, t1.x), k_max(t0.y, t1.y)),
+                      k_min(k_max(t0.z, t1.z), t_max));
+  return t_near <= t_far;
+}
+
+// Möller & Trumbore 1997 against v0 and the two edges. Updates `hit` when
+// this triangle is nearer; returns whether it was hit at all before t_max.
+bool intersect_triangle(IN(Ray) r, IN(TriGeom) g, uint tri, INOUT(Hit) hit) {
+  vec3 pvec = k_cross(r.dir, g.e2);
+  float det = k_dot(g.e1, pvec);
+  if (det == 0.0f) {
+    return false;
+  }
+  float inv_det = 1.0f / det;
+  precise vec3 tvec = r.origin - g.v0;
+  precise float u = k_dot(tvec, pvec) * inv_det;
+  if (u < -kBaryEpsilon || u > 1.0f + kBaryEpsilon) {
+    return false;
+  }
+  vec3 qvec = k_cross(tvec, g.e1);
+  precise float v = k_dot(r.dir, qvec) * inv_det;
+  precise float uv = u + v;
+  if (v < -kBaryEpsilon || uv > 1.0f + kBaryEpsilon) {
+    return false;
+  }
+  precise float t = k_dot(g.e2, qvec) * inv_det;
+  if (t > 0.0f && t < hit.t) {
+    hit.t = t;
+    hit.tri = tri;
+    hit.u = u;
+    hit.v = v;
+    return true;
+  }
+  return false;
+}
+
+// Closest hit in (0, t_max). A missed box jumps to its skip index; a hit box
+// (leaf or not) continues with the next node in the array.
+Hit trace_closest(KCTX_DECL IN(Ray) r, float t_max) {
+  Hit hit = no_hit(t_max);
+  uint node_count = FRAME.node_count;
+  uint i = 0u;
+  while (i < node_count) {
+    BvhNode node = NODE(i);
+    if (slab_hit(r, node.bmin, node.bmax, hit.t)) {
+      uint count = node.prim_first_and_count & kLeafCountMask;
+      uint first = node.prim_first_and_count >> kLeafCountBits;
+      for (uint k = 0u; k < count; ++k) {
+        intersect_triangle(r, TRI_GEOM(first + k), first + k, hit);
+      }
+      i = i + 1u;
+    } else {
+      i = node.skip;
+    }
+  }
+  return hit;
+}
+
+// Any hit in (0, t_max): shadow rays stop at the first blocker.
+bool trace_any(KCTX_DECL IN(Ray) r, float t_max) {
+  Hit hit = no_hit(t_max);
+  uint node_count = FRAME.node_count;
+  uint i = 0u;
+  while (i < node_count) {
+    BvhNode node = NODE(i);
+    if (slab_hit(r, node.bmin, node.bmax, t_max)) {
+      uint count = node.prim_first_and_count & kLeafCountMask;
+      uint first = node.prim_first_and_count >> kLeafCountBits;
+      for (uint k = 0u; k < count; ++k) {
+        if (intersect_triangle(r, TRI_GEOM(first + k), first + k, hit)) {
+          return true;
+        }
+      }
+      i = i + 1u;
+    } else {
+      i = node.skip;
+    }
+  }
+  return false;
+}
+
+#endif
