@@ -1,1 +1,61 @@
-int main() { return 0; }
+// smoothrt: smooth coarse quad, triangle and mixed meshes and ray trace them.
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
+namespace {
+
+// SIGINT/SIGTERM: drop any output file being written and leave at once, so an
+// interrupted run never leaves a partial file behind.
+extern "C" void on_interrupt(int signal_number) {
+  smoothrt::remove_pending_output_file();
+  static const char message[] = "smoothrt: interrupted\n";
+  [[maybe_unused]] auto ignored = ::write(2, message, sizeof message - 1);
+  ::_exit(128 + signal_number);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+
+  CLI::App app{"smoothrt: automatic smoothing of quad & triangle meshes, ray traced on Vulkan or the CPU"};
+  app.set_version_flag("--version", std::string("smoothrt ") + SMOOTHRT_VERSION);
+  app.require_subcommand(1);
+  smoothrt::cli::add_render_command(app);
+  smoothrt::cli::add_tessellate_command(app);
+  smoothrt::cli::add_conform_command(app);
+  smoothrt::cli::add_devices_command(app);
+  smoothrt::cli::add_bench_command(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints the message
+    return 2;
+  } catch (const smoothrt::InputError& e) {
+    std::cerr << "smoothrt: error: " << e.what() << "\n";
+    return 2;
+  } catch (const smoothrt::RuntimeError& e) {
+    std::cerr << "smoothrt: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "smoothrt: error: out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "smoothrt: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -24,6 +24,7 @@ namespace {
 struct LineIndex {
   std::vector<std::uint32_t> vertex_lines;
   std::vector<std::uint32_t> face_lines;
+  std::vector<std::uint32_t> face_sizes;  // tinyobjloader keeps these in 8 bits
 };
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
@@ -87,6 +88,7 @@ LineIndex index_lines(const std::string& text, const std::string& name) {
     } else if (end - p >= 2 && p[0] == 'f' && is_space(p[1])) {
       index.face_lines.push_back(line_no);
       int refs = count_face_refs(p + 2, end);
+      index.face_sizes.push_back(static_cast<std::uint32_t>(refs));
       if (refs < 3)
         throw InputError(name, line_no,
                          "a face needs at least 3 vertices, this one has " + std::to_string(refs));
@@ -140,13 +142,19 @@ LoadedMesh parse_obj(const std::string& text, const std::string& name,
                          attrib.vertices[3 * v + 2]};
 
   // Shapes come in file order, and so do their faces, so the k-th face seen
-  // here is the k-th `f` line of the file.
+  // here is the k-th `f` line of the file. Face sizes come from the line
+  // index: tinyobjloader stores them in an unsigned char.
   std::size_t face_no = 0;
   std::vector<std::uint32_t> corners;
   for (const tinyobj::shape_t& shape : shapes) {
     std::size_t offset = 0;
-    for (unsigned char count : shape.mesh.num_face_vertices) {
-      std::uint32_t line = face_no < index.face_lines.size() ? index.face_lines[face_no] : 0;
+    for (std::size_t k = 0; k < shape.mesh.num_face_vertices.size(); ++k) {
+      if (face_no >= index.face_lines.size())
+        throw InputError(name, 0, "the 'f' lines could not all be read");
+      const std::uint32_t line = index.face_lines[face_no];
+      const std::uint32_t count = index.face_sizes[face_no];
+      if (offset + count > shape.mesh.indices.size())
+        throw InputError(name, line, "cannot read this face");
       corners.clear();
       for (std::size_t c = 0; c < count; ++c) {
         int vi = shape.mesh.indices[offset + c].vertex_index;

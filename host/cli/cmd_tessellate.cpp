@@ -1,0 +1,46 @@
+// smoothrt tessellate MESH.obj -o OUT.obj [--level L] [--smoothing MODE]
+#include <iostream>
+
+#include "cli/commands.h"
+#include "cli/common_options.h"
+#include "tessellate/obj_writer.h"
+#include "tessellate/surface_pipeline.h"
+#include "util/atomic_file.h"
+
+namespace smoothrt::cli {
+
+void add_tessellate_command(CLI::App& app) {
+  struct Args {
+    std::string input, output;
+    SurfaceCliOptions surface;
+    bool quiet = false;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "tessellate", "write the smoothed, uniformly tessellated triangle mesh as OBJ with normals");
+  cmd->add_option("MESH", args->input, "input mesh (.obj)")->required();
+  cmd->add_option("-o,--output", args->output, "output OBJ file")->required();
+  add_surface_options(*cmd, args->surface);
+  cmd->add_flag("--quiet", args->quiet, "print nothing but errors");
+  cmd->callback([args] {
+    check_output_path(args->output);
+    const SurfaceOptions options = args->surface.resolve(std::nullopt, std::nullopt);
+    SurfaceResult result = build_surface_from_file(args->input, options);
+    const std::string comment = "smoothrt " SMOOTHRT_VERSION " tessellate " + args->input +
+                                " --smoothing " + to_string(options.smooth.mode) +
+                                " --level " + std::to_string(options.level);
+    write_file_atomically(args->output, format_obj(result.mesh, comment));
+    if (!args->quiet) {
+      print_warnings(args->input, result.diagnostics);
+      const auto& d = result.diagnostics;
+      std::cerr << args->input << ": " << result.input_faces << " faces (" << d.triangles
+                << " triangles, " << d.quads << " quads, " << d.ngons << " n-gons) -> "
+                << result.mesh.triangles.size() << " triangles, "
+                << result.mesh.positions.size() << " vertices, level " << options.level << ", "
+                << to_string(options.smooth.mode) << "; wrote " << args->output << " ("
+                << result.timings.smooth_ms + result.timings.tessellate_ms << " ms)\n";
+    }
+  });
+}
+
+}  // namespace smoothrt::cli

@@ -1,0 +1,37 @@
+#include "cli/common_options.h"
+
+#include <iostream>
+
+#include "util/errors.h"
+
+namespace smoothrt::cli {
+
+void add_surface_options(CLI::App& cmd, SurfaceCliOptions& o) {
+  cmd.add_option("--level", o.level, "uniform tessellation level L (1-256; default 8)");
+  cmd.add_option("--smoothing", o.smoothing, "flat | bezier | pn | auto (default auto)")
+      ->check(CLI::IsMember({"flat", "bezier", "pn", "auto"}));
+  cmd.add_option("--normal-weighting", o.normal_weighting,
+                 "blended vertex normal weights: uniform (the paper's) | area | angle")
+      ->check(CLI::IsMember({"uniform", "area", "angle"}));
+  cmd.add_flag("--no-weld", o.no_weld, "keep vertices at equal positions apart");
+}
+
+SurfaceOptions SurfaceCliOptions::resolve(std::optional<SmoothingMode> scene_mode,
+                                          std::optional<std::uint32_t> scene_level) const {
+  SurfaceOptions out;
+  out.level = level.value_or(scene_level.value_or(kDefaultLevel));
+  out.smooth.mode = smoothing ? parse_smoothing_mode(*smoothing).value_or(SmoothingMode::Auto)
+                              : scene_mode.value_or(SmoothingMode::Auto);
+  out.smooth.weighting =
+      parse_normal_weighting(normal_weighting).value_or(NormalWeighting::Uniform);
+  out.weld = !no_weld;
+  check_level(out.level);
+  return out;
+}
+
+void print_warnings(const std::string& input, const MeshDiagnostics& diagnostics) {
+  for (const std::string& w : diagnostics.warnings())
+    std::cerr << "smoothrt: warning: " << input << ": " << w << "\n";
+}
+
+}  // namespace smoothrt::cli

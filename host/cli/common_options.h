@@ -1,0 +1,30 @@
+// Options that several subcommands share.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "mesh/poly_mesh.h"
+#include "tessellate/surface_pipeline.h"
+
+namespace smoothrt::cli {
+
+struct SurfaceCliOptions {
+  std::optional<std::uint32_t> level;
+  std::optional<std::string> smoothing;
+  std::string normal_weighting = "uniform";
+  bool no_weld = false;
+
+  // Command line first, then the scene's values, then the defaults.
+  SurfaceOptions resolve(std::optional<SmoothingMode> scene_mode,
+                         std::optional<std::uint32_t> scene_level) const;
+};
+
+void add_surface_options(CLI::App& cmd, SurfaceCliOptions& options);
+
+// One line per tolerated problem of the input, on stderr.
+void print_warnings(const std::string& input, const MeshDiagnostics& diagnostics);
+
+}  // namespace smoothrt::cli

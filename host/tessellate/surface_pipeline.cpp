@@ -1,0 +1,81 @@
+#include "tessellate/surface_pipeline.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <sstream>
+
+#include "smooth/smooth_surface.h"
+#include "tessellate/tessellator.h"
+#include "util/errors.h"
+
+namespace smoothrt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+std::uint64_t physical_memory_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? std::uint64_t(pages) * std::uint64_t(page) : 0;
+}
+
+}  // namespace
+
+void check_memory_budget(std::uint64_t triangles, const std::string& what) {
+  const std::uint64_t need = triangles * kBytesPerTriangleEstimate;
+  const std::uint64_t have = physical_memory_bytes();
+  // Leave a quarter of the machine to everything else.
+  if (have > 0 && need > have / 4 * 3) {
+    std::ostringstream msg;
+    msg << "would produce " << triangles << " triangles, needing about " << (need >> 20)
+        << " MiB, more than this machine's " << (have >> 20)
+        << " MiB allow; lower --level";
+    throw InputError(what, 0, msg.str());
+  }
+}
+
+void check_level(std::uint32_t level) {
+  if (level < 1 || level > kMaxLevel)
+    throw InputError("the tessellation level must be between 1 and " + std::to_string(kMaxLevel) +
+                     ", got " + std::to_string(level));
+}
+
+TriMesh build_surface(const PolyMesh& mesh, const SurfaceOptions& options,
+                      MeshDiagnostics& diagnostics, SurfaceTimings* timings) {
+  check_level(options.level);
+  auto start = Clock::now();
+  const HalfEdgeMesh topology = analyse_input_topology(mesh, diagnostics);
+  TriMesh out;
+  if (options.smooth.mode == SmoothingMode::Flat) {
+    if (timings) timings->smooth_ms = ms_since(start);
+    start = Clock::now();
+    out = tessellate_flat(mesh, topology);
+  } else {
+    const SmoothSurface surface = build_smooth_surface(mesh, topology, options.smooth);
+    if (timings) timings->smooth_ms = ms_since(start);
+    start = Clock::now();
+    out = tessellate(surface, options.level);
+  }
+  if (timings) timings->tessellate_ms = ms_since(start);
+  return out;
+}
+
+SurfaceResult build_surface_from_file(const std::string& path, const SurfaceOptions& options) {
+  check_level(options.level);
+  SurfaceResult result;
+  auto start = Clock::now();
+  LoadedMesh loaded = load_obj(path, ObjLoadOptions{options.weld});
+  result.timings.load_ms = ms_since(start);
+  result.diagnostics = loaded.diagnostics;
+  result.input_faces = loaded.mesh.face_count();
+  check_memory_budget(predicted_triangle_count(loaded.mesh, options.smooth.mode, options.level),
+                      path);
+  result.mesh = build_surface(loaded.mesh, options, result.diagnostics, &result.timings);
+  return result;
+}
+
+}  // namespace smoothrt

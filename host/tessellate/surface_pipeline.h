@@ -1,0 +1,50 @@
+// Load -> smooth -> tessellate for one mesh: what `smoothrt tessellate` writes
+// and what every scene object is made of.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "mesh/obj_loader.h"
+#include "scene/scene_desc.h"
+#include "smooth/smoothing_options.h"
+#include "tessellate/tri_mesh.h"
+
+namespace smoothrt {
+
+struct SurfaceOptions {
+  SmoothOptions smooth;
+  std::uint32_t level = kDefaultLevel;
+  bool weld = true;
+};
+
+struct SurfaceTimings {
+  double load_ms = 0.0, smooth_ms = 0.0, tessellate_ms = 0.0;
+};
+
+struct SurfaceResult {
+  TriMesh mesh;
+  MeshDiagnostics diagnostics;
+  std::size_t input_faces = 0;
+  SurfaceTimings timings;
+};
+
+// Bytes one output triangle costs at the peak of the pipeline (tessellated
+// mesh, packed buffers, BVH build), used to refuse work that cannot fit.
+inline constexpr std::uint64_t kBytesPerTriangleEstimate = 320;
+
+// Smooths and tessellates an already loaded mesh. Throws InputError when the
+// level is out of range or the result would not fit in memory.
+TriMesh build_surface(const PolyMesh& mesh, const SurfaceOptions& options,
+                      MeshDiagnostics& diagnostics, SurfaceTimings* timings = nullptr);
+
+SurfaceResult build_surface_from_file(const std::string& path, const SurfaceOptions& options);
+
+// Throws InputError unless 1 <= level <= kMaxLevel.
+void check_level(std::uint32_t level);
+
+// Throws InputError when `triangles` output triangles would need more memory
+// than this machine has; `what` names the input in the message.
+void check_memory_budget(std::uint64_t triangles, const std::string& what);
+
+}  // namespace smoothrt

@@ -1,0 +1,72 @@
+// Shared helpers of the test suite: paths, temporary folders, running the CLI.
+#pragma once
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace smoothrt::test {
+
+inline std::string source_path(const std::string& relative) {
+  return std::string(SMOOTHRT_SOURCE_DIR) + "/" + relative;
+}
+
+inline std::string mesh_path(const std::string& name) {
+  return source_path("scenes/meshes/" + name);
+}
+
+// A fresh folder per test, removed with the object.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& tag) {
+    path_ = std::filesystem::temp_directory_path() /
+            ("smoothrt_test_" + tag + "_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(file(name), std::ios::binary) << text;
+    return file(name);
+  }
+  bool empty() const { return std::filesystem::is_empty(path_); }
+  std::size_t count() const {
+    std::size_t n = 0;
+    for ([[maybe_unused]] auto& e : std::filesystem::directory_iterator(path_)) ++n;
+    return n;
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+struct CommandResult {
+  int exit_code;
+  std::string output;  // stdout and stderr together
+};
+
+// Runs the smoothrt binary with `args` (already shell-quoted where needed).
+inline CommandResult run_smoothrt(const std::string& args, const std::string& env = "") {
+  const std::string capture = std::filesystem::temp_directory_path() /
+                              ("smoothrt_cmd_" + std::to_string(::getpid()) + ".txt");
+  const std::string command =
+      env + " " + SMOOTHRT_BINARY + " " + args + " > " + capture + " 2>&1 < /dev/null";
+  const int status = std::system(command.c_str());
+  std::ifstream in(capture);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::filesystem::remove(capture);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), text.str()};
+}
+
+inline std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace smoothrt::test
