@@ -28,12 +28,18 @@ if(SMOOTHRT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
-set(SMOOTHRT_WARNINGS -Wall -Wextra -Werror -Wdouble-promotion -Wno-error=double-promotion)
+# -Wrestrict is off: GCC 12 reports false positives inside std::string's
+# operator+ at -O2 and above (GCC bug 105329).
+set(SMOOTHRT_WARNINGS -Wall -Wextra -Werror -Wdouble-promotion -Wno-restrict)
 
 # --- core library: everything before "trace", plus the CPU reference -------
 file(GLOB SMOOTHRT_CORE_SOURCES CONFIGURE_DEPENDS
   host/mesh/*.cpp host/smooth/*.cpp host/tessellate/*.cpp host/bvh/*.cpp
   host/scene/*.cpp host/image/*.cpp host/render/*.cpp host/util/*.cpp cpu_ref/*.cpp)
+# The demo scene's mesh is compiled into the program (`smoothrt render` with
+# no input needs no files).
+file(READ scenes/meshes/bunny_1k_quad.obj SMOOTHRT_DEMO_MESH_OBJ)
+configure_file(host/scene/demo_mesh.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/scene/demo_mesh.h @ONLY)
 add_library(smoothrt_core STATIC ${SMOOTHRT_CORE_SOURCES})
 target_include_directories(smoothrt_core PUBLIC host ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -52,7 +58,10 @@ target_link_libraries(smoothrt_core PUBLIC smoothrt_thirdparty)
 
 # --- Vulkan backend ---------------------------------------------------------
 if(SMOOTHRT_VULKAN)
+  # Headers only: libvulkan.so.1 is opened at run time through volk, so the
+  # program starts (and falls back to the CPU) on a machine without it.
   find_package(Vulkan REQUIRED)
+  find_path(VOLK_INCLUDE_DIR volk.h REQUIRED)  # Debian: libvulkan-volk-dev
   find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
   file(GLOB SMOOTHRT_KERNEL_SOURCES CONFIGURE_DEPENDS shaders/kernel/*.glsl)
   set(SPIRV_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/trace_spv.h)
@@ -63,13 +72,21 @@ if(SMOOTHRT_VULKAN)
             -I${CMAKE_CURRENT_SOURCE_DIR}/host --vn kTraceSpirv
             -o ${SPIRV_HEADER} ${CMAKE_CURRENT_SOURCE_DIR}/shaders/trace.comp
     DEPENDS shaders/trace.comp ${SMOOTHRT_KERNEL_SOURCES} host/gpu_layout/gpu_layout.h
+            host/vulkan/trace_bindings.h
     COMMENT "Compiling trace.comp to SPIR-V")
   add_custom_target(smoothrt_shaders DEPENDS ${SPIRV_HEADER})
+  add_library(smoothrt_volk STATIC host/vulkan/volk_impl.cc)
+  target_include_directories(smoothrt_volk SYSTEM PUBLIC ${VOLK_INCLUDE_DIR})
+  target_compile_definitions(smoothrt_volk PUBLIC VK_NO_PROTOTYPES)
+  target_link_libraries(smoothrt_volk PUBLIC Vulkan::Headers ${CMAKE_DL_LIBS})
   file(GLOB SMOOTHRT_VULKAN_SOURCES CONFIGURE_DEPENDS host/vulkan/*.cpp)
   add_library(smoothrt_vulkan STATIC ${SMOOTHRT_VULKAN_SOURCES})
   add_dependencies(smoothrt_vulkan smoothrt_shaders)
-  target_compile_options(smoothrt_vulkan PRIVATE ${SMOOTHRT_WARNINGS})
-  target_link_libraries(smoothrt_vulkan PUBLIC smoothrt_core Vulkan::Vulkan)
+  # Vulkan create-info structs are written with designated initialisers that
+  # leave the other members zero on purpose.
+  target_compile_options(smoothrt_vulkan PRIVATE ${SMOOTHRT_WARNINGS}
+    -Wno-missing-field-initializers)
+  target_link_libraries(smoothrt_vulkan PUBLIC smoothrt_core smoothrt_volk)
   target_compile_definitions(smoothrt_vulkan PUBLIC SMOOTHRT_HAVE_VULKAN=1)
 endif()
 

@@ -1,4 +1,74 @@
+// smoothrt render INPUT [options]
+#include <chrono>
+#include <fstream>
+#include <iostream>
+
+#include "cli/backend_factory.h"
 #include "cli/commands.h"
+#include "cli/progress.h"
+#include "cli/scene_input.h"
+#include "render/aov.h"
+#include "render/render_stats.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
 namespace smoothrt::cli {
-void add_render_command(CLI::App& app) { app.add_subcommand("render", "(not yet)"); }
+
+void add_render_command(CLI::App& app) {
+  struct Args {
+    std::string input, output = "out.png", backend = "auto", aov = "color", stats;
+    std::optional<std::uint32_t> device;
+    unsigned threads = 0;
+    SceneCliOptions scene;
+    bool quiet = false;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "render", "ray trace a scene (.json) or a bare mesh (.obj); no INPUT renders the demo");
+  cmd->add_option("INPUT", args->input, "scene file (.json) or mesh (.obj)");
+  cmd->add_option("-o,--output", args->output, "output image (default out.png)");
+  cmd->add_option("--backend", args->backend, "auto | vulkan | cpu (default auto)")
+      ->check(CLI::IsMember({"auto", "vulkan", "cpu"}));
+  cmd->add_option("--device", args->device, "Vulkan device index (see `smoothrt devices`)");
+  cmd->add_option("--aov", args->aov, "color | depth | normal | primid (default color)")
+      ->check(CLI::IsMember({"color", "depth", "normal", "primid"}));
+  cmd->add_option("--threads", args->threads, "CPU threads (default: all cores)");
+  cmd->add_option("--stats", args->stats, "write the render statistics as JSON");
+  add_scene_options(*cmd, args->scene);
+  cmd->add_flag("--quiet", args->quiet, "print nothing but errors");
+  cmd->callback([args] {
+    const auto start = std::chrono::steady_clock::now();
+    const Aov aov = *parse_aov(args->aov);
+    check_output_path(args->output);
+    if (!args->stats.empty()) check_output_path(args->stats);
+    std::unique_ptr<TraceBackend> backend =
+        create_backend(args->backend, args->device, args->quiet);
+
+    const SceneDesc desc = load_scene_input(args->input);
+    SceneStats stats;
+    const PackedScene scene = build_scene(desc, args->scene.overrides(aov != Aov::Color), stats);
+    if (!args->quiet)
+      for (const std::string& w : stats.warnings) std::cerr << "smoothrt: warning: " << w << "\n";
+
+    ProgressBar bar("render", args->quiet);
+    TraceOptions options;
+    options.threads = args->threads;
+    if (bar.enabled()) options.progress = [&bar](double f) { bar.update(f); };
+    const TraceResult result = backend->trace(scene, options);
+    write_file_atomically(args->output, encode_aov(result, aov, args->output));
+
+    const double total_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const nlohmann::json j = make_stats_json(backend->name(), backend->device_name(), scene,
+                                             stats, result, total_ms);
+    if (!args->stats.empty()) write_file_atomically(args->stats, j.dump(2) + "\n");
+    if (!args->quiet)
+      std::cerr << "smoothrt: " << args->output << ": " << result.width << "x" << result.height
+                << " " << to_string(aov) << ", " << stats.triangles << " triangles, "
+                << result.rays << " rays in " << result.trace_ms << " ms ("
+                << j["mrays_per_s"].get<double>() << " Mrays/s) on " << backend->name() << " ("
+                << backend->device_name() << ")\n";
+  });
+}
+
 }  // namespace smoothrt::cli

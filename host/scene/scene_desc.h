@@ -40,6 +40,7 @@ struct MaterialDesc {
 
 struct ObjectDesc {
   std::string mesh_path;  // resolved against the scene file's folder
+  std::string mesh_text;  // when not empty: the OBJ text itself, named by mesh_path (the demo)
   std::optional<SmoothingMode> smoothing;  // default auto
   std::optional<std::uint32_t> level;      // default kDefaultLevel
   std::uint32_t material = 0;              // index into SceneDesc::materials

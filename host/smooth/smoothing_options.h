@@ -1,6 +1,7 @@
 // The user-facing choices of how a mesh is smoothed (SPEC section 2).
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -12,6 +13,9 @@ enum class NormalWeighting { Uniform, Area, Angle };
 // The paper's tangent_scale: it balances the inward and outward deviation of
 // the smoothed cube from the sphere (+-1.113 %, METHOD.md).
 inline constexpr double kTangentScale = 0.3505466;
+
+// The finest uniform tessellation level accepted anywhere (SPEC section 3).
+inline constexpr std::uint32_t kMaxLevel = 256;
 
 struct SmoothOptions {
   SmoothingMode mode = SmoothingMode::Auto;

@@ -64,11 +64,15 @@ TriMesh build_surface(const PolyMesh& mesh, const SurfaceOptions& options,
   return out;
 }
 
-SurfaceResult build_surface_from_file(const std::string& path, const SurfaceOptions& options) {
+namespace {
+
+template <typename Load>
+SurfaceResult build_surface_with(const std::string& path, const SurfaceOptions& options,
+                                 Load&& load) {
   check_level(options.level);
   SurfaceResult result;
   auto start = Clock::now();
-  LoadedMesh loaded = load_obj(path, ObjLoadOptions{options.weld});
+  LoadedMesh loaded = load();
   result.timings.load_ms = ms_since(start);
   result.diagnostics = loaded.diagnostics;
   result.input_faces = loaded.mesh.face_count();
@@ -76,6 +80,19 @@ SurfaceResult build_surface_from_file(const std::string& path, const SurfaceOpti
                       path);
   result.mesh = build_surface(loaded.mesh, options, result.diagnostics, &result.timings);
   return result;
+}
+
+}  // namespace
+
+SurfaceResult build_surface_from_file(const std::string& path, const SurfaceOptions& options) {
+  return build_surface_with(path, options,
+                            [&] { return load_obj(path, ObjLoadOptions{options.weld}); });
+}
+
+SurfaceResult build_surface_from_text(const std::string& text, const std::string& name,
+                                      const SurfaceOptions& options) {
+  return build_surface_with(name, options,
+                            [&] { return parse_obj(text, name, ObjLoadOptions{options.weld}); });
 }
 
 }  // namespace smoothrt

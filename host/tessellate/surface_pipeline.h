@@ -39,6 +39,9 @@ TriMesh build_surface(const PolyMesh& mesh, const SurfaceOptions& options,
                       MeshDiagnostics& diagnostics, SurfaceTimings* timings = nullptr);
 
 SurfaceResult build_surface_from_file(const std::string& path, const SurfaceOptions& options);
+// The same from OBJ text in memory; `name` stands for the file in messages.
+SurfaceResult build_surface_from_text(const std::string& text, const std::string& name,
+                                      const SurfaceOptions& options);
 
 // Throws InputError unless 1 <= level <= kMaxLevel.
 void check_level(std::uint32_t level);

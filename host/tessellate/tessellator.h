@@ -10,8 +10,6 @@
 
 namespace smoothrt {
 
-inline constexpr std::uint32_t kMaxLevel = 256;
-
 // Samples every quad patch at (i/L, j/L) and every triangle patch at the
 // barycentric lattice (i/L, j/L, 1 - i/L - j/L). Vertices are written in three
 // blocks: the corners (input vertex order), L-1 per edge (edge id order,

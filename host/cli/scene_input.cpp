@@ -1,0 +1,53 @@
+#include "cli/scene_input.h"
+
+#include "scene/scene_parser.h"
+#include "util/errors.h"
+
+namespace smoothrt::cli {
+namespace {
+
+bool has_extension(const std::string& path, const std::string& ext) {
+  if (path.size() < ext.size()) return false;
+  std::string tail = path.substr(path.size() - ext.size());
+  for (char& c : tail) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return tail == ext;
+}
+
+}  // namespace
+
+SceneDesc load_scene_input(const std::string& input) {
+  if (input.empty()) return embedded_demo_scene();
+  if (has_extension(input, ".json")) return load_scene_file(input);
+  if (has_extension(input, ".obj")) return default_scene_for_mesh(input);
+  throw InputError(input, 0, "unknown input type: expected a scene (.json) or a mesh (.obj)");
+}
+
+void add_scene_options(CLI::App& cmd, SceneCliOptions& o) {
+  cmd.add_option("--width", o.width, "image width in pixels")
+      ->check(CLI::Range(1u, kMaxImageSide));
+  cmd.add_option("--height", o.height, "image height in pixels")
+      ->check(CLI::Range(1u, kMaxImageSide));
+  cmd.add_option("--spp", o.spp, "samples per pixel")->check(CLI::Range(1u, kMaxSpp));
+  cmd.add_option("--level", o.level, "tessellation level for every object (1-256)")
+      ->check(CLI::Range(1u, kMaxLevel));
+  cmd.add_option("--smoothing", o.smoothing, "flat | bezier | pn | auto, for every object")
+      ->check(CLI::IsMember({"flat", "bezier", "pn", "auto"}));
+  cmd.add_option("--normal-weighting", o.normal_weighting, "uniform | area | angle")
+      ->check(CLI::IsMember({"uniform", "area", "angle"}));
+  cmd.add_flag("--no-weld", o.no_weld, "keep vertices at equal positions apart");
+}
+
+SceneOverrides SceneCliOptions::overrides(bool primary_only) const {
+  SceneOverrides out;
+  out.width = width;
+  out.height = height;
+  out.spp = spp;
+  out.level = level;
+  if (smoothing) out.smoothing = parse_smoothing_mode(*smoothing);
+  out.weighting = parse_normal_weighting(normal_weighting).value_or(NormalWeighting::Uniform);
+  out.no_weld = no_weld;
+  out.primary_only = primary_only;
+  return out;
+}
+
+}  // namespace smoothrt::cli

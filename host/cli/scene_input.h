@@ -1,0 +1,28 @@
+// What `render`, `conform` and `bench` accept as INPUT, and the options they share.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "scene/scene_builder.h"
+#include "scene/scene_desc.h"
+
+namespace smoothrt::cli {
+
+// A .json scene file, a bare .obj mesh (the default scene), or nothing: the
+// embedded demo scene.
+SceneDesc load_scene_input(const std::string& input);
+
+// --width --height --spp --level --smoothing --normal-weighting --no-weld
+struct SceneCliOptions {
+  std::optional<std::uint32_t> width, height, spp, level;
+  std::optional<std::string> smoothing;
+  std::string normal_weighting = "uniform";
+  bool no_weld = false;
+  SceneOverrides overrides(bool primary_only) const;
+};
+void add_scene_options(CLI::App& cmd, SceneCliOptions& options);
+
+}  // namespace smoothrt::cli

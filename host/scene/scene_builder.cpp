@@ -1,0 +1,264 @@
+#include "scene/scene_builder.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "bvh/bvh_builder.h"
+#include "bvh/bvh_flatten.h"
+#include "scene/camera_setup.h"
+#include "tessellate/surface_pipeline.h"
+#include "tessellate/tessellator.h"
+#include "scene/demo_mesh.h"
+#include "util/errors.h"
+
+namespace smoothrt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// World-space triangles of every object, before the BVH reorders them.
+struct WorldTriangles {
+  std::vector<gpu::TriGeom> geom;
+  std::vector<gpu::TriShade> shade;
+  Aabb object_bounds;  // of the objects only, not the floor
+
+  void add(const glm::vec3 p[3], const glm::vec3 n[3], std::uint32_t prim_id,
+           std::uint32_t material, std::uint32_t object) {
+    gpu::TriGeom g{};
+    g.v0 = p[0];
+    g.e1 = p[1] - p[0];
+    g.e2 = p[2] - p[0];
+    g.prim_id = prim_id;
+    g.material = material;
+    g.object = object;
+    geom.push_back(g);
+    gpu::TriShade s{};
+    s.n0 = n[0];
+    s.n1 = n[1];
+    s.n2 = n[2];
+    shade.push_back(s);
+  }
+};
+
+void add_object(WorldTriangles& world, const TriMesh& mesh, const glm::mat4& transform,
+                std::uint32_t material, std::uint32_t object) {
+  const bool identity = transform == glm::mat4(1.0f);
+  const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(transform));
+  auto place = [&](const glm::vec3& p) {
+    return identity ? p : glm::vec3(transform * glm::vec4(p, 1.0f));
+  };
+  auto orient = [&](const glm::vec3& n) {
+    return identity ? n : glm::normalize(normal_matrix * n);
+  };
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const glm::uvec3 v = mesh.triangles[t], ni = mesh.normal_index(t);
+    glm::vec3 p[3], n[3];
+    for (int c = 0; c < 3; ++c) {
+      p[c] = place(mesh.positions[v[c]]);
+      n[c] = orient(mesh.normals[ni[c]]);
+      world.object_bounds.grow(p[c]);
+    }
+    world.add(p, n, static_cast<std::uint32_t>(t), material, object);
+  }
+}
+
+void add_floor(WorldTriangles& world, const FloorDesc& floor, std::uint32_t object) {
+  const Aabb& b = world.object_bounds;
+  const glm::vec3 center = b.empty() ? glm::vec3(0.0f) : b.centroid();
+  const float extent = b.empty() ? 1.0f : std::max({b.extent().x, b.extent().y, b.extent().z});
+  const float y = floor.height.value_or(b.empty() ? 0.0f : b.lo.y);
+  const float half = 0.5f * (floor.size > 0.0f ? floor.size : 10.0f * extent);
+  const glm::vec3 c[4] = {{center.x - half, y, center.z - half},
+                          {center.x - half, y, center.z + half},
+                          {center.x + half, y, center.z + half},
+                          {center.x + half, y, center.z - half}};
+  const glm::vec3 up[3] = {{0, 1, 0}, {0, 1, 0}, {0, 1, 0}};
+  const glm::vec3 t0[3] = {c[0], c[1], c[2]}, t1[3] = {c[0], c[2], c[3]};
+  world.add(t0, up, 0, floor.material, object);
+  world.add(t1, up, 1, floor.material, object);
+}
+
+gpu::Material pack_material(const MaterialDesc& m) {
+  gpu::Material g{};
+  g.diffuse = m.diffuse;
+  g.specular = m.specular;
+  g.specular_exponent = m.exponent;
+  g.mirror = m.mirror;
+  g.checker_color = m.checker_color;
+  g.checker_scale = m.checker_scale;
+  return g;
+}
+
+gpu::Light pack_light(const LightDesc& l) {
+  gpu::Light g{};
+  const bool point = l.type == LightDesc::Type::Point;
+  g.type = point ? gpu::kLightPoint : gpu::kLightDirectional;
+  g.position = point ? l.position : glm::normalize(l.direction);
+  g.radiance = l.color * l.intensity;
+  return g;
+}
+
+// The key light of a scene without lights: from the upper left, in front.
+LightDesc default_key_light() {
+  LightDesc key;
+  key.type = LightDesc::Type::Directional;
+  key.direction = glm::normalize(glm::vec3(0.5f, -1.0f, -0.7f));
+  key.intensity = 1.0f;
+  return key;
+}
+
+}  // namespace
+
+PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
+                        SceneStats& stats) {
+  PackedScene scene;
+  gpu::FrameParams& frame = scene.frame;
+  frame.width = overrides.width.value_or(desc.image.width);
+  frame.height = overrides.height.value_or(desc.image.height);
+  frame.spp = overrides.spp.value_or(desc.image.spp);
+  frame.mode = overrides.primary_only ? gpu::kModePrimary : gpu::kModeColor;
+  frame.max_bounces = desc.max_bounces;
+  frame.background = desc.background;
+  frame.ambient = desc.ambient;
+
+  // Tessellate every object; a mesh's own errors name its file, prefixed
+  // with where the scene asked for it.
+  WorldTriangles world;
+  std::uint64_t predicted = 0;
+  for (std::size_t i = 0; i < desc.objects.size(); ++i) {
+    const ObjectDesc& object = desc.objects[i];
+    SurfaceOptions options;
+    options.level = overrides.level.value_or(object.level.value_or(kDefaultLevel));
+    options.smooth.mode = overrides.smoothing.value_or(object.smoothing.value_or(SmoothingMode::Auto));
+    options.smooth.weighting = overrides.weighting;
+    options.weld = object.weld && !overrides.no_weld;
+    SurfaceResult surface;
+    try {
+      surface = object.mesh_text.empty()
+                    ? build_surface_from_file(object.mesh_path, options)
+                    : build_surface_from_text(object.mesh_text, object.mesh_path, options);
+    } catch (const InputError& e) {
+      throw InputError(desc.source + ": /objects/" + std::to_string(i) + ": " + e.what());
+    }
+    predicted += surface.mesh.triangles.size();
+    check_memory_budget(predicted, desc.source);
+    for (const std::string& w : surface.diagnostics.warnings())
+      stats.warnings.push_back(object.mesh_path + ": " + w);
+    stats.input_faces += surface.input_faces;
+    stats.load_ms += surface.timings.load_ms;
+    stats.smooth_ms += surface.timings.smooth_ms;
+    stats.tessellate_ms += surface.timings.tessellate_ms;
+    add_object(world, surface.mesh, object.transform, object.material,
+               static_cast<std::uint32_t>(i));
+  }
+  if (desc.floor) add_floor(world, *desc.floor, static_cast<std::uint32_t>(desc.objects.size()));
+
+  // Build the BVH and put the triangles in its leaf order.
+  auto start = Clock::now();
+  std::vector<Aabb> bounds(world.geom.size());
+  for (std::size_t t = 0; t < world.geom.size(); ++t) {
+    const gpu::TriGeom& g = world.geom[t];
+    bounds[t].grow(g.v0);
+    bounds[t].grow(g.v0 + g.e1);
+    bounds[t].grow(g.v0 + g.e2);
+  }
+  const BvhTree tree = build_bvh(bounds);
+  FlatBvh flat = flatten_depth_first(tree);
+  stats.bvh_build_ms = ms_since(start);
+  stats.sah_cost = sah_cost(tree);
+  scene.nodes = std::move(flat.nodes);
+  scene.tri_geom.resize(world.geom.size());
+  scene.tri_shade.resize(world.shade.size());
+  for (std::size_t k = 0; k < flat.prim_order.size(); ++k) {
+    scene.tri_geom[k] = world.geom[flat.prim_order[k]];
+    scene.tri_shade[k] = world.shade[flat.prim_order[k]];
+  }
+  stats.triangles = scene.tri_geom.size();
+  stats.bvh_nodes = scene.nodes.size();
+  frame.node_count = static_cast<std::uint32_t>(scene.nodes.size());
+  frame.tri_count = static_cast<std::uint32_t>(scene.tri_geom.size());
+
+  // Materials, lights, camera and samples.
+  for (const MaterialDesc& m : desc.materials) scene.materials.push_back(pack_material(m));
+  if (scene.materials.empty()) scene.materials.push_back(pack_material(MaterialDesc{}));
+  if (desc.lights.empty()) {
+    scene.lights.push_back(pack_light(default_key_light()));
+  } else {
+    for (const LightDesc& l : desc.lights) scene.lights.push_back(pack_light(l));
+  }
+  frame.light_count = static_cast<std::uint32_t>(scene.lights.size());
+  const float aspect = float(frame.width) / float(frame.height);
+  set_camera(frame, desc.camera.value_or(auto_frame_camera(world.object_bounds, aspect)));
+  // Secondary rays start this far off the surface: a few float ulps at the
+  // scene's scale, so self-intersection cannot happen and contact shadows stay.
+  const Aabb& b = world.object_bounds;
+  const float scale = b.empty() ? 1.0f
+                                : std::max({std::abs(b.lo.x), std::abs(b.lo.y), std::abs(b.lo.z),
+                                            std::abs(b.hi.x), std::abs(b.hi.y), std::abs(b.hi.z),
+                                            glm::length(b.extent())});
+  frame.ray_epsilon = std::max(scale * 2e-5f, 1e-6f);
+  scene.samples = sample_offsets(frame.spp);
+  return scene;
+}
+
+SceneDesc embedded_demo_scene() {
+  SceneDesc desc;
+  desc.source = "the embedded demo scene";
+  desc.image = {800, 600, 4};
+  desc.background = {0.02f, 0.025f, 0.035f};
+  MaterialDesc bunny;
+  bunny.name = "porcelain";
+  bunny.diffuse = {0.75f, 0.62f, 0.5f};
+  bunny.specular = {0.4f, 0.4f, 0.4f};
+  bunny.exponent = 64;
+  bunny.mirror = 0.08f;
+  MaterialDesc checker;
+  checker.name = "checker";
+  checker.diffuse = {0.8f, 0.8f, 0.8f};
+  checker.checker_color = {0.15f, 0.17f, 0.2f};
+  checker.checker_scale = 1.5f;
+  checker.specular = glm::vec3(0.0f);
+  checker.mirror = 0.25f;
+  desc.materials.push_back(bunny);
+  desc.materials.push_back(checker);
+  ObjectDesc object;
+  object.mesh_path = "bunny_1k_quad.obj (embedded)";
+  object.mesh_text = kDemoMeshObj;
+  object.material = 1;
+  desc.objects.push_back(object);
+  desc.floor = FloorDesc{std::nullopt, 60.0f, 2};
+  CameraDesc camera;
+  camera.eye = {9.0f, 9.5f, 20.0f};
+  camera.target = {0.0f, 4.2f, 0.0f};
+  camera.vfov_degrees = 35.0f;
+  desc.camera = camera;
+  LightDesc key;
+  key.type = LightDesc::Type::Point;
+  key.position = {-12.0f, 22.0f, 16.0f};
+  key.intensity = 700.0f;
+  LightDesc rim;
+  rim.type = LightDesc::Type::Directional;
+  rim.direction = glm::normalize(glm::vec3(0.3f, -0.5f, 1.0f));
+  rim.color = {0.55f, 0.65f, 0.9f};
+  rim.intensity = 0.4f;
+  desc.lights = {key, rim};
+  return desc;
+}
+
+SceneDesc default_scene_for_mesh(const std::string& mesh_path) {
+  SceneDesc desc;
+  desc.source = mesh_path;
+  ObjectDesc object;
+  object.mesh_path = mesh_path;
+  desc.objects.push_back(object);
+  return desc;
+}
+
+}  // namespace smoothrt

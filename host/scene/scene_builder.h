@@ -1,0 +1,47 @@
+// SceneDesc -> PackedScene: load, smooth and tessellate every object, place
+// it in the world, add the floor, build the BVH, and pack the buffers both
+// backends trace.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bvh/aabb.h"
+#include "render/packed_scene.h"
+#include "scene/scene_desc.h"
+#include "smooth/smoothing_options.h"
+
+namespace smoothrt {
+
+// Command-line values, which override the scene file's (SPEC section 1).
+struct SceneOverrides {
+  std::optional<std::uint32_t> width, height, spp, level;
+  std::optional<SmoothingMode> smoothing;
+  NormalWeighting weighting = NormalWeighting::Uniform;
+  bool no_weld = false;
+  bool primary_only = false;  // AOV renders: primary rays only
+};
+
+struct SceneStats {
+  std::size_t input_faces = 0;
+  std::size_t triangles = 0;
+  std::size_t bvh_nodes = 0;
+  double sah_cost = 0.0;
+  double load_ms = 0.0, smooth_ms = 0.0, tessellate_ms = 0.0, bvh_build_ms = 0.0;
+  std::vector<std::string> warnings;  // "mesh.obj: what", one per tolerated problem
+};
+
+PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
+                        SceneStats& stats);
+
+// The default scene of a bare mesh (SPEC section 1): auto-framed camera, the
+// default key light and ambient, grey plastic, smoothing auto.
+SceneDesc default_scene_for_mesh(const std::string& mesh_path);
+
+// The demo scene compiled into the program (`smoothrt render` with no input):
+// a smoothed 6-quad cube, a sphere in the making, over a checker floor.
+SceneDesc embedded_demo_scene();
+
+}  // namespace smoothrt
