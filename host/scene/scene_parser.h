@@ -1,0 +1,39 @@
+// Scene files: JSON in, a validated SceneDesc out (format: scenes/README-scene-format.md).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "scene/scene_desc.h"
+
+namespace smoothrt {
+
+// Documents nested deeper than this are rejected before parsing; a valid
+// scene is at most 5 deep.
+inline constexpr int kMaxSceneNesting = 64;
+
+// The ranges a scene file may ask for (the command line uses the same).
+inline constexpr std::uint32_t kMaxImageSide = 16384;  // width and height in [1, this]
+inline constexpr std::uint32_t kMaxSpp = 1024;         // spp in [1, this]
+inline constexpr std::uint32_t kMaxExponent = 10000;   // exponent in [0, this]
+inline constexpr std::uint32_t kMaxBounces = 64;       // max_bounces in [0, this]
+// level is in [1, kMaxLevel] of smooth/smoothing_options.h.
+
+// The material a floor without "material" gets, appended to the materials
+// when first used; a user material of this name takes its place.
+inline constexpr const char* kFloorMaterialName = "floor_checker";
+
+// Reads and validates the scene file at `path`. Throws InputError (exit
+// code 2) for a missing, unreadable or non-regular file and for everything
+// parse_scene rejects. The meshes are not opened here.
+SceneDesc load_scene_file(const std::string& path);
+
+// The same, from text already in memory. `path` names the file in messages
+// and its folder is the one mesh paths are resolved against. Every error is an
+// InputError "PATH:LINE: /json/pointer: what is wrong" (the line is left out
+// where none is known): JSON syntax, nesting deeper than kMaxSceneNesting,
+// duplicate or unknown keys, missing required keys, wrong types, values out of
+// range, unknown material or smoothing names.
+SceneDesc parse_scene(const std::string& text, const std::string& path);
+
+}  // namespace smoothrt
