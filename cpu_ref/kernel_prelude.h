@@ -44,7 +44,14 @@ struct KernelContext {
 #define LIGHT(i) ctx.lights[i]
 #define SAMPLE(i) ctx.samples[i]
 
+// Each translation unit that includes the kernel gets its own copy (GLSL has
+// no `inline`); which of them a unit does not call is no one's concern.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+namespace {
 #include "../shaders/kernel/render_pixel.glsl"
+}  // namespace
+#pragma GCC diagnostic pop
 
 #undef IN
 #undef OUT

@@ -1,4 +1,85 @@
+// smoothrt conform INPUT... [--out-dir DIR]: Vulkan against the CPU reference.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "cli/backend_factory.h"
 #include "cli/commands.h"
+#include "cli/scene_input.h"
+#include "cpu_ref/cpu_backend.h"
+#include "image/image_io.h"
+#include "render/aov.h"
+#include "render/conformance.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
 namespace smoothrt::cli {
-void add_conform_command(CLI::App& app) { app.add_subcommand("conform", "(not yet)"); }
+
+void add_conform_command(CLI::App& app) {
+  struct Args {
+    std::vector<std::string> inputs;
+    std::string out_dir = "conform";
+    std::optional<std::uint32_t> device;
+    std::vector<std::string> aovs;
+    SceneCliOptions scene;
+    bool quiet = false;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "conform", "render each input on Vulkan and on the CPU reference and compare pixel by pixel");
+  cmd->add_option("INPUT", args->inputs, "scene files (.json) or meshes (.obj)")->required();
+  cmd->add_option("--out-dir", args->out_dir, "where NAME.gpu.png, NAME.cpu.png, NAME.diff.png go");
+  cmd->add_option("--device", args->device, "Vulkan device index");
+  cmd->add_option("--aov", args->aovs, "AOVs compared: color depth normal primid (default all)")
+      ->check(CLI::IsMember({"color", "depth", "normal", "primid"}));
+  add_scene_options(*cmd, args->scene);
+  cmd->add_flag("--quiet", args->quiet, "print only the table");
+  cmd->callback([args] {
+    std::error_code ec;
+    std::filesystem::create_directories(args->out_dir, ec);
+    if (!std::filesystem::is_directory(args->out_dir))
+      throw InputError(args->out_dir, 0, "cannot create the output folder");
+    auto wants = [&](const char* aov) {
+      if (args->aovs.empty()) return true;
+      for (const auto& a : args->aovs)
+        if (a == aov) return true;
+      return false;
+    };
+    std::unique_ptr<TraceBackend> gpu = create_backend("vulkan", args->device, args->quiet);
+    CpuBackend cpu;
+    std::printf("device: %s\n", gpu->device_name().c_str());
+    std::printf("%-28s %9s %8s %6s %7s %8s %11s %10s  %s\n", "scene", "pixels", "primid", "max",
+                "p99.9", "over_tol", "depth_rel", "normal", "result");
+    bool all_passed = true;
+    for (const std::string& input : args->inputs) {
+      const SceneDesc desc = load_scene_input(input);
+      SceneStats stats;
+      const PackedScene scene = build_scene(desc, args->scene.overrides(false), stats);
+      const TraceResult on_gpu = gpu->trace(scene, {});
+      const TraceResult on_cpu = cpu.trace(scene, {});
+      ConformanceReport r = compare_traces(on_gpu, on_cpu);
+      // Only the AOVs asked for decide the verdict.
+      bool passed = (!wants("primid") || r.primid_mismatches == 0) &&
+                    (!wants("color") || double(r.over_tolerance) <=
+                                            kMaxOverToleranceFraction * double(r.pixels)) &&
+                    (!wants("depth") || r.max_depth_rel_diff == 0.0) &&
+                    (!wants("normal") || r.max_normal_diff == 0.0);
+      all_passed = all_passed && passed;
+      const std::string name = std::filesystem::path(input).stem().string();
+      const std::string base = (std::filesystem::path(args->out_dir) / name).string();
+      write_file_atomically(base + ".gpu.png", encode_aov(on_gpu, Aov::Color, base + ".gpu.png"));
+      write_file_atomically(base + ".cpu.png", encode_aov(on_cpu, Aov::Color, base + ".cpu.png"));
+      write_file_atomically(base + ".diff.png",
+                            encode_png_rgb8(on_gpu.width, on_gpu.height, diff_image(on_gpu, on_cpu)));
+      std::printf("%-28s %9llu %8llu %6d %7.1f %8llu %11.3g %10.3g  %s %s\n", name.c_str(),
+                  (unsigned long long)r.pixels, (unsigned long long)r.primid_mismatches,
+                  r.max_color_diff, r.p999_color_diff, (unsigned long long)r.over_tolerance,
+                  r.max_depth_rel_diff, r.max_normal_diff, passed ? "PASS" : "FAIL",
+                  passed ? "" : (base + ".diff.png").c_str());
+    }
+    std::fflush(stdout);
+    if (!all_passed) throw RuntimeError("conformance failed");
+  });
+}
+
 }  // namespace smoothrt::cli

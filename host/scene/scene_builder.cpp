@@ -116,6 +116,33 @@ LightDesc default_key_light() {
 
 }  // namespace
 
+void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
+                   std::vector<gpu::TriShade> shade, SceneStats& stats) {
+  auto start = Clock::now();
+  std::vector<Aabb> bounds(geom.size());
+  for (std::size_t t = 0; t < geom.size(); ++t) {
+    const gpu::TriGeom& g = geom[t];
+    bounds[t].grow(g.v0);
+    bounds[t].grow(g.v0 + g.e1);
+    bounds[t].grow(g.v0 + g.e2);
+  }
+  const BvhTree tree = build_bvh(bounds);
+  FlatBvh flat = flatten_depth_first(tree);
+  stats.bvh_build_ms = ms_since(start);
+  stats.sah_cost = sah_cost(tree);
+  scene.nodes = std::move(flat.nodes);
+  scene.tri_geom.resize(geom.size());
+  scene.tri_shade.resize(shade.size());
+  for (std::size_t k = 0; k < flat.prim_order.size(); ++k) {
+    scene.tri_geom[k] = geom[flat.prim_order[k]];
+    scene.tri_shade[k] = shade[flat.prim_order[k]];
+  }
+  stats.triangles = scene.tri_geom.size();
+  stats.bvh_nodes = scene.nodes.size();
+  scene.frame.node_count = static_cast<std::uint32_t>(scene.nodes.size());
+  scene.frame.tri_count = static_cast<std::uint32_t>(scene.tri_geom.size());
+}
+
 PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
                         SceneStats& stats) {
   PackedScene scene;
@@ -160,30 +187,7 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
   }
   if (desc.floor) add_floor(world, *desc.floor, static_cast<std::uint32_t>(desc.objects.size()));
 
-  // Build the BVH and put the triangles in its leaf order.
-  auto start = Clock::now();
-  std::vector<Aabb> bounds(world.geom.size());
-  for (std::size_t t = 0; t < world.geom.size(); ++t) {
-    const gpu::TriGeom& g = world.geom[t];
-    bounds[t].grow(g.v0);
-    bounds[t].grow(g.v0 + g.e1);
-    bounds[t].grow(g.v0 + g.e2);
-  }
-  const BvhTree tree = build_bvh(bounds);
-  FlatBvh flat = flatten_depth_first(tree);
-  stats.bvh_build_ms = ms_since(start);
-  stats.sah_cost = sah_cost(tree);
-  scene.nodes = std::move(flat.nodes);
-  scene.tri_geom.resize(world.geom.size());
-  scene.tri_shade.resize(world.shade.size());
-  for (std::size_t k = 0; k < flat.prim_order.size(); ++k) {
-    scene.tri_geom[k] = world.geom[flat.prim_order[k]];
-    scene.tri_shade[k] = world.shade[flat.prim_order[k]];
-  }
-  stats.triangles = scene.tri_geom.size();
-  stats.bvh_nodes = scene.nodes.size();
-  frame.node_count = static_cast<std::uint32_t>(scene.nodes.size());
-  frame.tri_count = static_cast<std::uint32_t>(scene.tri_geom.size());
+  pack_geometry(scene, std::move(world.geom), std::move(world.shade), stats);
 
   // Materials, lights, camera and samples.
   for (const MaterialDesc& m : desc.materials) scene.materials.push_back(pack_material(m));

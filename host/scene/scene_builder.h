@@ -33,6 +33,11 @@ struct SceneStats {
   std::vector<std::string> warnings;  // "mesh.obj: what", one per tolerated problem
 };
 
+// Builds the BVH over world-space triangles and stores them in its leaf
+// order: the last step of build_scene, open to tests.
+void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
+                   std::vector<gpu::TriShade> shade, SceneStats& stats);
+
 PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
                         SceneStats& stats);
 

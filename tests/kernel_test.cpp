@@ -1,0 +1,182 @@
+// The shared kernel compiled as C++, on single rays with hand-computed answers.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "cpu_ref/kernel_prelude.h"
+#include "scene/scene_builder.h"
+
+namespace smoothrt {
+namespace {
+
+using Tri = std::array<glm::vec3, 3>;
+
+PackedScene scene_of(const std::vector<Tri>& tris) {
+  std::vector<gpu::TriGeom> geom;
+  std::vector<gpu::TriShade> shade;
+  for (std::uint32_t i = 0; i < tris.size(); ++i) {
+    const Tri& t = tris[i];
+    gpu::TriGeom g{};
+    g.v0 = t[0];
+    g.e1 = t[1] - t[0];
+    g.e2 = t[2] - t[0];
+    g.prim_id = i;
+    geom.push_back(g);
+    const glm::vec3 n = glm::normalize(glm::cross(g.e1, g.e2));
+    gpu::TriShade s{};
+    s.n0 = s.n1 = s.n2 = n;
+    shade.push_back(s);
+  }
+  PackedScene scene;
+  SceneStats stats;
+  pack_geometry(scene, geom, shade, stats);
+  scene.materials.push_back(gpu::Material{});
+  scene.samples.push_back({0.5f, 0.5f});
+  return scene;
+}
+
+kernel::KernelContext context_of(const PackedScene& s) {
+  return {s.nodes.data(), s.tri_geom.data(), s.tri_shade.data(), s.materials.data(),
+          s.lights.data(), s.samples.data(), s.frame};
+}
+
+kernel::Hit closest(const PackedScene& s, glm::vec3 origin, glm::vec3 dir) {
+  const auto ctx = context_of(s);
+  return kernel::trace_closest(ctx, kernel::make_ray(origin, kernel::k_normalize(dir)), 3e38f);
+}
+
+std::uint32_t hit_prim(const PackedScene& s, const kernel::Hit& h) {
+  return h.tri == gpu::kNoPrim ? gpu::kNoPrim : s.tri_geom[h.tri].prim_id;
+}
+
+TEST(Kernel, RayAtAUnitTriangleHitsAtTheHandComputedDistance) {
+  const PackedScene s = scene_of({Tri{glm::vec3(0, 0, 0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)}});
+  const kernel::Hit h = closest(s, {0.25f, 0.25f, 2.0f}, {0, 0, -1});
+  ASSERT_NE(h.tri, gpu::kNoPrim);
+  EXPECT_FLOAT_EQ(h.t, 2.0f);
+  EXPECT_FLOAT_EQ(h.u, 0.25f);
+  EXPECT_FLOAT_EQ(h.v, 0.25f);
+  // Slanted: from (0.25,0.25,2) towards (0.5,0.25,0): t = |(0.25, 0, -2)|.
+  const kernel::Hit slant = closest(s, {0.25f, 0.25f, 2.0f}, {0.25f, 0.0f, -2.0f});
+  EXPECT_NEAR(slant.t, std::sqrt(0.0625f + 4.0f), 1e-6f);
+  EXPECT_NEAR(slant.u, 0.5f, 1e-6f);
+  EXPECT_EQ(closest(s, {0.75f, 0.75f, 2.0f}, {0, 0, -1}).tri, gpu::kNoPrim);  // beyond the hypotenuse
+  EXPECT_EQ(closest(s, {0.25f, 0.25f, 2.0f}, {0, 0, 1}).tri, gpu::kNoPrim);   // pointing away
+}
+
+TEST(Kernel, AQuadSplitInTwoIsHitOnTheRightHalf) {
+  const glm::vec3 a(0, 0, 0), b(2, 0, 0), c(2, 2, 0), d(0, 2, 0);
+  const PackedScene s = scene_of({Tri{a, b, c}, Tri{a, c, d}});
+  EXPECT_EQ(hit_prim(s, closest(s, {1.5f, 0.5f, 1.0f}, {0, 0, -1})), 0u);
+  EXPECT_EQ(hit_prim(s, closest(s, {0.5f, 1.5f, 1.0f}, {0, 0, -1})), 1u);
+  // Exactly on the shared diagonal: one of the two, never a miss.
+  EXPECT_NE(closest(s, {1.0f, 1.0f, 1.0f}, {0, 0, -1}).tri, gpu::kNoPrim);
+}
+
+TEST(Kernel, RaysThroughSharedEdgesNeverLeak) {
+  // A fan of triangles around the origin; rays aimed at the shared spokes.
+  std::vector<Tri> fan;
+  const int n = 7;
+  for (int i = 0; i < n; ++i) {
+    const float a0 = 6.2831853f * i / n, a1 = 6.2831853f * (i + 1) / n;
+    fan.push_back(Tri{glm::vec3(0), glm::vec3(std::cos(a0), std::sin(a0), 0.1f * i),
+                      glm::vec3(std::cos(a1), std::sin(a1), 0.1f * (i + 1))});
+  }
+  fan.back()[2].z = 0.0f;  // close the fan
+  const PackedScene s = scene_of(fan);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> r01(0.05f, 0.95f);
+  for (int k = 0; k < 2000; ++k) {
+    const int i = k % n;
+    const Tri& t = fan[i];
+    const glm::vec3 on_spoke = t[1] * r01(rng);  // the edge shared with the previous triangle
+    const glm::vec3 origin = on_spoke + glm::vec3(0.013f, -0.021f, 3.0f);
+    EXPECT_NE(closest(s, origin, on_spoke - origin).tri, gpu::kNoPrim) << "ray " << k;
+  }
+}
+
+TEST(Kernel, AGrazingRayAlongAnEdgeGivesNoNaN) {
+  const PackedScene s = scene_of({Tri{glm::vec3(0, 0, 0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)}});
+  // In the triangle's plane, along its edge: parallel, so det == 0 -> miss.
+  const kernel::Hit h = closest(s, {-1.0f, 0.0f, 0.0f}, {1, 0, 0});
+  EXPECT_EQ(h.tri, gpu::kNoPrim);
+  EXPECT_FALSE(std::isnan(h.t));
+  // Axis-aligned directions (zero components) hit as expected.
+  EXPECT_FLOAT_EQ(closest(s, {0.1f, 0.1f, -3.0f}, {0, 0, 1}).t, 3.0f);
+}
+
+TEST(Kernel, ARayFromInsideABoxHitsTheNearestWall) {
+  // An axis-aligned box [-1,1]^3 as 12 triangles; from (0.5, 0, 0) looking +x
+  // the wall at x = 1 is 0.5 away, looking -x the other is 1.5 away.
+  std::vector<Tri> box;
+  const glm::vec3 c[8] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+                          {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+  const int q[6][4] = {{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1},
+                       {3, 2, 6, 7}, {0, 3, 7, 4}, {1, 5, 6, 2}};
+  for (const auto& f : q) {
+    box.push_back(Tri{c[f[0]], c[f[1]], c[f[2]]});
+    box.push_back(Tri{c[f[0]], c[f[2]], c[f[3]]});
+  }
+  const PackedScene s = scene_of(box);
+  EXPECT_FLOAT_EQ(closest(s, {0.5f, 0.0f, 0.1f}, {1, 0, 0}).t, 0.5f);
+  EXPECT_FLOAT_EQ(closest(s, {0.5f, 0.0f, 0.1f}, {-1, 0, 0}).t, 1.5f);
+  EXPECT_FLOAT_EQ(closest(s, {0.5f, 0.3f, 0.1f}, {0, 0, 1}).t, 0.9f);
+  const auto ctx = context_of(s);
+  EXPECT_TRUE(kernel::trace_any(ctx, kernel::make_ray({0, 0, 0}, {0, 1, 0}), 3e38f));
+  EXPECT_FALSE(kernel::trace_any(ctx, kernel::make_ray({0, 0, 0}, {0, 1, 0}), 0.5f));
+}
+
+TEST(Kernel, ClosestHitAgreesWithBruteForceOnRandomRays) {
+  std::mt19937 rng(1234);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::vector<Tri> soup;
+  for (int i = 0; i < 400; ++i) {
+    const glm::vec3 p(u(rng) * 3, u(rng) * 3, u(rng) * 3);
+    soup.push_back(Tri{p, p + 0.4f * glm::vec3(u(rng), u(rng), u(rng)),
+                       p + 0.4f * glm::vec3(u(rng), u(rng), u(rng))});
+  }
+  const PackedScene s = scene_of(soup);
+  int hits = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const glm::vec3 o(u(rng) * 5, u(rng) * 5, u(rng) * 5);
+    const glm::vec3 d = kernel::k_normalize(glm::vec3(u(rng), u(rng), u(rng)));
+    const kernel::Ray ray = kernel::make_ray(o, d);
+    kernel::Hit brute = kernel::no_hit(3e38f);
+    for (std::uint32_t t = 0; t < s.tri_geom.size(); ++t)
+      kernel::intersect_triangle(ray, s.tri_geom[t], t, brute);
+    const kernel::Hit fast = kernel::trace_closest(context_of(s), ray, 3e38f);
+    ASSERT_EQ(fast.tri, brute.tri) << "ray " << k;
+    if (fast.tri != gpu::kNoPrim) {
+      EXPECT_EQ(fast.t, brute.t);
+      ++hits;
+    }
+  }
+  EXPECT_GT(hits, 100);
+}
+
+TEST(Kernel, CameraFollowsTheSpecFormula) {
+  PackedScene s = scene_of({});
+  s.frame.width = 4;
+  s.frame.height = 2;
+  s.frame.cam_eye = {0, 0, 0};
+  s.frame.cam_forward = {0, 0, -1};
+  s.frame.cam_right = {1, 0, 0};
+  s.frame.cam_up = {0, 1, 0};
+  s.frame.tan_half_vfov = 1.0f;  // vfov 90
+  s.frame.aspect = 2.0f;
+  // Pixel (0,0) centre: a = (2*0.5/4 - 1) * 1 * 2 = -1.5, b = (1 - 2*0.5/2) * 1 = 0.5.
+  const kernel::Ray r = kernel::camera_ray(s.frame, 0.5f, 0.5f);
+  const glm::vec3 expected = glm::normalize(glm::vec3(-1.5f, 0.5f, -1.0f));
+  EXPECT_NEAR(r.dir.x, expected.x, 1e-7f);
+  EXPECT_NEAR(r.dir.y, expected.y, 1e-7f);
+  EXPECT_NEAR(r.dir.z, expected.z, 1e-7f);
+}
+
+TEST(Kernel, IntegerPowerIsExactForSmallCases) {
+  EXPECT_EQ(kernel::k_pow_int(0.5f, 0u), 1.0f);
+  EXPECT_EQ(kernel::k_pow_int(0.5f, 5u), 0.03125f);
+  EXPECT_EQ(kernel::k_pow_int(2.0f, 10u), 1024.0f);
+}
+
+}  // namespace
+}  // namespace smoothrt
