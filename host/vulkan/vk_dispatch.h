@@ -1,0 +1,48 @@
+// Tiled dispatch: one dispatch per tile of the image, several tiles per
+// submission with a fence each, every tile writing its own slot of the output
+// buffers, which are copied back and scattered into the image per batch.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "gpu_layout/gpu_layout.h"
+#include "vulkan/vk_buffers.h"
+#include "vulkan/vk_pipeline.h"
+
+namespace smoothrt::vk {
+
+class TileDispatcher {
+ public:
+  // Throws InputError when the tile size does not suit the device.
+  TileDispatcher(const Device& device, const TracePipeline& pipeline, std::uint32_t tile_size,
+                 std::uint32_t max_tiles_per_batch);
+
+  // The output bindings (one slot's range; the offset is dynamic).
+  void fill(TraceDescriptors& descriptors) const;
+  // Device memory of the output and readback buffers.
+  VkDeviceSize device_bytes() const;
+
+  // One dispatch that writes nothing, so the driver's shader compile happens
+  // before anything is timed.
+  void warm_up() const;
+
+  // Traces every tile of a width x height image into `pixels` (row-major,
+  // already sized) and returns the sum of the per-pixel ray counts.
+  std::uint64_t run(std::uint32_t width, std::uint32_t height,
+                    const std::function<void(double)>& progress,
+                    std::vector<gpu::PixelOut>& pixels) const;
+
+ private:
+  void record_tile(VkCommandBuffer commands, const gpu::TileParams& tile,
+                   std::uint32_t slot) const;
+
+  const Device& device_;
+  const TracePipeline& pipeline_;
+  std::uint32_t tile_size_, slots_;
+  VkDeviceSize pixel_stride_, ray_stride_;  // bytes per slot, aligned for dynamic offsets
+  Buffer pixels_, rays_, pixels_readback_, rays_readback_;
+};
+
+}  // namespace smoothrt::vk

@@ -1,0 +1,176 @@
+#include "vulkan/vk_pipeline.h"
+
+#include <cstdint>
+#include <vector>
+
+#include "gpu_layout/gpu_layout.h"
+#include "trace_spv.h"  // generated: const uint32_t kTraceSpirv[]
+
+namespace smoothrt::vk {
+namespace {
+
+struct BindingShape {
+  std::uint32_t binding;
+  VkDescriptorType type;
+  std::uint32_t count;
+};
+
+constexpr std::array<BindingShape, 9> kBindings = {{
+    {kBindingFrame, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
+    {kBindingNodes, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kMaxChunks},
+    {kBindingTriGeom, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kMaxChunks},
+    {kBindingTriShade, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kMaxChunks},
+    {kBindingMaterials, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
+    {kBindingLights, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
+    {kBindingSamples, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
+    {kBindingPixels, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, 1},
+    {kBindingRays, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, 1},
+}};
+
+}  // namespace
+
+TracePipeline::TracePipeline(const Device& device, std::uint32_t chunk_shift) : device_(device) {
+  try {
+    create(chunk_shift);
+  } catch (...) {
+    destroy();  // a constructor that throws gets no destructor call
+    throw;
+  }
+}
+
+void TracePipeline::create(std::uint32_t chunk_shift) {
+  const VkDevice vk_device = device_.handle();
+  const Device& device = device_;
+
+  std::vector<VkDescriptorSetLayoutBinding> bindings;
+  std::uint32_t storage = 0, dynamic = 0;
+  for (const BindingShape& shape : kBindings) {
+    bindings.push_back({.binding = shape.binding,
+                        .descriptorType = shape.type,
+                        .descriptorCount = shape.count,
+                        .stageFlags = VK_SHADER_STAGE_COMPUTE_BIT});
+    if (shape.type == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER) storage += shape.count;
+    if (shape.type == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC) dynamic += shape.count;
+  }
+  VkDescriptorSetLayoutCreateInfo set_info{
+      .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
+      .bindingCount = std::uint32_t(bindings.size()),
+      .pBindings = bindings.data()};
+  device.check(vkCreateDescriptorSetLayout(vk_device, &set_info, nullptr, &set_layout_),
+               "vkCreateDescriptorSetLayout");
+
+  const VkPushConstantRange push{.stageFlags = VK_SHADER_STAGE_COMPUTE_BIT,
+                                 .offset = 0,
+                                 .size = sizeof(gpu::TileParams)};
+  VkPipelineLayoutCreateInfo layout_info{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
+                                         .setLayoutCount = 1,
+                                         .pSetLayouts = &set_layout_,
+                                         .pushConstantRangeCount = 1,
+                                         .pPushConstantRanges = &push};
+  device.check(vkCreatePipelineLayout(vk_device, &layout_info, nullptr, &layout_),
+               "vkCreatePipelineLayout");
+
+  VkShaderModuleCreateInfo module_info{.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO,
+                                       .codeSize = sizeof(kTraceSpirv),
+                                       .pCode = kTraceSpirv};
+  device.check(vkCreateShaderModule(vk_device, &module_info, nullptr, &module_),
+               "vkCreateShaderModule");
+
+  const VkSpecializationMapEntry entry{.constantID = kSpecChunkShift,
+                                       .offset = 0,
+                                       .size = sizeof(std::uint32_t)};
+  const VkSpecializationInfo specialization{.mapEntryCount = 1,
+                                            .pMapEntries = &entry,
+                                            .dataSize = sizeof chunk_shift,
+                                            .pData = &chunk_shift};
+  VkComputePipelineCreateInfo pipeline_info{
+      .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
+      .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                .stage = VK_SHADER_STAGE_COMPUTE_BIT,
+                .module = module_,
+                .pName = "main",
+                .pSpecializationInfo = &specialization},
+      .layout = layout_};
+  device.check(vkCreateComputePipelines(vk_device, VK_NULL_HANDLE, 1, &pipeline_info, nullptr,
+                                        &pipeline_),
+               "vkCreateComputePipelines");
+
+  const std::array<VkDescriptorPoolSize, 2> sizes = {{
+      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, storage},
+      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, dynamic},
+  }};
+  VkDescriptorPoolCreateInfo pool_info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
+                                       .maxSets = 1,
+                                       .poolSizeCount = std::uint32_t(sizes.size()),
+                                       .pPoolSizes = sizes.data()};
+  device.check(vkCreateDescriptorPool(vk_device, &pool_info, nullptr, &pool_),
+               "vkCreateDescriptorPool");
+  VkDescriptorSetAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
+                                    .descriptorPool = pool_,
+                                    .descriptorSetCount = 1,
+                                    .pSetLayouts = &set_layout_};
+  device.check(vkAllocateDescriptorSets(vk_device, &alloc, &set_), "vkAllocateDescriptorSets");
+}
+
+TracePipeline::~TracePipeline() { destroy(); }
+
+void TracePipeline::destroy() {
+  const VkDevice vk_device = device_.handle();
+  if (pool_ != VK_NULL_HANDLE) vkDestroyDescriptorPool(vk_device, pool_, nullptr);  // frees set_
+  if (pipeline_ != VK_NULL_HANDLE) vkDestroyPipeline(vk_device, pipeline_, nullptr);
+  if (module_ != VK_NULL_HANDLE) vkDestroyShaderModule(vk_device, module_, nullptr);
+  if (layout_ != VK_NULL_HANDLE) vkDestroyPipelineLayout(vk_device, layout_, nullptr);
+  if (set_layout_ != VK_NULL_HANDLE) vkDestroyDescriptorSetLayout(vk_device, set_layout_, nullptr);
+  pool_ = VK_NULL_HANDLE;
+  pipeline_ = VK_NULL_HANDLE;
+  module_ = VK_NULL_HANDLE;
+  layout_ = VK_NULL_HANDLE;
+  set_layout_ = VK_NULL_HANDLE;
+}
+
+void TracePipeline::write(const TraceDescriptors& d) const {
+  // One VkDescriptorBufferInfo per descriptor, in binding order; the vector
+  // is sized up front so the pointers below stay valid.
+  std::vector<VkDescriptorBufferInfo> infos;
+  infos.reserve(1 + 3 * kMaxChunks + 5);
+  std::vector<VkWriteDescriptorSet> writes;
+  auto add = [&](std::uint32_t binding, VkDescriptorType type, const BufferRange* ranges,
+                 std::uint32_t count) {
+    const std::size_t first = infos.size();
+    for (std::uint32_t i = 0; i < count; ++i)
+      infos.push_back({.buffer = ranges[i].buffer, .offset = 0, .range = ranges[i].range});
+    writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                      .dstSet = set_,
+                      .dstBinding = binding,
+                      .dstArrayElement = 0,
+                      .descriptorCount = count,
+                      .descriptorType = type,
+                      .pBufferInfo = infos.data() + first});
+  };
+  const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  const VkDescriptorType dynamic = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC;
+  add(kBindingFrame, storage, &d.frame, 1);
+  add(kBindingNodes, storage, d.nodes.data(), kMaxChunks);
+  add(kBindingTriGeom, storage, d.tri_geom.data(), kMaxChunks);
+  add(kBindingTriShade, storage, d.tri_shade.data(), kMaxChunks);
+  add(kBindingMaterials, storage, &d.materials, 1);
+  add(kBindingLights, storage, &d.lights, 1);
+  add(kBindingSamples, storage, &d.samples, 1);
+  add(kBindingPixels, dynamic, &d.pixels, 1);
+  add(kBindingRays, dynamic, &d.rays, 1);
+  vkUpdateDescriptorSets(device_.handle(), std::uint32_t(writes.size()), writes.data(), 0,
+                         nullptr);
+}
+
+void TracePipeline::bind_pipeline(VkCommandBuffer commands) const {
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
+}
+
+void TracePipeline::bind_set(VkCommandBuffer commands, std::uint32_t pixels_offset,
+                             std::uint32_t rays_offset) const {
+  const std::array<std::uint32_t, 2> offsets = {pixels_offset, rays_offset};  // binding order
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_,
+                          std::uint32_t(offsets.size()), offsets.data());
+}
+
+}  // namespace smoothrt::vk

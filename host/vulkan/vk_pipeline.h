@@ -1,0 +1,55 @@
+// The one compute pipeline (trace.comp with its chunk shift specialised), its
+// descriptor set layout and the single descriptor set the tracer rewrites.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "vulkan/trace_bindings.h"
+#include "vulkan/vk_device.h"
+
+namespace smoothrt::vk {
+
+// A buffer range bound to one descriptor.
+struct BufferRange {
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VkDeviceSize range = VK_WHOLE_SIZE;
+};
+
+// What one trace binds, in the shader's binding order.
+struct TraceDescriptors {
+  BufferRange frame;
+  std::array<BufferRange, kMaxChunks> nodes, tri_geom, tri_shade;
+  BufferRange materials, lights, samples;
+  BufferRange pixels, rays;  // one tile's slot; the offset is dynamic
+};
+
+class TracePipeline {
+ public:
+  TracePipeline(const Device& device, std::uint32_t chunk_shift);
+  ~TracePipeline();
+  TracePipeline(const TracePipeline&) = delete;
+  TracePipeline& operator=(const TracePipeline&) = delete;
+
+  // Rewrites the descriptor set; no submitted work may still use it.
+  void write(const TraceDescriptors& descriptors) const;
+  void bind_pipeline(VkCommandBuffer commands) const;
+  // Binds the set with the pixel and ray slots at these byte offsets.
+  void bind_set(VkCommandBuffer commands, std::uint32_t pixels_offset,
+                std::uint32_t rays_offset) const;
+  VkPipelineLayout layout() const { return layout_; }
+
+ private:
+  void create(std::uint32_t chunk_shift);
+  void destroy();
+
+  const Device& device_;
+  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  VkShaderModule module_ = VK_NULL_HANDLE;
+  VkPipeline pipeline_ = VK_NULL_HANDLE;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;
+};
+
+}  // namespace smoothrt::vk

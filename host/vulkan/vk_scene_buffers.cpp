@@ -1,0 +1,157 @@
+#include "vulkan/vk_scene_buffers.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace smoothrt::vk {
+namespace {
+
+constexpr VkDeviceSize kLargestChunkedElement =
+    std::max({sizeof(gpu::BvhNode), sizeof(gpu::TriGeom), sizeof(gpu::TriShade)});
+constexpr std::uint32_t kMaxChunkShift = 30;  // 1 << shift stays a valid uint in GLSL
+
+constexpr VkBufferUsageFlags kStorageUsage =
+    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+
+VkDeviceSize chunk_capacity(std::uint32_t chunk_shift) { return VkDeviceSize(1) << chunk_shift; }
+
+std::size_t chunks_needed(std::size_t count, std::uint32_t chunk_shift) {
+  return std::size_t((count + chunk_capacity(chunk_shift) - 1) >> chunk_shift);
+}
+
+// Bytes of every buffer a scene is given, small arrays rounded up like the
+// allocations are.
+VkDeviceSize scene_bytes(const PackedScene& s) {
+  auto bytes = [](const auto& v) { return VkDeviceSize(v.size() * sizeof(v[0])); };
+  return bytes(s.nodes) + bytes(s.tri_geom) + bytes(s.tri_shade) + bytes(s.materials) +
+         bytes(s.lights) + bytes(s.samples) + sizeof(gpu::FrameParams);
+}
+
+// The largest device-local heap: where the scene buffers go.
+VkDeviceSize device_local_heap_size(const Device& device) {
+  VkDeviceSize largest = 0;
+  const VkPhysicalDeviceMemoryProperties& memory = device.memory();
+  for (std::uint32_t i = 0; i < memory.memoryHeapCount; ++i)
+    if (memory.memoryHeaps[i].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
+      largest = std::max(largest, memory.memoryHeaps[i].size);
+  return largest;
+}
+
+}  // namespace
+
+std::uint32_t max_chunk_shift(const Device& device) {
+  VkDeviceSize limit = device.limits().maxStorageBufferRange;
+  if (device.max_allocation_size() > 0) limit = std::min(limit, device.max_allocation_size());
+  std::uint32_t shift = 0;
+  while (shift < kMaxChunkShift && (chunk_capacity(shift + 1) * kLargestChunkedElement) <= limit)
+    ++shift;
+  return shift;
+}
+
+void check_scene_consistency(const PackedScene& s) {
+  const gpu::FrameParams& f = s.frame;
+  auto fail = [](const std::string& what) {
+    throw std::invalid_argument("PackedScene is inconsistent: " + what);
+  };
+  if (f.node_count != s.nodes.size())
+    fail("frame.node_count " + std::to_string(f.node_count) + " but " +
+         std::to_string(s.nodes.size()) + " nodes");
+  if (s.tri_shade.size() != s.tri_geom.size())
+    fail(std::to_string(s.tri_geom.size()) + " tri_geom but " +
+         std::to_string(s.tri_shade.size()) + " tri_shade");
+  if (f.light_count > s.lights.size())
+    fail("frame.light_count " + std::to_string(f.light_count) + " but " +
+         std::to_string(s.lights.size()) + " lights");
+  const std::size_t samples = f.mode == gpu::kModePrimary ? 1 : f.spp;
+  if (s.samples.size() < samples)
+    fail(std::to_string(samples) + " samples per pixel but " + std::to_string(s.samples.size()) +
+         " sample offsets");
+  if (s.materials.empty() && !s.tri_geom.empty()) fail("no materials");
+}
+
+SceneFootprint scene_footprint(const PackedScene& scene, const Device& device,
+                               std::uint32_t chunk_shift, VkDeviceSize extra_bytes) {
+  SceneFootprint footprint;
+  footprint.device_bytes = scene_bytes(scene) + extra_bytes;
+  const std::string where = "the scene does not fit on Vulkan device '" + device.name() + "': ";
+  const VkDeviceSize capacity = chunk_capacity(chunk_shift);
+
+  auto check_array = [&](std::size_t count, VkDeviceSize element, const char* what) {
+    if (!footprint.problem.empty() || chunks_needed(count, chunk_shift) <= kMaxChunks) return;
+    footprint.problem =
+        where + std::to_string(count) + " " + what + " take " + format_bytes(count * element) +
+        ", more than " + std::to_string(kMaxChunks) + " storage buffers of " +
+        std::to_string(capacity) + " (" + format_bytes(capacity * element) +
+        ") can hold; maxStorageBufferRange is " +
+        format_bytes(device.limits().maxStorageBufferRange) + ". Use a lower --level.";
+  };
+  check_array(scene.nodes.size(), sizeof(gpu::BvhNode), "BVH nodes");
+  check_array(scene.tri_geom.size(), sizeof(gpu::TriGeom), "triangles (TriGeom)");
+  check_array(scene.tri_shade.size(), sizeof(gpu::TriShade), "triangles (TriShade)");
+
+  const VkDeviceSize heap = device_local_heap_size(device);
+  if (footprint.problem.empty() && footprint.device_bytes > heap)
+    footprint.problem = where + "it needs an estimated " + format_bytes(footprint.device_bytes) +
+                        " of device memory (" + std::to_string(scene.tri_geom.size()) +
+                        " triangles, " + std::to_string(scene.nodes.size()) +
+                        " BVH nodes), the largest device-local heap has " + format_bytes(heap) +
+                        ". Use a lower --level.";
+  return footprint;
+}
+
+SceneBuffers::SceneBuffers(const Device& device, std::uint32_t chunk_shift)
+    : device_(device), chunk_shift_(chunk_shift) {}
+
+template <class T>
+void SceneBuffers::upload_chunked(Uploader& uploader, Chunks& chunks,
+                                  std::array<VkDeviceSize, kMaxChunks>& used,
+                                  const std::vector<T>& data, const char* label) {
+  const std::size_t capacity = std::size_t(chunk_capacity(chunk_shift_));
+  for (std::uint32_t c = 0; c < kMaxChunks; ++c) {
+    const std::size_t first = std::min(data.size(), std::size_t(c) * capacity);
+    const std::size_t count = std::min(data.size() - first, capacity);
+    used[c] = VkDeviceSize(count) * sizeof(T);
+    if (count == 0) continue;
+    ensure_buffer(chunks[c], device_, used[c], kStorageUsage, MemoryUse::kDeviceLocal, label);
+    uploader.upload(chunks[c], data.data() + first, used[c]);
+  }
+}
+
+void SceneBuffers::upload(const PackedScene& scene, Buffer& staging) {
+  Uploader uploader(device_, staging);
+  ensure_buffer(frame_, device_, sizeof(gpu::FrameParams),
+                kStorageUsage, MemoryUse::kDeviceLocal, "FrameParams");
+  uploader.upload(frame_, &scene.frame, sizeof(gpu::FrameParams));
+
+  auto upload_whole = [&](Buffer& buffer, VkDeviceSize& used, const auto& data,
+                          const char* label) {
+    used = VkDeviceSize(data.size() * sizeof(data[0]));
+    if (used == 0) return;
+    ensure_buffer(buffer, device_, used, kStorageUsage, MemoryUse::kDeviceLocal, label);
+    uploader.upload(buffer, data.data(), used);
+  };
+  upload_whole(materials_, materials_used_, scene.materials, "materials");
+  upload_whole(lights_, lights_used_, scene.lights, "lights");
+  upload_whole(samples_, samples_used_, scene.samples, "samples");
+  upload_chunked(uploader, nodes_, nodes_used_, scene.nodes, "BVH node");
+  upload_chunked(uploader, tri_geom_, tri_geom_used_, scene.tri_geom, "TriGeom");
+  upload_chunked(uploader, tri_shade_, tri_shade_used_, scene.tri_shade, "TriShade");
+  uploader.finish();
+}
+
+void SceneBuffers::fill(TraceDescriptors& d, VkBuffer dummy) const {
+  auto range = [&](const Buffer& buffer, VkDeviceSize used) {
+    return used > 0 ? BufferRange{buffer.handle(), used} : BufferRange{dummy, VK_WHOLE_SIZE};
+  };
+  d.frame = {frame_.handle(), sizeof(gpu::FrameParams)};
+  d.materials = range(materials_, materials_used_);
+  d.lights = range(lights_, lights_used_);
+  d.samples = range(samples_, samples_used_);
+  for (std::uint32_t c = 0; c < kMaxChunks; ++c) {
+    d.nodes[c] = range(nodes_[c], nodes_used_[c]);
+    d.tri_geom[c] = range(tri_geom_[c], tri_geom_used_[c]);
+    d.tri_shade[c] = range(tri_shade_[c], tri_shade_used_[c]);
+  }
+}
+
+}  // namespace smoothrt::vk

@@ -1,0 +1,59 @@
+// The PackedScene on the device: the big arrays (nodes, tri_geom, tri_shade)
+// split into chunks of 2^chunk_shift elements so that no binding exceeds
+// maxStorageBufferRange, the small ones and FrameParams whole.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "render/packed_scene.h"
+#include "vulkan/vk_buffers.h"
+#include "vulkan/vk_pipeline.h"
+
+namespace smoothrt::vk {
+
+// The largest chunk shift whose chunks of the biggest element type stay
+// within maxStorageBufferRange and maxMemoryAllocationSize.
+std::uint32_t max_chunk_shift(const Device& device);
+
+// Bytes of device memory a scene takes, and why it does not fit (empty when
+// it does). `extra_bytes` is what the tracer needs besides the scene.
+struct SceneFootprint {
+  VkDeviceSize device_bytes = 0;
+  std::string problem;
+};
+SceneFootprint scene_footprint(const PackedScene& scene, const Device& device,
+                               std::uint32_t chunk_shift, VkDeviceSize extra_bytes);
+
+// Throws std::invalid_argument when the arrays disagree with FrameParams in a
+// way that would make the kernel read out of bounds.
+void check_scene_consistency(const PackedScene& scene);
+
+class SceneBuffers {
+ public:
+  SceneBuffers(const Device& device, std::uint32_t chunk_shift);
+
+  // (Re)allocates where the old buffers are too small and uploads `scene`
+  // through `staging`. The caller has checked the footprint.
+  void upload(const PackedScene& scene, Buffer& staging);
+
+  // The scene's bindings; `dummy` stands in for unused chunks and empty arrays.
+  void fill(TraceDescriptors& descriptors, VkBuffer dummy) const;
+
+ private:
+  using Chunks = std::array<Buffer, kMaxChunks>;
+  template <class T>
+  void upload_chunked(Uploader& uploader, Chunks& chunks, std::array<VkDeviceSize, kMaxChunks>& used,
+                      const std::vector<T>& data, const char* label);
+
+  const Device& device_;
+  std::uint32_t chunk_shift_;
+  Buffer frame_, materials_, lights_, samples_;
+  Chunks nodes_, tri_geom_, tri_shade_;
+  // Bytes of each buffer the current scene uses (0: bind the dummy).
+  VkDeviceSize materials_used_ = 0, lights_used_ = 0, samples_used_ = 0;
+  std::array<VkDeviceSize, kMaxChunks> nodes_used_{}, tri_geom_used_{}, tri_shade_used_{};
+};
+
+}  // namespace smoothrt::vk

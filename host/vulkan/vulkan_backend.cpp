@@ -1,0 +1,156 @@
+// VulkanBackend: picks the device, builds the pipeline once, and per trace()
+// uploads the scene and runs the tiles. The pieces live in vk_*.cpp.
+#include "vulkan/vulkan_backend.h"
+
+#include <chrono>
+#include <cstdlib>
+
+#include "vulkan/vk_buffers.h"
+#include "vulkan/vk_device.h"
+#include "vulkan/vk_dispatch.h"
+#include "vulkan/vk_instance.h"
+#include "vulkan/vk_pipeline.h"
+#include "vulkan/vk_scene_buffers.h"
+
+namespace smoothrt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr VkDeviceSize kStagingBytes = VkDeviceSize(32) << 20;
+constexpr VkDeviceSize kDummyBytes = 256;  // >= sizeof(FrameParams), stands in for any array
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// options.chunk_shift, else SMOOTHRT_VK_CHUNK_SHIFT, else the device's maximum.
+std::uint32_t resolve_chunk_shift(const VulkanBackendOptions& options, const vk::Device& device) {
+  const std::uint32_t max_shift = vk::max_chunk_shift(device);
+  std::optional<std::uint32_t> shift = options.chunk_shift;
+  if (!shift) {
+    if (const char* env = std::getenv("SMOOTHRT_VK_CHUNK_SHIFT"); env != nullptr && *env != '\0') {
+      char* end = nullptr;
+      const unsigned long value = std::strtoul(env, &end, 10);
+      if (*end != '\0' || value > max_shift)
+        throw InputError("SMOOTHRT_VK_CHUNK_SHIFT=" + std::string(env) +
+                         ": expected an integer from 0 to " + std::to_string(max_shift));
+      shift = std::uint32_t(value);
+    }
+  }
+  if (shift && *shift > max_shift)
+    throw InputError("Vulkan chunk shift " + std::to_string(*shift) + " exceeds the device's " +
+                     std::to_string(max_shift));
+  return shift.value_or(max_shift);
+}
+
+class VulkanBackend final : public TraceBackend {
+ public:
+  VulkanBackend(std::unique_ptr<vk::Instance> instance, VkPhysicalDevice physical,
+                const VulkanDeviceInfo& info, const VulkanBackendOptions& options)
+      : instance_(std::move(instance)),
+        device_(*instance_, physical, info),
+        chunk_shift_(resolve_chunk_shift(options, device_)),
+        pipeline_(device_, chunk_shift_),
+        dispatcher_(device_, pipeline_, options.tile_size, options.max_tiles_per_batch),
+        scene_(device_, chunk_shift_),
+        dummy_(device_, kDummyBytes,
+               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::kDeviceLocal, "placeholder") {
+    // Bind placeholders everywhere and compile the shader (lavapipe runs LLVM
+    // at the first dispatch) so that trace_ms measures tracing only.
+    vk::TraceDescriptors descriptors;
+    descriptors.frame = descriptors.materials = descriptors.lights = descriptors.samples = {
+        dummy_.handle(), VK_WHOLE_SIZE};
+    descriptors.nodes.fill({dummy_.handle(), VK_WHOLE_SIZE});
+    descriptors.tri_geom = descriptors.tri_shade = descriptors.nodes;
+    dispatcher_.fill(descriptors);
+    pipeline_.write(descriptors);
+    dispatcher_.warm_up();
+  }
+
+  ~VulkanBackend() override { vkDeviceWaitIdle(device_.handle()); }
+
+  std::string name() const override { return "vulkan"; }
+  std::string device_name() const override { return device_.name(); }
+
+  TraceResult trace(const PackedScene& scene, const TraceOptions& options) override {
+    const gpu::FrameParams& frame = scene.frame;
+    TraceResult result;
+    result.width = frame.width;
+    result.height = frame.height;
+    const std::uint64_t samples = frame.mode == gpu::kModePrimary ? 1 : frame.spp;
+    result.primary_rays = std::uint64_t(frame.width) * frame.height * samples;
+    if (frame.width == 0 || frame.height == 0) return result;
+
+    vk::check_scene_consistency(scene);
+    const vk::SceneFootprint footprint =
+        vk::scene_footprint(scene, device_, chunk_shift_, dispatcher_.device_bytes());
+    if (!footprint.problem.empty()) throw RuntimeError(footprint.problem);
+
+    const auto upload_start = Clock::now();
+    vk::ensure_buffer(staging_, device_, kStagingBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                      vk::MemoryUse::kUpload, "staging");
+    scene_.upload(scene, staging_);
+    vk::TraceDescriptors descriptors;
+    scene_.fill(descriptors, dummy_.handle());
+    dispatcher_.fill(descriptors);
+    pipeline_.write(descriptors);
+    result.upload_ms = ms_since(upload_start);
+
+    const auto trace_start = Clock::now();
+    result.pixels.resize(std::size_t(frame.width) * frame.height);
+    result.rays = dispatcher_.run(frame.width, frame.height, options.progress, result.pixels);
+    result.trace_ms = ms_since(trace_start);
+    return result;
+  }
+
+ private:
+  // Declared in dependency order: destroyed in reverse, the device last but one.
+  std::unique_ptr<vk::Instance> instance_;
+  vk::Device device_;
+  std::uint32_t chunk_shift_;
+  vk::TracePipeline pipeline_;
+  vk::TileDispatcher dispatcher_;
+  vk::SceneBuffers scene_;
+  vk::Buffer dummy_, staging_;
+};
+
+}  // namespace
+
+std::unique_ptr<TraceBackend> create_vulkan_backend(std::optional<std::uint32_t> device_index,
+                                                    const VulkanBackendOptions& options) {
+  auto instance = std::make_unique<vk::Instance>();
+  const std::vector<VkPhysicalDevice> physical = instance->physical_devices();
+  if (physical.empty()) throw VulkanUnavailable("Vulkan is not available: no Vulkan devices");
+  std::vector<VulkanDeviceInfo> infos;
+  for (std::uint32_t i = 0; i < physical.size(); ++i)
+    infos.push_back(vk::describe_device(physical[i], i));
+
+  std::uint32_t index = 0;
+  if (device_index) {
+    if (*device_index >= physical.size())
+      throw InputError("--device " + std::to_string(*device_index) + ": there " +
+                       (physical.size() == 1 ? "is 1 Vulkan device"
+                                             : "are " + std::to_string(physical.size()) +
+                                                   " Vulkan devices") +
+                       " (see `smoothrt devices`)");
+    index = *device_index;
+    if (!infos[index].unusable_reason.empty())
+      throw RuntimeError("Vulkan device " + std::to_string(index) + " '" + infos[index].name +
+                         "' cannot run the tracer: " + infos[index].unusable_reason);
+  } else {
+    const std::optional<std::uint32_t> best = pick_best_device(infos);
+    if (!best) {
+      std::string reasons;
+      for (const VulkanDeviceInfo& info : infos)
+        reasons += (reasons.empty() ? "" : "; ") + std::to_string(info.index) + " '" + info.name +
+                   "': " + info.unusable_reason;
+      throw VulkanUnavailable("Vulkan is not available: no usable device (" + reasons + ")");
+    }
+    index = *best;
+  }
+  return std::make_unique<VulkanBackend>(std::move(instance), physical[index], infos[index],
+                                         options);
+}
+
+}  // namespace smoothrt

@@ -1,0 +1,518 @@
+// The Vulkan backend against the CPU reference on small hand-made scenes:
+// the same PackedScene must give bit-identical pixels and the same ray
+// counts. Skipped where no Vulkan device is available; with
+// SMOOTHRT_VALIDATION=1 every test also requires the validation layer to
+// have stayed silent.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <optional>
+#include <string>
+
+#include "cpu_ref/cpu_backend.h"
+#include "vulkan/vulkan_backend.h"
+
+namespace smoothrt {
+namespace {
+
+using glm::vec3;
+
+struct Triangle {
+  vec3 a, b, c;
+};
+
+// Sets an environment variable (or removes it, for nullptr) for one scope.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const char* value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old;
+    if (value)
+      ::setenv(name, value, 1);
+    else
+      ::unsetenv(name);
+  }
+  ~ScopedEnv() {
+    if (old_)
+      ::setenv(name_.c_str(), old_->c_str(), 1);
+    else
+      ::unsetenv(name_.c_str());
+  }
+
+ private:
+  std::string name_;
+  std::optional<std::string> old_;
+};
+
+struct SceneSpec {
+  std::vector<Triangle> triangles;
+  std::uint32_t leaf_size = 2;
+  std::uint32_t width = 64, height = 48, spp = 1;
+  vec3 eye{0.3f, 1.6f, 4.0f}, target{0.0f, 0.4f, 0.0f}, up{0.0f, 1.0f, 0.0f};
+  float vfov_degrees = 45.0f;
+  std::uint32_t mode = gpu::kModeColor;
+  bool point_light = false;
+};
+
+// The ground (two triangles) and one triangle floating above it.
+std::vector<Triangle> three_triangles() {
+  return {{{-2, 0, -2}, {-2, 0, 2}, {2, 0, 2}},
+          {{-2, 0, -2}, {2, 0, 2}, {2, 0, -2}},
+          {{-0.6f, 0.3f, 0.2f}, {0.6f, 0.3f, 0.0f}, {0.0f, 1.3f, -0.4f}}};
+}
+
+// The three above plus a fan of nine small triangles.
+std::vector<Triangle> twelve_triangles() {
+  std::vector<Triangle> triangles = three_triangles();
+  for (int i = 0; i < 9; ++i) {
+    const float x = -1.2f + 0.3f * float(i);
+    const float y = 0.2f + 0.05f * float(i % 3);
+    triangles.push_back({{x, y, 0.8f}, {x + 0.25f, y, 0.9f}, {x + 0.1f, y + 0.35f, 0.6f}});
+  }
+  return triangles;
+}
+
+// A PackedScene by hand: the triangles in order, a two-level BVH (a root and
+// leaves of `leaf_size` consecutive triangles with their skip indices), one
+// checkered, slightly mirroring material, a directional light (and a point
+// light on request), and the SPEC section 4 camera.
+PackedScene make_scene(const SceneSpec& spec) {
+  PackedScene scene;
+  const std::size_t count = spec.triangles.size();
+  const std::uint32_t leaves = std::uint32_t((count + spec.leaf_size - 1) / spec.leaf_size);
+
+  gpu::BvhNode root{};
+  root.bmin = vec3(1e30f);
+  root.bmax = vec3(-1e30f);
+  root.skip = 1 + leaves;
+  root.prim_first_and_count = 0;
+  scene.nodes.push_back(root);
+  for (std::uint32_t leaf = 0; leaf < leaves; ++leaf) {
+    const std::uint32_t first = leaf * spec.leaf_size;
+    const std::uint32_t in_leaf = std::min<std::uint32_t>(spec.leaf_size, std::uint32_t(count) - first);
+    gpu::BvhNode node{};
+    node.bmin = vec3(1e30f);
+    node.bmax = vec3(-1e30f);
+    for (std::uint32_t k = first; k < first + in_leaf; ++k)
+      for (const vec3& p : {spec.triangles[k].a, spec.triangles[k].b, spec.triangles[k].c}) {
+        node.bmin = glm::min(node.bmin, p);
+        node.bmax = glm::max(node.bmax, p);
+      }
+    node.skip = leaf + 2;
+    node.prim_first_and_count = first << gpu::kLeafCountBits | in_leaf;
+    scene.nodes[0].bmin = glm::min(scene.nodes[0].bmin, node.bmin);
+    scene.nodes[0].bmax = glm::max(scene.nodes[0].bmax, node.bmax);
+    scene.nodes.push_back(node);
+  }
+
+  for (std::size_t i = 0; i < count; ++i) {
+    const Triangle& t = spec.triangles[i];
+    gpu::TriGeom g{};
+    g.v0 = t.a;
+    g.e1 = t.b - t.a;
+    g.e2 = t.c - t.a;
+    g.prim_id = std::uint32_t(i);
+    g.material = 0;
+    g.object = 0;
+    scene.tri_geom.push_back(g);
+    // Vertex normals tilted away from the face normal, so that shading
+    // interpolates something and the terminator offset moves points.
+    const vec3 n = glm::normalize(glm::cross(g.e1, g.e2));
+    const vec3 centre = (t.a + t.b + t.c) / 3.0f;
+    gpu::TriShade s{};
+    s.n0 = glm::normalize(n + 0.3f * (t.a - centre));
+    s.n1 = glm::normalize(n + 0.3f * (t.b - centre));
+    s.n2 = glm::normalize(n + 0.3f * (t.c - centre));
+    scene.tri_shade.push_back(s);
+  }
+
+  gpu::Material m{};
+  m.diffuse = vec3(0.7f, 0.5f, 0.3f);
+  m.specular_exponent = 24;
+  m.specular = vec3(0.3f);
+  m.mirror = 0.25f;
+  m.checker_color = vec3(0.2f, 0.3f, 0.6f);
+  m.checker_scale = 0.5f;
+  scene.materials.push_back(m);
+
+  gpu::Light sun{};
+  sun.type = gpu::kLightDirectional;
+  sun.position = vec3(-0.4f, -1.0f, -0.6f);  // the direction the light travels
+  sun.radiance = vec3(1.0f, 0.95f, 0.9f);
+  scene.lights.push_back(sun);
+  if (spec.point_light) {
+    gpu::Light lamp{};
+    lamp.type = gpu::kLightPoint;
+    lamp.position = vec3(1.0f, 2.0f, 1.5f);
+    lamp.radiance = vec3(3.0f, 2.0f, 1.0f);
+    scene.lights.push_back(lamp);
+  }
+
+  if (spec.spp == 1) {
+    scene.samples = {{0.5f, 0.5f}};
+  } else {
+    for (std::uint32_t s = 0; s < spec.spp; ++s)  // a fixed grid for the test
+      scene.samples.push_back({(float(s % 2) + 0.5f) * 0.5f, (float(s / 2 % 2) + 0.5f) * 0.5f});
+  }
+
+  gpu::FrameParams& f = scene.frame;
+  const vec3 forward = glm::normalize(spec.target - spec.eye);
+  const vec3 right = glm::normalize(glm::cross(forward, spec.up));
+  f.cam_eye = spec.eye;
+  f.cam_forward = forward;
+  f.cam_right = right;
+  f.cam_up = glm::cross(right, forward);
+  f.width = spec.width;
+  f.height = spec.height;
+  f.spp = spec.spp;
+  f.max_bounces = 1;
+  f.background = vec3(0.1f, 0.2f, 0.35f);
+  f.light_count = std::uint32_t(scene.lights.size());
+  f.ambient = vec3(0.05f);
+  f.mode = spec.mode;
+  f.tan_half_vfov = std::tan(glm::radians(spec.vfov_degrees) * 0.5f);
+  f.aspect = float(spec.width) / float(spec.height);
+  f.node_count = std::uint32_t(scene.nodes.size());
+  f.tri_count = std::uint32_t(scene.tri_geom.size());
+  f.ray_epsilon = 1e-4f;
+  return scene;
+}
+
+// A wavy heightfield of 2 * side * side triangles with a real BVH: cells in
+// Morton order, split at the middle of the index range down to leaves of
+// four triangles, so that even millions of triangles trace quickly.
+PackedScene make_heightfield_scene(std::uint32_t side) {
+  SceneSpec spec;
+  spec.eye = vec3(0.0f, 2.5f, 3.0f);
+  spec.target = vec3(0.0f, 0.0f, 0.0f);
+  spec.triangles = three_triangles();
+  PackedScene scene = make_scene(spec);  // materials, lights, samples, camera
+  scene.nodes.clear();
+  scene.tri_geom.clear();
+  scene.tri_shade.clear();
+
+  auto height = [&](std::uint32_t i, std::uint32_t j) {
+    const float x = -2.0f + 4.0f * float(i) / float(side), z = -2.0f + 4.0f * float(j) / float(side);
+    return vec3(x, 0.15f * std::sin(5.0f * x) * std::cos(4.0f * z), z);
+  };
+  std::uint32_t bits = 0;
+  while ((1u << bits) < side) ++bits;
+  scene.tri_geom.reserve(std::size_t(2) * side * side);
+  for (std::uint64_t code = 0; code < (std::uint64_t(1) << (2 * bits)); ++code) {
+    std::uint32_t i = 0, j = 0;
+    for (std::uint32_t b = 0; b < bits; ++b) {
+      i |= std::uint32_t((code >> (2 * b)) & 1u) << b;
+      j |= std::uint32_t((code >> (2 * b + 1)) & 1u) << b;
+    }
+    if (i >= side || j >= side) continue;
+    const vec3 p00 = height(i, j), p10 = height(i + 1, j), p01 = height(i, j + 1),
+               p11 = height(i + 1, j + 1);
+    for (const Triangle& t : {Triangle{p00, p01, p11}, Triangle{p00, p11, p10}}) {
+      gpu::TriGeom g{};
+      g.v0 = t.a;
+      g.e1 = t.b - t.a;
+      g.e2 = t.c - t.a;
+      g.prim_id = std::uint32_t(scene.tri_geom.size());
+      scene.tri_geom.push_back(g);
+      gpu::TriShade sh{};
+      sh.n0 = sh.n1 = sh.n2 = glm::normalize(glm::cross(g.e1, g.e2));
+      scene.tri_shade.push_back(sh);
+    }
+  }
+
+  // Depth-first, middle split; a node's skip is the array length after its subtree.
+  auto build = [&](auto&& self, std::uint32_t first, std::uint32_t count) -> void {
+    const std::size_t index = scene.nodes.size();
+    scene.nodes.push_back({});
+    gpu::BvhNode node{};
+    node.bmin = vec3(1e30f);
+    node.bmax = vec3(-1e30f);
+    for (std::uint32_t k = first; k < first + count; ++k) {
+      const gpu::TriGeom& g = scene.tri_geom[k];
+      for (const vec3& p : {g.v0, g.v0 + g.e1, g.v0 + g.e2}) {
+        node.bmin = glm::min(node.bmin, p);
+        node.bmax = glm::max(node.bmax, p);
+      }
+    }
+    if (count <= 4) {
+      node.prim_first_and_count = first << gpu::kLeafCountBits | count;
+    } else {
+      self(self, first, count / 2);
+      self(self, first + count / 2, count - count / 2);
+    }
+    node.skip = std::uint32_t(scene.nodes.size());
+    scene.nodes[index] = node;
+  };
+  build(build, 0, std::uint32_t(scene.tri_geom.size()));
+  scene.frame.node_count = std::uint32_t(scene.nodes.size());
+  scene.frame.tri_count = std::uint32_t(scene.tri_geom.size());
+  return scene;
+}
+
+std::string describe(const gpu::PixelOut& p) {
+  char text[200];
+  std::snprintf(text, sizeof text, "color (%.9g %.9g %.9g) primid %u normal (%.9g %.9g %.9g) depth %.9g",
+                double(p.color.x), double(p.color.y), double(p.color.z), p.primid,
+                double(p.normal.x), double(p.normal.y), double(p.normal.z), double(p.depth));
+  return text;
+}
+
+// Bit-identical pixels, equal ray counts, and a picture with hits and misses.
+void expect_identical(const TraceResult& cpu, const TraceResult& gpu) {
+  ASSERT_EQ(gpu.width, cpu.width);
+  ASSERT_EQ(gpu.height, cpu.height);
+  ASSERT_EQ(gpu.pixels.size(), cpu.pixels.size());
+  std::size_t differing = 0, hits = 0;
+  std::string first;
+  for (std::size_t i = 0; i < cpu.pixels.size(); ++i) {
+    if (cpu.pixels[i].primid != gpu::kNoPrim) ++hits;
+    if (std::memcmp(&cpu.pixels[i], &gpu.pixels[i], sizeof(gpu::PixelOut)) == 0) continue;
+    if (differing++ == 0)
+      first = "pixel (" + std::to_string(i % cpu.width) + ", " + std::to_string(i / cpu.width) +
+              "): cpu " + describe(cpu.pixels[i]) + "; vulkan " + describe(gpu.pixels[i]);
+  }
+  EXPECT_EQ(differing, 0u) << "first difference at " << first;
+  EXPECT_EQ(gpu.rays, cpu.rays);
+  EXPECT_EQ(gpu.primary_rays, cpu.primary_rays);
+  EXPECT_GT(hits, 0u) << "the test scene should be visible";
+  EXPECT_LT(hits, cpu.pixels.size()) << "the test scene should leave some background";
+}
+
+TraceResult trace_cpu(const PackedScene& scene) {
+  CpuBackend cpu;
+  TraceOptions options;
+  options.threads = 2;
+  return cpu.trace(scene, options);
+}
+
+class VulkanBackendTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    validation_messages_ = vulkan_validation_message_count();
+    backend_ = make({});
+  }
+  void TearDown() override {
+    if (vulkan_validation_requested()) {
+      EXPECT_EQ(vulkan_validation_message_count(), validation_messages_)
+          << "the validation layer reported problems (see stderr)";
+    }
+  }
+
+  // A backend, or a skipped test where there is no Vulkan.
+  std::unique_ptr<TraceBackend> make(const VulkanBackendOptions& options) {
+    try {
+      return create_vulkan_backend(std::nullopt, options);
+    } catch (const VulkanUnavailable& e) {
+      skip_reason_ = e.what();
+      return nullptr;
+    }
+  }
+
+  void expect_matches_cpu(TraceBackend& backend, const PackedScene& scene) {
+    const TraceResult gpu = backend.trace(scene, {});
+    expect_identical(trace_cpu(scene), gpu);
+  }
+
+  std::unique_ptr<TraceBackend> backend_;
+  std::string skip_reason_;
+  std::uint64_t validation_messages_ = 0;
+};
+
+#define SKIP_WITHOUT_VULKAN() \
+  if (!backend_) GTEST_SKIP() << "no Vulkan device: " << skip_reason_
+
+TEST_F(VulkanBackendTest, MatchesCpuAtOneSample) {
+  SKIP_WITHOUT_VULKAN();
+  SceneSpec spec;
+  spec.triangles = three_triangles();
+  expect_matches_cpu(*backend_, make_scene(spec));
+}
+
+TEST_F(VulkanBackendTest, MatchesCpuAtFourSamples) {
+  SKIP_WITHOUT_VULKAN();
+  SceneSpec spec;
+  spec.triangles = three_triangles();
+  spec.spp = 4;
+  expect_matches_cpu(*backend_, make_scene(spec));
+}
+
+TEST_F(VulkanBackendTest, MatchesCpuInPrimaryMode) {
+  SKIP_WITHOUT_VULKAN();
+  SceneSpec spec;
+  spec.triangles = three_triangles();
+  spec.spp = 4;
+  spec.mode = gpu::kModePrimary;
+  expect_matches_cpu(*backend_, make_scene(spec));
+}
+
+TEST_F(VulkanBackendTest, MatchesCpuWithPointLightAndMoreTriangles) {
+  SKIP_WITHOUT_VULKAN();
+  SceneSpec spec;
+  spec.triangles = twelve_triangles();
+  spec.point_light = true;
+  spec.spp = 4;
+  expect_matches_cpu(*backend_, make_scene(spec));
+}
+
+// An odd image size puts the centre column and row exactly on the camera
+// axes: direction components of exactly zero go through the slab test.
+TEST_F(VulkanBackendTest, MatchesCpuWithAxisAlignedRays) {
+  SKIP_WITHOUT_VULKAN();
+  SceneSpec spec;
+  spec.triangles = three_triangles();
+  spec.width = 65;
+  spec.height = 49;
+  spec.eye = vec3(0.0f, 0.6f, 4.0f);
+  spec.target = vec3(0.0f, 0.6f, 0.0f);
+  expect_matches_cpu(*backend_, make_scene(spec));
+}
+
+TEST_F(VulkanBackendTest, MatchesCpuWithChunksOfTwoElements) {
+  SKIP_WITHOUT_VULKAN();
+  VulkanBackendOptions options;
+  options.chunk_shift = 1;
+  const auto backend = make(options);
+  SceneSpec spec;
+  spec.triangles = three_triangles();  // 3 nodes and 3 triangles: 2 chunks each
+  expect_matches_cpu(*backend, make_scene(spec));
+  spec.triangles = twelve_triangles();  // 7 nodes: 4 chunks; 12 triangles: 6 chunks
+  spec.point_light = true;
+  expect_matches_cpu(*backend, make_scene(spec));
+}
+
+TEST_F(VulkanBackendTest, MatchesCpuWithChunksOfOneElement) {
+  SKIP_WITHOUT_VULKAN();
+  VulkanBackendOptions options;
+  options.chunk_shift = 0;
+  const auto backend = make(options);
+  SceneSpec spec;
+  spec.triangles = three_triangles();  // every node and triangle in its own buffer
+  spec.leaf_size = 1;                  // 4 nodes
+  expect_matches_cpu(*backend, make_scene(spec));
+}
+
+TEST_F(VulkanBackendTest, ChunkShiftComesFromTheEnvironment) {
+  SKIP_WITHOUT_VULKAN();
+  const ScopedEnv env("SMOOTHRT_VK_CHUNK_SHIFT", "0");
+  const auto backend = make({});
+  SceneSpec spec;
+  spec.triangles = twelve_triangles();  // 12 triangles > 8 chunks of 1
+  EXPECT_THROW(backend->trace(make_scene(spec), {}), RuntimeError);
+}
+
+TEST_F(VulkanBackendTest, RefusesSceneLargerThanItsChunksWithAnEstimate) {
+  SKIP_WITHOUT_VULKAN();
+  VulkanBackendOptions options;
+  options.chunk_shift = 0;
+  const auto backend = make(options);
+  SceneSpec spec;
+  spec.triangles = twelve_triangles();
+  try {
+    backend->trace(make_scene(spec), {});
+    FAIL() << "expected a RuntimeError";
+  } catch (const VulkanUnavailable& e) {
+    FAIL() << "not a fallback case: " << e.what();
+  } catch (const RuntimeError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("does not fit"), std::string::npos) << message;
+    EXPECT_NE(message.find("12 triangles"), std::string::npos) << message;
+    EXPECT_NE(message.find("KiB"), std::string::npos) << message;
+  }
+}
+
+TEST_F(VulkanBackendTest, MatchesCpuWithSmallTilesAndBatches) {
+  SKIP_WITHOUT_VULKAN();
+  SceneSpec spec;
+  spec.triangles = twelve_triangles();
+  spec.point_light = true;
+  for (const std::uint32_t tile : {24u, 5u}) {  // partial tiles; slots not a multiple of 16 bytes
+    VulkanBackendOptions options;
+    options.tile_size = tile;
+    options.max_tiles_per_batch = 3;
+    const auto backend = make(options);
+    SCOPED_TRACE("tile size " + std::to_string(tile));
+    expect_matches_cpu(*backend, make_scene(spec));
+  }
+}
+
+// 5.1 million triangles: 245 MB of TriGeom, more than lavapipe's 128 MiB
+// maxStorageBufferRange, so the default chunking splits it for real.
+TEST_F(VulkanBackendTest, MatchesCpuOnFiveMillionTriangles) {
+  SKIP_WITHOUT_VULKAN();
+  const PackedScene scene = make_heightfield_scene(1600);
+  ASSERT_GT(scene.tri_geom.size() * sizeof(gpu::TriGeom), std::size_t(128) << 20);
+  expect_matches_cpu(*backend_, scene);
+}
+
+TEST_F(VulkanBackendTest, ReusesBuffersAcrossScenesOfDifferentSizes) {
+  SKIP_WITHOUT_VULKAN();
+  SceneSpec small, large;
+  small.triangles = three_triangles();
+  large.triangles = twelve_triangles();
+  large.point_light = true;
+  large.spp = 4;
+  large.width = 80;
+  expect_matches_cpu(*backend_, make_scene(small));
+  expect_matches_cpu(*backend_, make_scene(large));
+  expect_matches_cpu(*backend_, make_scene(small));
+}
+
+TEST_F(VulkanBackendTest, ReportsProgressUpToOne) {
+  SKIP_WITHOUT_VULKAN();
+  VulkanBackendOptions options;
+  options.tile_size = 8;
+  const auto backend = make(options);
+  SceneSpec spec;
+  spec.triangles = three_triangles();
+  std::vector<double> reported;
+  TraceOptions trace_options;
+  trace_options.progress = [&](double fraction) { reported.push_back(fraction); };
+  const TraceResult result = backend->trace(make_scene(spec), trace_options);
+  ASSERT_FALSE(reported.empty());
+  EXPECT_EQ(reported.back(), 1.0);
+  for (std::size_t i = 1; i < reported.size(); ++i) EXPECT_LE(reported[i - 1], reported[i]);
+  EXPECT_GT(result.trace_ms, 0.0);
+  EXPECT_GT(result.upload_ms, 0.0);
+}
+
+TEST_F(VulkanBackendTest, NamesItsDevice) {
+  SKIP_WITHOUT_VULKAN();
+  EXPECT_EQ(backend_->name(), "vulkan");
+  EXPECT_FALSE(backend_->device_name().empty());
+}
+
+TEST_F(VulkanBackendTest, RejectsDeviceIndexOutOfRange) {
+  SKIP_WITHOUT_VULKAN();
+  EXPECT_THROW(create_vulkan_backend(std::uint32_t(1000)), InputError);
+}
+
+TEST_F(VulkanBackendTest, EnumeratesTheDeviceItPicks) {
+  SKIP_WITHOUT_VULKAN();
+  const std::vector<VulkanDeviceInfo> devices = enumerate_vulkan_devices();
+  ASSERT_FALSE(devices.empty());
+  for (std::uint32_t i = 0; i < devices.size(); ++i) {
+    EXPECT_EQ(devices[i].index, i);
+    EXPECT_FALSE(devices[i].name.empty());
+    EXPECT_FALSE(devices[i].api_version.empty());
+    EXPECT_NE(std::string("discrete integrated virtual cpu other").find(devices[i].type),
+              std::string::npos);
+  }
+  const std::optional<std::uint32_t> best = pick_best_device(devices);
+  ASSERT_TRUE(best.has_value());
+  EXPECT_EQ(devices[*best].name, backend_->device_name());
+  EXPECT_TRUE(create_vulkan_backend(*best) != nullptr);
+}
+
+// The loader rescans drivers for every instance, so pointing it at no driver
+// makes this process's next instance fail the way a machine without Vulkan does.
+TEST(VulkanFallback, NoDriverMeansVulkanUnavailable) {
+  const ScopedEnv icd("VK_ICD_FILENAMES", "/nonexistent");
+  const ScopedEnv drivers("VK_DRIVER_FILES", "/nonexistent");
+  const ScopedEnv added("VK_ADD_DRIVER_FILES", nullptr);
+  EXPECT_THROW(create_vulkan_backend(std::nullopt), VulkanUnavailable);
+  EXPECT_THROW(enumerate_vulkan_devices(), VulkanUnavailable);
+}
+
+}  // namespace
+}  // namespace smoothrt
