@@ -129,23 +129,20 @@ void TracePipeline::destroy() {
 }
 
 void TracePipeline::write(const TraceDescriptors& d) const {
-  // One VkDescriptorBufferInfo per descriptor, in binding order; the vector
-  // is sized up front so the pointers below stay valid.
+  // Gather every VkDescriptorBufferInfo first, then point the writes at them
+  // (the vector must not grow once a write holds a pointer into it).
+  struct Group {
+    std::uint32_t binding;
+    VkDescriptorType type;
+    std::size_t first, count;
+  };
   std::vector<VkDescriptorBufferInfo> infos;
-  infos.reserve(1 + 3 * kMaxChunks + 5);
-  std::vector<VkWriteDescriptorSet> writes;
+  std::vector<Group> groups;
   auto add = [&](std::uint32_t binding, VkDescriptorType type, const BufferRange* ranges,
-                 std::uint32_t count) {
-    const std::size_t first = infos.size();
-    for (std::uint32_t i = 0; i < count; ++i)
+                 std::size_t count) {
+    groups.push_back({binding, type, infos.size(), count});
+    for (std::size_t i = 0; i < count; ++i)
       infos.push_back({.buffer = ranges[i].buffer, .offset = 0, .range = ranges[i].range});
-    writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                      .dstSet = set_,
-                      .dstBinding = binding,
-                      .dstArrayElement = 0,
-                      .descriptorCount = count,
-                      .descriptorType = type,
-                      .pBufferInfo = infos.data() + first});
   };
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   const VkDescriptorType dynamic = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC;
@@ -158,6 +155,16 @@ void TracePipeline::write(const TraceDescriptors& d) const {
   add(kBindingSamples, storage, &d.samples, 1);
   add(kBindingPixels, dynamic, &d.pixels, 1);
   add(kBindingRays, dynamic, &d.rays, 1);
+
+  std::vector<VkWriteDescriptorSet> writes;
+  for (const Group& g : groups)
+    writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                      .dstSet = set_,
+                      .dstBinding = g.binding,
+                      .dstArrayElement = 0,
+                      .descriptorCount = std::uint32_t(g.count),
+                      .descriptorType = g.type,
+                      .pBufferInfo = infos.data() + g.first});
   vkUpdateDescriptorSets(device_.handle(), std::uint32_t(writes.size()), writes.data(), 0,
                          nullptr);
 }

@@ -19,14 +19,6 @@ std::size_t chunks_needed(std::size_t count, std::uint32_t chunk_shift) {
   return std::size_t((count + chunk_capacity(chunk_shift) - 1) >> chunk_shift);
 }
 
-// Bytes of every buffer a scene is given, small arrays rounded up like the
-// allocations are.
-VkDeviceSize scene_bytes(const PackedScene& s) {
-  auto bytes = [](const auto& v) { return VkDeviceSize(v.size() * sizeof(v[0])); };
-  return bytes(s.nodes) + bytes(s.tri_geom) + bytes(s.tri_shade) + bytes(s.materials) +
-         bytes(s.lights) + bytes(s.samples) + sizeof(gpu::FrameParams);
-}
-
 // The largest device-local heap: where the scene buffers go.
 VkDeviceSize device_local_heap_size(const Device& device) {
   VkDeviceSize largest = 0;
@@ -38,6 +30,12 @@ VkDeviceSize device_local_heap_size(const Device& device) {
 }
 
 }  // namespace
+
+VkDeviceSize scene_upload_bytes(const PackedScene& s) {
+  auto bytes = [](const auto& v) { return VkDeviceSize(v.size() * sizeof(v[0])); };
+  return bytes(s.nodes) + bytes(s.tri_geom) + bytes(s.tri_shade) + bytes(s.materials) +
+         bytes(s.lights) + bytes(s.samples) + sizeof(gpu::FrameParams);
+}
 
 std::uint32_t max_chunk_shift(const Device& device) {
   VkDeviceSize limit = device.limits().maxStorageBufferRange;
@@ -72,7 +70,7 @@ void check_scene_consistency(const PackedScene& s) {
 SceneFootprint scene_footprint(const PackedScene& scene, const Device& device,
                                std::uint32_t chunk_shift, VkDeviceSize extra_bytes) {
   SceneFootprint footprint;
-  footprint.device_bytes = scene_bytes(scene) + extra_bytes;
+  footprint.device_bytes = scene_upload_bytes(scene) + extra_bytes;
   const std::string where = "the scene does not fit on Vulkan device '" + device.name() + "': ";
   const VkDeviceSize capacity = chunk_capacity(chunk_shift);
 

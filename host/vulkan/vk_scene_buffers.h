@@ -17,6 +17,9 @@ namespace smoothrt::vk {
 // within maxStorageBufferRange and maxMemoryAllocationSize.
 std::uint32_t max_chunk_shift(const Device& device);
 
+// Bytes of all the scene's arrays and its FrameParams.
+VkDeviceSize scene_upload_bytes(const PackedScene& scene);
+
 // Bytes of device memory a scene takes, and why it does not fit (empty when
 // it does). `extra_bytes` is what the tracer needs besides the scene.
 struct SceneFootprint {

@@ -2,6 +2,7 @@
 // uploads the scene and runs the tiles. The pieces live in vk_*.cpp.
 #include "vulkan/vulkan_backend.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 
@@ -88,7 +89,11 @@ class VulkanBackend final : public TraceBackend {
     if (!footprint.problem.empty()) throw RuntimeError(footprint.problem);
 
     const auto upload_start = Clock::now();
-    vk::ensure_buffer(staging_, device_, kStagingBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+    // Staging big enough for the whole upload, up to kStagingBytes (fresh
+    // pages are costly to touch the first time).
+    const VkDeviceSize staging_bytes =
+        std::min(kStagingBytes, vk::align_up(vk::scene_upload_bytes(scene), VkDeviceSize(1) << 20));
+    vk::ensure_buffer(staging_, device_, staging_bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                       vk::MemoryUse::kUpload, "staging");
     scene_.upload(scene, staging_);
     vk::TraceDescriptors descriptors;
