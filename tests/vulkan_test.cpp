@@ -506,7 +506,10 @@ TEST_F(VulkanBackendTest, EnumeratesTheDeviceItPicks) {
 
 // The loader rescans drivers for every instance, so pointing it at no driver
 // makes this process's next instance fail the way a machine without Vulkan does.
+// Validation is off here: the loader's "Found no drivers!" is expected, and
+// would otherwise reach stderr as a debug-utils error.
 TEST(VulkanFallback, NoDriverMeansVulkanUnavailable) {
+  const ScopedEnv validation("SMOOTHRT_VALIDATION", nullptr);
   const ScopedEnv icd("VK_ICD_FILENAMES", "/nonexistent");
   const ScopedEnv drivers("VK_DRIVER_FILES", "/nonexistent");
   const ScopedEnv added("VK_ADD_DRIVER_FILES", nullptr);
