@@ -25,7 +25,9 @@ find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
 # on the compiler's mood either.
 add_compile_options(-ffp-contract=off -fno-fast-math)
 if(SMOOTHRT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # -O1 -g1: the usual sanitizer trade, and it keeps CI's compile time down.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 # -Wrestrict is off: GCC 12 reports false positives inside std::string's
@@ -118,6 +120,33 @@ add_dependencies(smoothrt_tests smoothrt)
 include(GoogleTest)
 gtest_discover_tests(smoothrt_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Conformance on whatever Vulkan device the machine has (lavapipe in CI): the
+# whole suite, once plainly, once under the validation layer (which must
+# print nothing), and once with buffers forced into 8192-element chunks so
+# the split path is exercised on a small scene.
+if(SMOOTHRT_VULKAN)
+  file(GLOB SMOOTHRT_CONFORMANCE_SCENES CONFIGURE_DEPENDS scenes/conformance/*.json)
+  add_test(NAME conformance.suite
+    COMMAND smoothrt conform ${SMOOTHRT_CONFORMANCE_SCENES} --quiet
+            --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform)
+  add_test(NAME conformance.validation_layer
+    COMMAND smoothrt conform ${SMOOTHRT_CONFORMANCE_SCENES} --quiet
+            --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-validation)
+  set_tests_properties(conformance.validation_layer PROPERTIES
+    ENVIRONMENT "SMOOTHRT_VALIDATION=1"
+    FAIL_REGULAR_EXPRESSION "smoothrt: Vulkan |VUID")
+  add_test(NAME conformance.split_buffers
+    COMMAND smoothrt conform ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/quad_auto.json
+            ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/spp4_shadows_two_bounces.json --quiet
+            --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-split)
+  set_tests_properties(conformance.split_buffers PROPERTIES ENVIRONMENT "SMOOTHRT_VK_CHUNK_SHIFT=13")
+  add_test(NAME vulkan_tests.validation_layer
+    COMMAND smoothrt_tests --gtest_filter=Vulkan*)
+  set_tests_properties(vulkan_tests.validation_layer PROPERTIES
+    ENVIRONMENT "SMOOTHRT_VALIDATION=1"
+    FAIL_REGULAR_EXPRESSION "smoothrt: Vulkan |VUID")
+endif()
 
 # --- micro-benchmarks (not part of ctest) -----------------------------------
 if(SMOOTHRT_BENCHMARKS)

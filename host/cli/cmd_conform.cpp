@@ -12,6 +12,9 @@
 #include "render/conformance.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#ifdef SMOOTHRT_HAVE_VULKAN
+#include "vulkan/vulkan_backend.h"
+#endif
 
 namespace smoothrt::cli {
 
@@ -78,6 +81,11 @@ void add_conform_command(CLI::App& app) {
                   passed ? "" : (base + ".diff.png").c_str());
     }
     std::fflush(stdout);
+#ifdef SMOOTHRT_HAVE_VULKAN
+    if (vulkan_validation_requested() && vulkan_validation_message_count() > 0)
+      throw RuntimeError("the Vulkan validation layer reported " +
+                         std::to_string(vulkan_validation_message_count()) + " message(s)");
+#endif
     if (!all_passed) throw RuntimeError("conformance failed");
   });
 }
