@@ -11,6 +11,7 @@ endif()
 option(SMOOTHRT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SMOOTHRT_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(SMOOTHRT_VULKAN "Build the Vulkan compute backend" ON)
+option(SMOOTHRT_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang; ASan + UBSan)" OFF)
 
 find_package(glm REQUIRED)
 find_package(tinyobjloader REQUIRED)
@@ -30,9 +31,20 @@ if(SMOOTHRT_SANITIZE)
                       -fno-sanitize-recover=all -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(SMOOTHRT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SMOOTHRT_FUZZ needs clang (libFuzzer): CXX=clang++-14 cmake ...")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -O1 -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 # -Wrestrict is off: GCC 12 reports false positives inside std::string's
 # operator+ at -O2 and above (GCC bug 105329).
-set(SMOOTHRT_WARNINGS -Wall -Wextra -Werror -Wdouble-promotion -Wno-restrict)
+set(SMOOTHRT_WARNINGS -Wall -Wextra -Werror -Wdouble-promotion)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND SMOOTHRT_WARNINGS -Wno-restrict)
+endif()
 
 # --- core library: everything before "trace", plus the CPU reference -------
 file(GLOB SMOOTHRT_CORE_SOURCES CONFIGURE_DEPENDS
@@ -57,6 +69,12 @@ target_link_libraries(smoothrt_core PUBLIC glm::glm tinyobjloader::tinyobjloader
 add_library(smoothrt_thirdparty STATIC host/thirdparty/stb_impl.cc)
 target_include_directories(smoothrt_thirdparty SYSTEM PUBLIC ${STB_INCLUDE_DIR})
 target_link_libraries(smoothrt_core PUBLIC smoothrt_thirdparty)
+
+# A fuzzing build is the core library and the fuzzers, nothing else.
+if(SMOOTHRT_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 # --- Vulkan backend ---------------------------------------------------------
 if(SMOOTHRT_VULKAN)
@@ -94,7 +112,17 @@ endif()
 
 # --- command-line program ---------------------------------------------------
 file(GLOB SMOOTHRT_CLI_SOURCES CONFIGURE_DEPENDS host/cli/*.cpp)
+list(REMOVE_ITEM SMOOTHRT_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/host/cli/embree_compare.cpp)
 add_executable(smoothrt ${SMOOTHRT_CLI_SOURCES})
+# `smoothrt bench` against Embree on the same triangles and rays (Debian's
+# libembree-dev 3.13.5); off by default, never needed to build or test.
+option(SMOOTHRT_EMBREE "Compare with Embree in smoothrt bench" OFF)
+if(SMOOTHRT_EMBREE)
+  find_package(embree 3 REQUIRED)
+  target_sources(smoothrt PRIVATE host/cli/embree_compare.cpp)
+  target_link_libraries(smoothrt PRIVATE embree)
+  target_compile_definitions(smoothrt PRIVATE SMOOTHRT_HAVE_EMBREE=1)
+endif()
 target_compile_options(smoothrt PRIVATE ${SMOOTHRT_WARNINGS})
 target_link_libraries(smoothrt PRIVATE smoothrt_core CLI11::CLI11)
 if(SMOOTHRT_VULKAN)
@@ -117,6 +145,8 @@ target_compile_definitions(smoothrt_tests PRIVATE
   SMOOTHRT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   SMOOTHRT_BINARY="$<TARGET_FILE:smoothrt>")
 add_dependencies(smoothrt_tests smoothrt)
+# The fuzz targets replayed over their corpus: fuzz_replay.obj, fuzz_replay.scene.
+add_subdirectory(tests/fuzz)
 include(GoogleTest)
 gtest_discover_tests(smoothrt_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -10,6 +10,9 @@
 #include "render/render_stats.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#ifdef SMOOTHRT_HAVE_EMBREE
+#include "cli/embree_compare.h"
+#endif
 
 namespace smoothrt::cli {
 namespace {
@@ -94,6 +97,23 @@ void add_bench_command(CLI::App& app) {
                     stats.tessellate_ms, stats.bvh_build_ms, full.upload_ms, full.trace_ms,
                     j["primary_mrays_per_s"].get<double>(), j["mrays_per_s"].get<double>());
         std::fflush(stdout);
+#ifdef SMOOTHRT_HAVE_EMBREE
+        if (backend->name() == "cpu") {
+          const EmbreeFigures e = run_embree_comparison(primary, args->threads, args->repeat);
+          const double our_rate = j["primary_mrays_per_s"].get<double>();
+          std::printf("%-22s %-7s build %.1f ms (ours %.1f ms: %.2fx), primary %.2f Mrays/s "
+                      "(ours %.2f: %.2fx of Embree), same hit on %.3f%% of rays\n",
+                      "", "embree", e.build_ms, stats.bvh_build_ms,
+                      stats.bvh_build_ms / e.build_ms, e.mrays_per_s, our_rate,
+                      our_rate / e.mrays_per_s, 100.0 * e.hit_agreement);
+          j["embree_build_ms"] = e.build_ms;
+          j["embree_trace_ms"] = e.trace_ms;
+          j["embree_primary_mrays_per_s"] = e.mrays_per_s;
+          j["embree_hit_agreement"] = e.hit_agreement;
+          j["ratio_trace_ours_over_embree"] = our_rate / e.mrays_per_s;
+          j["ratio_build_ours_over_embree"] = stats.bvh_build_ms / e.build_ms;
+        }
+#endif
         runs.push_back(j);
       }
     }

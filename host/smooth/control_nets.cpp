@@ -7,17 +7,16 @@
 namespace smoothrt {
 namespace {
 
-// Cubic Bernstein basis at u.
-std::array<double, 4> bernstein3(double u) {
-  const double v = 1.0 - u;
-  return {v * v * v, 3.0 * u * v * v, 3.0 * u * u * v, u * u * u};
-}
-
 bool patch_has_quad(const PatchMesh& pm, const HalfEdgeMesh& topo, std::uint32_t h) {
   return pm.patch_size(topo.half_edges[h].face) == 4;
 }
 
 }  // namespace
+
+std::array<double, 4> bernstein3(double u) {
+  const double v = 1.0 - u;
+  return {v * v * v, 3.0 * u * v * v, 3.0 * u * u * v, u * u * u};
+}
 
 glm::dvec3 quad_edge_handle(const glm::dvec3& pa, const SmartEdge& edge, double tangent_scale) {
   return pa + edge.tangent * (edge.length * tangent_scale);
@@ -146,15 +145,24 @@ ControlNets build_control_nets(const PatchMesh& pm, const HalfEdgeMesh& topo,
   return nets;
 }
 
-glm::dvec3 evaluate_position(const QuadPatch& q, double s, double t) {
-  const auto bs = bernstein3(s), bt = bernstein3(t);
-  glm::dvec3 p(0.0);
+std::array<glm::dvec3, 4> quad_columns(const QuadPatch& q, const std::array<double, 4>& bt) {
+  std::array<glm::dvec3, 4> columns;
   for (int i = 0; i < 4; ++i) {
     glm::dvec3 column(0.0);
     for (int j = 0; j < 4; ++j) column += bt[j] * q.c[i][j];
-    p += bs[i] * column;
+    columns[i] = column;
   }
+  return columns;
+}
+
+glm::dvec3 quad_point(const std::array<glm::dvec3, 4>& columns, const std::array<double, 4>& bs) {
+  glm::dvec3 p(0.0);
+  for (int i = 0; i < 4; ++i) p += bs[i] * columns[i];
   return p;
+}
+
+glm::dvec3 evaluate_position(const QuadPatch& q, double s, double t) {
+  return quad_point(quad_columns(q, bernstein3(t)), bernstein3(s));
 }
 
 glm::dvec3 evaluate_normal(const QuadPatch& q, double s, double t) {

@@ -57,6 +57,14 @@ ControlNets build_control_nets(const PatchMesh& patches, const HalfEdgeMesh& top
                                const SmartEdges& smart_edges,
                                const std::vector<EdgeCurve>& curves, double tangent_scale);
 
+// Cubic Bernstein basis B_0..B_3 at u.
+std::array<double, 4> bernstein3(double u);
+
+// A quad patch evaluated in two steps, so a row of samples at one t shares
+// the first: the four column points sum_j B_j(t) c[i][j], then sum_i B_i(s) col[i].
+std::array<glm::dvec3, 4> quad_columns(const QuadPatch& q, const std::array<double, 4>& bt);
+glm::dvec3 quad_point(const std::array<glm::dvec3, 4>& columns, const std::array<double, 4>& bs);
+
 // Point and unnormalised shading normal on a patch.
 glm::dvec3 evaluate_position(const QuadPatch& q, double s, double t);
 glm::dvec3 evaluate_normal(const QuadPatch& q, double s, double t);

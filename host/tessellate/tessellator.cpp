@@ -24,9 +24,12 @@ class LatticeIds {
 
 class Tessellator {
  public:
-  Tessellator(const SmoothSurface& s, std::uint32_t level) : s_(s), L_(level), ids_(level) {}
+  Tessellator(const SmoothSurface& s, std::uint32_t level) : s_(s), L_(level), ids_(level) {
+    for (std::uint32_t k = 0; k <= L_; ++k) basis_.push_back(bernstein3(double(k) / double(L_)));
+  }
 
   TriMesh run() {
+    reserve();
     emit_corners();
     emit_edges();
     for (std::uint32_t f = 0; f < s_.patches.patch_count(); ++f) {
@@ -39,6 +42,20 @@ class Tessellator {
   }
 
  private:
+  // Every vector gets its final size up front: no reallocation while emitting.
+  void reserve() {
+    std::size_t vertices = s_.patches.positions.size() + s_.curves.size() * (L_ - 1);
+    std::size_t triangles = 0;
+    for (std::uint32_t f = 0; f < s_.patches.patch_count(); ++f) {
+      const bool quad = s_.patches.patch_size(f) == 4;
+      vertices += quad ? std::size_t(L_ - 1) * (L_ - 1) : std::size_t(L_ - 1) * (L_ - 2) / 2;
+      triangles += (quad ? 2u : 1u) * std::size_t(L_) * L_;
+    }
+    out_.positions.reserve(vertices);
+    out_.normals.reserve(vertices);
+    out_.triangles.reserve(triangles);
+  }
+
   std::uint32_t add_vertex(const glm::dvec3& p, const glm::vec3& n) {
     out_.positions.emplace_back(p);
     out_.normals.push_back(n);
@@ -77,7 +94,9 @@ class Tessellator {
   void emit_quad(std::uint32_t f) {
     const QuadPatch& q = s_.nets.quads[s_.nets.patch_slot[f]];
     const glm::dvec3 fallback = q.corner_normals[0];
-    for (std::uint32_t j = 0; j <= L_; ++j)
+    for (std::uint32_t j = 0; j <= L_; ++j) {
+      // One row shares its t: the column points are summed once per row.
+      const auto columns = quad_columns(q, basis_[j]);
       for (std::uint32_t i = 0; i <= L_; ++i) {
         std::uint32_t id;
         if (j == 0) id = edge_sample(f, 0, i);
@@ -86,10 +105,12 @@ class Tessellator {
         else if (i == 0) id = edge_sample(f, 3, L_ - j);
         else {
           const double s = double(i) / L_, t = double(j) / L_;
-          id = add_vertex(evaluate_position(q, s, t), unit_normal(evaluate_normal(q, s, t), fallback));
+          id = add_vertex(quad_point(columns, basis_[i]),
+                          unit_normal(evaluate_normal(q, s, t), fallback));
         }
         ids_.at(i, j) = id;
       }
+    }
     for (std::uint32_t j = 0; j < L_; ++j)
       for (std::uint32_t i = 0; i < L_; ++i) {
         const std::uint32_t a = ids_.at(i, j), b = ids_.at(i + 1, j), c = ids_.at(i + 1, j + 1),
@@ -126,6 +147,7 @@ class Tessellator {
   const SmoothSurface& s_;
   const std::uint32_t L_;
   LatticeIds ids_;
+  std::vector<std::array<double, 4>> basis_;  // bernstein3(k / L), k = 0..L
   TriMesh out_;
   std::vector<std::uint32_t> corner_id_;
   std::uint32_t edge_base_ = 0;
