@@ -18,9 +18,12 @@ struct BvhBuildOptions {
   std::uint32_t max_leaf_size = 4;
   float traversal_cost = 1.0f;     // Ct: one box test
   float intersection_cost = 1.0f;  // Ci: one primitive test
-  // Worker threads for the subtrees below the top levels; 0 means one per
-  // hardware thread. The tree is bit-identical for every value.
-  std::uint32_t threads = 0;
+  // Worker threads for the subtrees below the top levels (of at most 16K
+  // primitives); 0 means one per hardware thread. The tree is bit-identical
+  // for every value. One by default: on the shared two-core development
+  // machine two threads were no faster, and they cost extra CPU for the
+  // scratch copy.
+  std::uint32_t threads = 1;
 };
 
 // One node of the canonical tree. `count` tells which half of the fields
