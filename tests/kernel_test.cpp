@@ -4,6 +4,7 @@
 #include <random>
 
 #include "cpu_ref/kernel_prelude.h"
+#include "bvh/bvh_ordered.h"
 #include "scene/scene_builder.h"
 
 namespace smoothrt {
@@ -170,6 +171,21 @@ TEST(Kernel, CameraFollowsTheSpecFormula) {
   EXPECT_NEAR(r.dir.x, expected.x, 1e-7f);
   EXPECT_NEAR(r.dir.y, expected.y, 1e-7f);
   EXPECT_NEAR(r.dir.z, expected.z, 1e-7f);
+}
+
+TEST(Kernel, PicksTheBvhCopyTheHostOrderedForTheRaysDirection) {
+  PackedScene s = scene_of({Tri{glm::vec3(0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)}});
+  s.frame.bvh_orders = kBvhOrders;
+  s.frame.node_count = 10;
+  const auto ctx = context_of(s);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  for (int k = 0; k < 1000; ++k) {
+    const glm::vec3 d(u(rng), u(rng), u(rng));
+    EXPECT_EQ(kernel::bvh_base(ctx, d), 10u * bvh_order_of(d));
+  }
+  s.frame.bvh_orders = 1;
+  EXPECT_EQ(kernel::bvh_base(context_of(s), glm::vec3(0, 0, -1)), 0u);
 }
 
 TEST(Kernel, IntegerPowerIsExactForSmallCases) {

@@ -8,6 +8,7 @@
 #include "cli/progress.h"
 #include "cli/scene_input.h"
 #include "render/aov.h"
+#include "render/overlay.h"
 #include "render/render_stats.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -17,6 +18,7 @@ namespace smoothrt::cli {
 void add_render_command(CLI::App& app) {
   struct Args {
     std::string input, output = "out.png", backend = "auto", aov = "color", stats;
+    std::string overlay = "none";
     std::optional<std::uint32_t> device;
     unsigned threads = 0;
     SceneCliOptions scene;
@@ -32,6 +34,10 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--device", args->device, "Vulkan device index (see `smoothrt devices`)");
   cmd->add_option("--aov", args->aov, "color | depth | normal | primid (default color)")
       ->check(CLI::IsMember({"color", "depth", "normal", "primid"}));
+  cmd->add_option("--overlay", args->overlay,
+                  "none | edges | control: draw the input polygon edges or the control nets "
+                  "over the colour image, hidden lines hidden (default none)")
+      ->check(CLI::IsMember({"none", "edges", "control"}));
   cmd->add_option("--threads", args->threads, "CPU threads (default: all cores)");
   cmd->add_option("--stats", args->stats, "write the render statistics as JSON");
   add_scene_options(*cmd, args->scene);
@@ -39,6 +45,10 @@ void add_render_command(CLI::App& app) {
   cmd->callback([args] {
     const auto start = std::chrono::steady_clock::now();
     const Aov aov = *parse_aov(args->aov);
+    const OverlayKind overlay = *parse_overlay(args->overlay);
+    if (overlay != OverlayKind::None && aov != Aov::Color)
+      throw InputError("--overlay draws over the colour image; it cannot go with --aov " +
+                       args->aov);
     check_output_path(args->output);
     if (!args->stats.empty()) check_output_path(args->stats);
     std::unique_ptr<TraceBackend> backend =
@@ -46,7 +56,9 @@ void add_render_command(CLI::App& app) {
 
     const SceneDesc desc = load_scene_input(args->input);
     SceneStats stats;
-    const PackedScene scene = build_scene(desc, args->scene.overrides(aov != Aov::Color), stats);
+    SceneOverrides overrides = args->scene.overrides(aov != Aov::Color);
+    overrides.overlay = overlay;
+    const PackedScene scene = build_scene(desc, overrides, stats);
     if (!args->quiet)
       for (const std::string& w : stats.warnings) std::cerr << "smoothrt: warning: " << w << "\n";
 
@@ -54,7 +66,12 @@ void add_render_command(CLI::App& app) {
     TraceOptions options;
     options.threads = args->threads;
     if (bar.enabled()) options.progress = [&bar](double f) { bar.update(f); };
-    const TraceResult result = backend->trace(scene, options);
+    TraceResult result = backend->trace(scene, options);
+    if (overlay != OverlayKind::None) {
+      const std::vector<glm::vec3> shown = draw_overlay(result, scene.frame, stats.overlay_lines,
+                                                        default_overlay_style(overlay));
+      for (std::size_t i = 0; i < shown.size(); ++i) result.pixels[i].color = shown[i];
+    }
     write_file_atomically(args->output, encode_aov(result, aov, args->output));
 
     const double total_ms =

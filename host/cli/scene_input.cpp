@@ -35,6 +35,10 @@ void add_scene_options(CLI::App& cmd, SceneCliOptions& o) {
   cmd.add_option("--normal-weighting", o.normal_weighting, "uniform | area | angle")
       ->check(CLI::IsMember({"uniform", "area", "angle"}));
   cmd.add_flag("--no-weld", o.no_weld, "keep vertices at equal positions apart");
+  cmd.add_option("--bvh", o.bvh,
+                 "ordered (six near-first copies, faster) | plain (one copy, 1/6 the nodes); "
+                 "default ordered unless too large")
+      ->check(CLI::IsMember({"ordered", "plain"}));
 }
 
 SceneOverrides SceneCliOptions::overrides(bool primary_only) const {
@@ -47,6 +51,7 @@ SceneOverrides SceneCliOptions::overrides(bool primary_only) const {
   out.weighting = parse_normal_weighting(normal_weighting).value_or(NormalWeighting::Uniform);
   out.no_weld = no_weld;
   out.primary_only = primary_only;
+  if (bvh) out.ordered_bvh = *bvh == "ordered";
   return out;
 }
 

@@ -20,6 +20,7 @@ struct SceneCliOptions {
   std::optional<std::uint32_t> width, height, spp, level;
   std::optional<std::string> smoothing;
   std::string normal_weighting = "uniform";
+  std::optional<std::string> bvh;
   bool no_weld = false;
   SceneOverrides overrides(bool primary_only) const;
 };

@@ -104,10 +104,10 @@ struct FrameParams {
   uint mode;             // offset  92: kModeColor / kModePrimary
   float tan_half_vfov;   // offset  96
   float aspect;          // offset 100: width / height
-  uint node_count;       // offset 104
+  uint node_count;       // offset 104: nodes in one depth-first copy of the BVH
   uint tri_count;        // offset 108
   float ray_epsilon;     // offset 112: secondary-ray offset, scaled to the scene
-  uint pad0;             // offset 116
+  uint bvh_orders;       // offset 116: 1 (one copy) or 6 (one per dominant ray direction)
   uint pad1;             // offset 120
   uint pad2;             // offset 124
 };                       // total 128 bytes
@@ -149,7 +149,8 @@ static_assert(sizeof(FrameParams) == 128 && offsetof(FrameParams, width) == 12 &
               offsetof(FrameParams, ambient) == 80 && offsetof(FrameParams, mode) == 92 &&
               offsetof(FrameParams, tan_half_vfov) == 96 && offsetof(FrameParams, aspect) == 100 &&
               offsetof(FrameParams, node_count) == 104 && offsetof(FrameParams, tri_count) == 108 &&
-              offsetof(FrameParams, ray_epsilon) == 112);
+              offsetof(FrameParams, ray_epsilon) == 112 &&
+              offsetof(FrameParams, bvh_orders) == 116);
 static_assert(sizeof(PixelOut) == 32 && offsetof(PixelOut, primid) == 12 &&
               offsetof(PixelOut, normal) == 16 && offsetof(PixelOut, depth) == 28);
 static_assert(sizeof(TileParams) == 16);

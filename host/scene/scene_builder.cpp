@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "bvh/bvh_builder.h"
 #include "bvh/bvh_flatten.h"
+#include "bvh/bvh_ordered.h"
 #include "scene/camera_setup.h"
 #include "tessellate/surface_pipeline.h"
 #include "tessellate/tessellator.h"
@@ -18,6 +20,7 @@ namespace smoothrt {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
 
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -50,12 +53,14 @@ struct WorldTriangles {
 void add_object(WorldTriangles& world, const TriMesh& mesh, const glm::mat4& transform,
                 std::uint32_t material, std::uint32_t object) {
   const bool identity = transform == glm::mat4(1.0f);
-  const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(transform));
+  // In double: a scale of 1e-30 (bringing a huge mesh into range) has a
+  // determinant of 1e-90 and would turn every normal into NaN in float.
+  const glm::dmat3 normal_matrix = glm::inverseTranspose(glm::dmat3(glm::mat3(transform)));
   auto place = [&](const glm::vec3& p) {
     return identity ? p : glm::vec3(transform * glm::vec4(p, 1.0f));
   };
   auto orient = [&](const glm::vec3& n) {
-    return identity ? n : glm::normalize(normal_matrix * n);
+    return identity ? n : glm::vec3(glm::normalize(normal_matrix * glm::dvec3(n)));
   };
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const glm::uvec3 v = mesh.triangles[t], ni = mesh.normal_index(t);
@@ -67,6 +72,19 @@ void add_object(WorldTriangles& world, const TriMesh& mesh, const glm::mat4& tra
     }
     world.add(p, n, static_cast<std::uint32_t>(t), material, object);
   }
+}
+
+// One object's overlay lines, placed in the world exactly like its triangles.
+void add_overlay_lines(std::vector<Segment>& out, const SurfaceResult& surface, OverlayKind kind,
+                       std::uint32_t level, const glm::mat4& transform) {
+  const SmoothSurface* smooth = surface.surface ? &*surface.surface : nullptr;
+  std::vector<Segment> lines = kind == OverlayKind::Control && smooth
+                                   ? control_net_lines(smooth->nets)
+                                   : input_edge_lines(surface.input, smooth, level);
+  if (transform != glm::mat4(1.0f))
+    for (Segment& s : lines)
+      for (glm::vec3& p : s) p = glm::vec3(transform * glm::vec4(p, 1.0f));
+  out.insert(out.end(), lines.begin(), lines.end());
 }
 
 void add_floor(WorldTriangles& world, const FloorDesc& floor, std::uint32_t object) {
@@ -83,6 +101,29 @@ void add_floor(WorldTriangles& world, const FloorDesc& floor, std::uint32_t obje
   const glm::vec3 t0[3] = {c[0], c[1], c[2]}, t1[3] = {c[0], c[2], c[3]};
   world.add(t0, up, 0, floor.material, object);
   world.add(t1, up, 1, floor.material, object);
+}
+
+// The sizes the single-precision kernel traces faithfully. Moeller-Trumbore's
+// t multiplies three lengths (two edges and the ray origin's offset), so a
+// scene reaching much beyond 1e10 from the origin overflows float, and one
+// smaller than 1e-9 across underflows it: either would render as empty.
+constexpr double kMaxSceneReach = 1e10;
+constexpr double kMinSceneSize = 1e-9;
+
+void check_traceable_size(const Aabb& bounds, const std::string& source) {
+  if (bounds.empty()) return;
+  const glm::dvec3 lo(bounds.lo), hi(bounds.hi);
+  const double size = glm::length(hi - lo);
+  const double reach = std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z),
+                                 std::abs(hi.x), std::abs(hi.y), std::abs(hi.z), size});
+  if (reach <= kMaxSceneReach && size >= kMinSceneSize) return;
+  char what[256];
+  std::snprintf(what, sizeof what,
+                "the objects are %.3g units across and reach %.3g from the origin; "
+                "single precision traces scenes between %g and %g units: "
+                "scale them with the object's \"transform\"",
+                size, reach, kMinSceneSize, kMaxSceneReach);
+  throw InputError(source, 0, what);
 }
 
 gpu::Material pack_material(const MaterialDesc& m) {
@@ -117,7 +158,8 @@ LightDesc default_key_light() {
 }  // namespace
 
 void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
-                   std::vector<gpu::TriShade> shade, SceneStats& stats) {
+                   std::vector<gpu::TriShade> shade, SceneStats& stats,
+                   std::optional<bool> ordered_bvh) {
   auto start = Clock::now();
   std::vector<Aabb> bounds(geom.size());
   for (std::size_t t = 0; t < geom.size(); ++t) {
@@ -127,7 +169,12 @@ void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
     bounds[t].grow(g.v0 + g.e2);
   }
   const BvhTree tree = build_bvh(bounds);
-  FlatBvh flat = flatten_depth_first(tree);
+  // Six near-first copies when they fit comfortably (Vulkan binds at most
+  // 8 chunks of 2^21 nodes on lavapipe); one plain copy otherwise.
+  const bool ordered =
+      ordered_bvh.value_or(tree.nodes.size() * kBvhOrders <= kMaxOrderedBvhNodes);
+  FlatBvh flat = ordered ? flatten_ordered(tree) : flatten_depth_first(tree);
+  scene.frame.bvh_orders = ordered ? kBvhOrders : 1u;
   stats.bvh_build_ms = ms_since(start);
   stats.sah_cost = sah_cost(tree);
   scene.nodes = std::move(flat.nodes);
@@ -139,7 +186,8 @@ void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
   }
   stats.triangles = scene.tri_geom.size();
   stats.bvh_nodes = scene.nodes.size();
-  scene.frame.node_count = static_cast<std::uint32_t>(scene.nodes.size());
+  scene.frame.node_count =
+      static_cast<std::uint32_t>(scene.nodes.size() / std::max(scene.frame.bvh_orders, 1u));
   scene.frame.tri_count = static_cast<std::uint32_t>(scene.tri_geom.size());
 }
 
@@ -166,6 +214,7 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
     options.smooth.mode = overrides.smoothing.value_or(object.smoothing.value_or(SmoothingMode::Auto));
     options.smooth.weighting = overrides.weighting;
     options.weld = object.weld && !overrides.no_weld;
+    options.keep_surface = overrides.overlay != OverlayKind::None;
     SurfaceResult surface;
     try {
       surface = object.mesh_text.empty()
@@ -184,10 +233,15 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
     stats.tessellate_ms += surface.timings.tessellate_ms;
     add_object(world, surface.mesh, object.transform, object.material,
                static_cast<std::uint32_t>(i));
+    if (options.keep_surface)
+      add_overlay_lines(stats.overlay_lines, surface, overrides.overlay, options.level,
+                        object.transform);
   }
+  check_traceable_size(world.object_bounds, desc.source);
   if (desc.floor) add_floor(world, *desc.floor, static_cast<std::uint32_t>(desc.objects.size()));
 
-  pack_geometry(scene, std::move(world.geom), std::move(world.shade), stats);
+  pack_geometry(scene, std::move(world.geom), std::move(world.shade), stats,
+                overrides.ordered_bvh);
 
   // Materials, lights, camera and samples.
   for (const MaterialDesc& m : desc.materials) scene.materials.push_back(pack_material(m));
@@ -207,7 +261,8 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
                                 : std::max({std::abs(b.lo.x), std::abs(b.lo.y), std::abs(b.lo.z),
                                             std::abs(b.hi.x), std::abs(b.hi.y), std::abs(b.hi.z),
                                             glm::length(b.extent())});
-  frame.ray_epsilon = std::max(scale * 2e-5f, 1e-6f);
+  // (Relative only: an absolute floor would be the whole object for a tiny one.)
+  frame.ray_epsilon = scale * 2e-5f;
   scene.samples = sample_offsets(frame.spp);
   return scene;
 }

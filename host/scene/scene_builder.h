@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bvh/aabb.h"
+#include "render/overlay.h"
 #include "render/packed_scene.h"
 #include "scene/scene_desc.h"
 #include "smooth/smoothing_options.h"
@@ -22,6 +23,10 @@ struct SceneOverrides {
   NormalWeighting weighting = NormalWeighting::Uniform;
   bool no_weld = false;
   bool primary_only = false;  // AOV renders: primary rays only
+  // BVH layout: six near-first copies (ordered) or one (plain); default
+  // ordered unless the copies would pass kMaxOrderedBvhNodes.
+  std::optional<bool> ordered_bvh;
+  OverlayKind overlay = OverlayKind::None;  // which SceneStats::overlay_lines to collect
 };
 
 struct SceneStats {
@@ -31,12 +36,19 @@ struct SceneStats {
   double sah_cost = 0.0;
   double load_ms = 0.0, smooth_ms = 0.0, tessellate_ms = 0.0, bvh_build_ms = 0.0;
   std::vector<std::string> warnings;  // "mesh.obj: what", one per tolerated problem
+  // World space, only when SceneOverrides::overlay asks: every object's input
+  // edges or control nets (a flat object's control net is its polygons).
+  std::vector<Segment> overlay_lines;
 };
+
+// Above this many nodes in all six ordered copies, the BVH is stored once.
+inline constexpr std::size_t kMaxOrderedBvhNodes = std::size_t(12) << 20;
 
 // Builds the BVH over world-space triangles and stores them in its leaf
 // order: the last step of build_scene, open to tests.
 void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
-                   std::vector<gpu::TriShade> shade, SceneStats& stats);
+                   std::vector<gpu::TriShade> shade, SceneStats& stats,
+                   std::optional<bool> ordered_bvh = std::nullopt);
 
 PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
                         SceneStats& stats);

@@ -45,7 +45,8 @@ void check_level(std::uint32_t level) {
 }
 
 TriMesh build_surface(const PolyMesh& mesh, const SurfaceOptions& options,
-                      MeshDiagnostics& diagnostics, SurfaceTimings* timings) {
+                      MeshDiagnostics& diagnostics, SurfaceTimings* timings,
+                      std::optional<SmoothSurface>* surface_out) {
   check_level(options.level);
   auto start = Clock::now();
   const HalfEdgeMesh topology = analyse_input_topology(mesh, diagnostics);
@@ -55,10 +56,11 @@ TriMesh build_surface(const PolyMesh& mesh, const SurfaceOptions& options,
     start = Clock::now();
     out = tessellate_flat(mesh, topology);
   } else {
-    const SmoothSurface surface = build_smooth_surface(mesh, topology, options.smooth);
+    SmoothSurface surface = build_smooth_surface(mesh, topology, options.smooth);
     if (timings) timings->smooth_ms = ms_since(start);
     start = Clock::now();
     out = tessellate(surface, options.level);
+    if (surface_out) *surface_out = std::move(surface);
   }
   if (timings) timings->tessellate_ms = ms_since(start);
   return out;
@@ -78,7 +80,9 @@ SurfaceResult build_surface_with(const std::string& path, const SurfaceOptions& 
   result.input_faces = loaded.mesh.face_count();
   check_memory_budget(predicted_triangle_count(loaded.mesh, options.smooth.mode, options.level),
                       path);
-  result.mesh = build_surface(loaded.mesh, options, result.diagnostics, &result.timings);
+  result.mesh = build_surface(loaded.mesh, options, result.diagnostics, &result.timings,
+                              options.keep_surface ? &result.surface : nullptr);
+  if (options.keep_surface) result.input = std::move(loaded.mesh);
   return result;
 }
 

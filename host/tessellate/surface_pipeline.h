@@ -3,10 +3,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "mesh/obj_loader.h"
 #include "scene/scene_desc.h"
+#include "smooth/smooth_surface.h"
 #include "smooth/smoothing_options.h"
 #include "tessellate/tri_mesh.h"
 
@@ -16,6 +18,7 @@ struct SurfaceOptions {
   SmoothOptions smooth;
   std::uint32_t level = kDefaultLevel;
   bool weld = true;
+  bool keep_surface = false;  // also return the input mesh and the smooth surface (overlays)
 };
 
 struct SurfaceTimings {
@@ -27,16 +30,21 @@ struct SurfaceResult {
   MeshDiagnostics diagnostics;
   std::size_t input_faces = 0;
   SurfaceTimings timings;
+  // Only with SurfaceOptions::keep_surface; `surface` stays empty in flat mode.
+  PolyMesh input;
+  std::optional<SmoothSurface> surface;
 };
 
 // Bytes one output triangle costs at the peak of the pipeline (tessellated
 // mesh, packed buffers, BVH build), used to refuse work that cannot fit.
 inline constexpr std::uint64_t kBytesPerTriangleEstimate = 320;
 
-// Smooths and tessellates an already loaded mesh. Throws InputError when the
-// level is out of range or the result would not fit in memory.
+// Smooths and tessellates an already loaded mesh; `surface_out`, when given,
+// receives the smooth surface (untouched in flat mode). Throws InputError
+// when the level is out of range or the result would not fit in memory.
 TriMesh build_surface(const PolyMesh& mesh, const SurfaceOptions& options,
-                      MeshDiagnostics& diagnostics, SurfaceTimings* timings = nullptr);
+                      MeshDiagnostics& diagnostics, SurfaceTimings* timings = nullptr,
+                      std::optional<SmoothSurface>* surface_out = nullptr);
 
 SurfaceResult build_surface_from_file(const std::string& path, const SurfaceOptions& options);
 // The same from OBJ text in memory; `name` stands for the file in messages.

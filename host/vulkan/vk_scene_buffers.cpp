@@ -51,7 +51,7 @@ void check_scene_consistency(const PackedScene& s) {
   auto fail = [](const std::string& what) {
     throw std::invalid_argument("PackedScene is inconsistent: " + what);
   };
-  if (f.node_count != s.nodes.size())
+  if (std::size_t(f.node_count) * std::max(f.bvh_orders, 1u) != s.nodes.size())
     fail("frame.node_count " + std::to_string(f.node_count) + " but " +
          std::to_string(s.nodes.size()) + " nodes");
   if (s.tri_shade.size() != s.tri_geom.size())

@@ -13,6 +13,8 @@
 float k_min(float a, float b) { return a < b ? a : b; }
 float k_max(float a, float b) { return a > b ? a : b; }
 
+float k_abs(float a) { return a < 0.0f ? -a : a; }
+
 float k_dot(IN(vec3) a, IN(vec3) b) {
   precise float r = a.x * b.x + a.y * b.y + a.z * b.z;
   return r;

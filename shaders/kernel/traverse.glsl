@@ -51,14 +51,31 @@ bool intersect_triangle(IN(Ray) r, IN(TriGeom) g, uint tri, INOUT(Hit) hit) {
   return false;
 }
 
+// First node of the BVH copy this ray walks: with six ordered copies
+// (bvh_ordered.h), the one for its dominant axis and sign, whose children
+// come near-first for it.
+uint bvh_base(KCTX_DECL IN(vec3) d) {
+  if (FRAME.bvh_orders <= 1u) {
+    return 0u;
+  }
+  float ax = k_abs(d.x);
+  float ay = k_abs(d.y);
+  float az = k_abs(d.z);
+  uint axis = (ax >= ay && ax >= az) ? 0u : ((ay >= az) ? 1u : 2u);
+  float component = axis == 0u ? d.x : (axis == 1u ? d.y : d.z);
+  uint order = 2u * axis + (component < 0.0f ? 1u : 0u);
+  return order * FRAME.node_count;
+}
+
 // Closest hit in (0, t_max). A missed box jumps to its skip index; a hit box
 // (leaf or not) continues with the next node in the array.
 Hit trace_closest(KCTX_DECL IN(Ray) r, float t_max) {
   Hit hit = no_hit(t_max);
   uint node_count = FRAME.node_count;
+  uint base = bvh_base(KCTX r.dir);
   uint i = 0u;
   while (i < node_count) {
-    BvhNode node = NODE(i);
+    BvhNode node = NODE(base + i);
     if (slab_hit(r, node.bmin, node.bmax, hit.t)) {
       uint count = node.prim_first_and_count & kLeafCountMask;
       uint first = node.prim_first_and_count >> kLeafCountBits;
@@ -77,9 +94,10 @@ Hit trace_closest(KCTX_DECL IN(Ray) r, float t_max) {
 bool trace_any(KCTX_DECL IN(Ray) r, float t_max) {
   Hit hit = no_hit(t_max);
   uint node_count = FRAME.node_count;
+  uint base = bvh_base(KCTX r.dir);
   uint i = 0u;
   while (i < node_count) {
-    BvhNode node = NODE(i);
+    BvhNode node = NODE(base + i);
     if (slab_hit(r, node.bmin, node.bmax, t_max)) {
       uint count = node.prim_first_and_count & kLeafCountMask;
       uint first = node.prim_first_and_count >> kLeafCountBits;
