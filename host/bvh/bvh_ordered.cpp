@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "bvh/huge_pages.h"
 #include "util/errors.h"
 
 namespace smoothrt {
@@ -91,6 +92,7 @@ FlatBvh flatten_ordered(const BvhTree& tree) {
   leaves.first.assign(tree.nodes.size(), 0);
   leaves.prim_order.reserve(tree.prim_order.size());
   flat.nodes.reserve(tree.nodes.size() * kBvhOrders);
+  bvh_detail::advise_huge_pages(flat.nodes.data(), flat.nodes.capacity() * sizeof(gpu::BvhNode));
   const std::vector<std::uint32_t> sizes = subtree_sizes(tree);
   for (std::uint32_t order = 0; order < kBvhOrders; ++order)
     emit_order(tree, order, sizes, leaves, flat.nodes);
