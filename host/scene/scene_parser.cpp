@@ -23,6 +23,7 @@
 #include <nlohmann/json.hpp>
 
 #include "util/errors.h"
+#include "util/input_file.h"
 
 namespace smoothrt {
 namespace {
@@ -657,17 +658,7 @@ SceneDesc parse_scene(const std::string& text, const std::string& path) {
 }
 
 SceneDesc load_scene_file(const std::string& path) {
-  std::error_code ec;
-  auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) throw InputError(path, 0, "no such file");
-  if (!std::filesystem::is_regular_file(status))
-    throw InputError(path, 0, "not a regular file (a directory, device or FIFO)");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream buffer;
-  buffer << file.rdbuf();
-  if (file.bad()) throw InputError(path, 0, "read error");
-  return parse_scene(buffer.str(), path);
+  return parse_scene(read_input_file(path), path);
 }
 
 }  // namespace smoothrt

@@ -67,9 +67,11 @@ uint bvh_base(KCTX_DECL IN(vec3) d) {
   return order * FRAME.node_count;
 }
 
-// Closest hit in (0, t_max). A missed box jumps to its skip index; a hit box
-// (leaf or not) continues with the next node in the array.
-Hit trace_closest(KCTX_DECL IN(Ray) r, float t_max) {
+// The stackless walk both queries share: a missed box jumps to its skip
+// index; a hit box (leaf or not) continues with the next node in the array.
+// The box test uses the nearest hit so far, so far subtrees drop out; with
+// any_hit the first intersection ends the walk.
+Hit trace_ray(KCTX_DECL IN(Ray) r, float t_max, bool any_hit) {
   Hit hit = no_hit(t_max);
   uint node_count = FRAME.node_count;
   uint base = bvh_base(KCTX r.dir);
@@ -80,7 +82,9 @@ Hit trace_closest(KCTX_DECL IN(Ray) r, float t_max) {
       uint count = node.prim_first_and_count & kLeafCountMask;
       uint first = node.prim_first_and_count >> kLeafCountBits;
       for (uint k = 0u; k < count; ++k) {
-        intersect_triangle(r, TRI_GEOM(first + k), first + k, hit);
+        if (intersect_triangle(r, TRI_GEOM(first + k), first + k, hit) && any_hit) {
+          return hit;
+        }
       }
       i = i + 1u;
     } else {
@@ -90,28 +94,14 @@ Hit trace_closest(KCTX_DECL IN(Ray) r, float t_max) {
   return hit;
 }
 
+// Closest hit in (0, t_max).
+Hit trace_closest(KCTX_DECL IN(Ray) r, float t_max) {
+  return trace_ray(KCTX r, t_max, false);
+}
+
 // Any hit in (0, t_max): shadow rays stop at the first blocker.
 bool trace_any(KCTX_DECL IN(Ray) r, float t_max) {
-  Hit hit = no_hit(t_max);
-  uint node_count = FRAME.node_count;
-  uint base = bvh_base(KCTX r.dir);
-  uint i = 0u;
-  while (i < node_count) {
-    BvhNode node = NODE(base + i);
-    if (slab_hit(r, node.bmin, node.bmax, t_max)) {
-      uint count = node.prim_first_and_count & kLeafCountMask;
-      uint first = node.prim_first_and_count >> kLeafCountBits;
-      for (uint k = 0u; k < count; ++k) {
-        if (intersect_triangle(r, TRI_GEOM(first + k), first + k, hit)) {
-          return true;
-        }
-      }
-      i = i + 1u;
-    } else {
-      i = node.skip;
-    }
-  }
-  return false;
+  return trace_ray(KCTX r, t_max, true).tri != kNoPrim;
 }
 
 #endif
