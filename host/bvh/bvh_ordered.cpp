@@ -1,102 +1,74 @@
 #include "bvh/bvh_ordered.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 #include "bvh/huge_pages.h"
-#include "util/errors.h"
 
 namespace smoothrt {
 namespace {
 
-constexpr std::uint32_t kMaxLeafFirst = 0xFFFFFFFFu >> gpu::kLeafCountBits;
+bool is_leaf(const gpu::BvhNode& node) {
+  return (node.prim_first_and_count & gpu::kLeafCountMask) != 0;
+}
 
-// Leaf ranges in prim_order, assigned once in the +x walk so every copy
-// shares them.
-struct LeafRanges {
-  std::vector<std::uint32_t> first;  // per tree node, for leaves
-  std::vector<std::uint32_t> prim_order;
-};
-
-// The child a ray along `order` meets first: the one whose box centre lies
-// lower on the axis for a positive direction, higher for a negative one.
-bool right_first(const BvhTree& tree, const BvhTreeNode& node, std::uint32_t order) {
+// Whether a ray along `order` meets child b before child a: b's box centre
+// lies lower on the axis for a positive direction, higher for a negative one.
+// Ties keep the plain (left-first) order.
+bool second_is_nearer(const gpu::BvhNode& a, const gpu::BvhNode& b, std::uint32_t order) {
   const int axis = int(order / 2);
-  const float l = tree.nodes[node.left].bounds.centroid()[axis];
-  const float r = tree.nodes[node.right].bounds.centroid()[axis];
-  return (order % 2 == 0) ? r < l : r > l;
+  const float ca = a.bmin[axis] + a.bmax[axis], cb = b.bmin[axis] + b.bmax[axis];
+  return (order % 2 == 0) ? cb < ca : cb > ca;
 }
 
-// Node count of every subtree, by an explicit post-order walk.
-std::vector<std::uint32_t> subtree_sizes(const BvhTree& tree) {
-  std::vector<std::uint32_t> size(tree.nodes.size(), 1);
-  std::vector<std::pair<std::uint32_t, bool>> stack{{0u, false}};
-  while (!stack.empty()) {
-    auto [n, children_done] = stack.back();
-    stack.pop_back();
-    const BvhTreeNode& node = tree.nodes[n];
-    if (node.count > 0) continue;
-    if (children_done) {
-      size[n] = 1 + size[node.left] + size[node.right];
-    } else {
-      stack.push_back({n, true});
-      stack.push_back({node.left, false});
-      stack.push_back({node.right, false});
-    }
-  }
-  return size;
-}
-
-// Appends one depth-first copy for `order`; the +x copy (order 0) also
-// assigns the leaf ranges the others reuse.
-void emit_order(const BvhTree& tree, std::uint32_t order,
-                const std::vector<std::uint32_t>& subtree_size, LeafRanges& leaves,
-                std::vector<gpu::BvhNode>& out) {
-  const std::size_t base = out.size();
-  std::vector<std::uint32_t> stack{0u};
-  while (!stack.empty()) {
-    const std::uint32_t n = stack.back();
-    stack.pop_back();
-    const BvhTreeNode& node = tree.nodes[n];
-    const auto index = static_cast<std::uint32_t>(out.size() - base);
-    gpu::BvhNode g{};
-    g.bmin = node.bounds.lo;
-    g.bmax = node.bounds.hi;
-    g.skip = index + subtree_size[n];  // pre-order: the subtree is the next size[n] nodes
-    if (node.count > 0) {
-      if (node.count > gpu::kMaxLeafSize)
-        throw InputError("BVH leaf of " + std::to_string(node.count) + " triangles (at most " +
-                         std::to_string(gpu::kMaxLeafSize) + ")");
-      if (order == 0) {
-        leaves.first[n] = static_cast<std::uint32_t>(leaves.prim_order.size());
-        for (std::uint32_t k = 0; k < node.count; ++k)
-          leaves.prim_order.push_back(tree.prim_order[node.first + k]);
-      }
-      if (leaves.first[n] > kMaxLeafFirst)
-        throw InputError("too many triangles for the BVH node format (2^28 at most)");
-      g.prim_first_and_count = leaves.first[n] << gpu::kLeafCountBits | node.count;
-    } else {
-      const bool swap = right_first(tree, node, order);
-      stack.push_back(swap ? node.left : node.right);  // popped second
-      stack.push_back(swap ? node.right : node.left);  // popped first
-    }
-    out.push_back(g);
+// Writes the copy for `order` from the plain array. Read in the plain
+// array's pre-order, every parent comes before its children, so each node's
+// new position is known when it is reached: the nearer child goes right after
+// its parent, the other after the nearer one's subtree. Reads are sequential;
+// only the writes scatter.
+void reorder_copy(const std::vector<gpu::BvhNode>& plain, std::uint32_t order,
+                  gpu::BvhNode* out) {
+  const auto n = static_cast<std::uint32_t>(plain.size());
+  std::vector<std::uint32_t> position(n, 0);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t p = position[i];
+    const std::uint32_t size = plain[i].skip - i;
+    gpu::BvhNode node = plain[i];
+    node.skip = p + size;
+    out[p] = node;
+    if (is_leaf(plain[i])) continue;
+    std::uint32_t first = i + 1, second = plain[i + 1].skip;
+    if (second_is_nearer(plain[first], plain[second], order)) std::swap(first, second);
+    position[first] = p + 1;
+    position[second] = p + 1 + (plain[first].skip - first);
   }
 }
 
 }  // namespace
 
 FlatBvh flatten_ordered(const BvhTree& tree) {
+  FlatBvh plain = flatten_depth_first(tree);
   FlatBvh flat;
-  if (tree.nodes.empty()) return flat;
-  LeafRanges leaves;
-  leaves.first.assign(tree.nodes.size(), 0);
-  leaves.prim_order.reserve(tree.prim_order.size());
-  flat.nodes.reserve(tree.nodes.size() * kBvhOrders);
+  const std::size_t n = plain.nodes.size();
+  if (n == 0) return flat;
+  flat.prim_order = std::move(plain.prim_order);  // every copy keeps the plain leaf ranges
+  flat.nodes.reserve(n * kBvhOrders);
   bvh_detail::advise_huge_pages(flat.nodes.data(), flat.nodes.capacity() * sizeof(gpu::BvhNode));
-  const std::vector<std::uint32_t> sizes = subtree_sizes(tree);
-  for (std::uint32_t order = 0; order < kBvhOrders; ++order)
-    emit_order(tree, order, sizes, leaves, flat.nodes);
-  flat.prim_order = std::move(leaves.prim_order);
+  flat.nodes.resize(n * kBvhOrders);
+  // Each copy is written by one thread into its own slice: the same bytes
+  // for any thread count.
+  std::atomic<std::uint32_t> next{0};
+  auto worker = [&] {
+    for (std::uint32_t order = next++; order < kBvhOrders; order = next++)
+      reorder_copy(plain.nodes, order, flat.nodes.data() + order * n);
+  };
+  const unsigned threads = std::clamp(std::thread::hardware_concurrency(), 1u, kBvhOrders);
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
   return flat;
 }
 

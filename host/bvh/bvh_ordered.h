@@ -14,7 +14,9 @@ namespace smoothrt {
 inline constexpr std::uint32_t kBvhOrders = 6;
 
 // nodes holds kBvhOrders arrays of equal length back to back; within each,
-// `skip` indexes that copy. Every copy's leaves index the same prim_order.
+// `skip` indexes that copy. Every copy's leaves index the same prim_order,
+// the one flatten_depth_first gives. Copy k visits first the child whose box
+// centre is lower on axis k/2 (k even) or higher (k odd); ties keep left first.
 FlatBvh flatten_ordered(const BvhTree& tree);
 
 // Index of the copy a direction uses: 2 * dominant axis + (component < 0).
