@@ -42,7 +42,7 @@ struct SceneStats {
 };
 
 // Above this many nodes in all six ordered copies, the BVH is stored once.
-inline constexpr std::size_t kMaxOrderedBvhNodes = std::size_t(12) << 20;
+inline constexpr std::size_t kMaxOrderedBvhNodes = std::size_t(16) << 20;
 
 // Builds the BVH over world-space triangles and stores them in its leaf
 // order: the last step of build_scene, open to tests.

@@ -1,0 +1,62 @@
+// The CPU traversal kernel on a fixed ray set: the 256x256 primary rays of
+// the bunny's default camera, closest hit, one thread. Rays per second.
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <string>
+
+#include "cpu_ref/kernel_prelude.h"
+#include "scene/scene_builder.h"
+
+namespace {
+
+using namespace smoothrt;
+
+struct RaySet {
+  PackedScene scene;
+  std::vector<kernel::Ray> rays;
+};
+
+// Arguments: level, ordered BVH (1) or plain (0).
+const RaySet& ray_set(std::uint32_t level, bool ordered) {
+  static std::map<std::pair<std::uint32_t, bool>, RaySet> cache;
+  auto [it, fresh] = cache.try_emplace({level, ordered});
+  if (fresh) {
+    SceneDesc desc =
+        default_scene_for_mesh(std::string(SMOOTHRT_SOURCE_DIR) + "/scenes/meshes/bunny_1k_quad.obj");
+    desc.image = {256, 256, 1};
+    SceneOverrides overrides;
+    overrides.level = level;
+    overrides.ordered_bvh = ordered;
+    SceneStats stats;
+    it->second.scene = build_scene(desc, overrides, stats);
+    const gpu::FrameParams& f = it->second.scene.frame;
+    for (std::uint32_t y = 0; y < f.height; ++y)
+      for (std::uint32_t x = 0; x < f.width; ++x)
+        it->second.rays.push_back(kernel::camera_ray(f, float(x) + 0.5f, float(y) + 0.5f));
+  }
+  return it->second;
+}
+
+void BM_TraceClosestPrimaryRays(benchmark::State& state) {
+  const RaySet& set = ray_set(std::uint32_t(state.range(0)), state.range(1) != 0);
+  const PackedScene& s = set.scene;
+  const kernel::KernelContext ctx{s.nodes.data(),     s.tri_geom.data(), s.tri_shade.data(),
+                                  s.materials.data(), s.lights.data(),   s.samples.data(),
+                                  s.frame};
+  std::uint64_t hits = 0;
+  for (auto _ : state) {
+    for (const kernel::Ray& r : set.rays) hits += kernel::trace_closest(ctx, r, kernel::kFar).tri != gpu::kNoPrim;
+  }
+  benchmark::DoNotOptimize(hits);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(set.rays.size()));
+  state.counters["triangles"] = double(s.tri_geom.size());
+}
+BENCHMARK(BM_TraceClosestPrimaryRays)
+    ->Args({8, 0})
+    ->Args({8, 1})
+    ->Args({22, 0})
+    ->Args({22, 1})
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
