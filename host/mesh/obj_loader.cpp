@@ -15,6 +15,7 @@
 
 #include "mesh/mesh_cleanup.h"
 #include "util/errors.h"
+#include "util/input_file.h"
 
 namespace smoothrt {
 namespace {
@@ -54,14 +55,59 @@ void check_vertex_line(const std::string& name, std::uint32_t line_no, const cha
   if (coords < 3) throw InputError(name, line_no, "a 'v' line needs three coordinates");
 }
 
-// Counts the vertex references of one `f` line.
-int count_face_refs(const char* p, const char* end) {
+// Reads one OBJ index ([+-]digits) at p, or returns false. An index that
+// does not fit an int is refused here: tinyobjloader reads it with atoi, and
+// 99999999999999999999 would come back as -1, the last vertex.
+bool read_index(const char*& p, const char* end, std::string& bad) {
+  if (p < end && (*p == '-' || *p == '+')) ++p;
+  const char* digits = p;
+  long long value = 0;
+  while (p < end && *p >= '0' && *p <= '9') {
+    value = value * 10 + (*p - '0');
+    if (value > 2147483647LL) {
+      bad = "is too large";
+      return false;
+    }
+    ++p;
+  }
+  if (p == digits) {
+    bad = p < end && *p != '/' ? "is not an index" : "has a missing index";
+    return false;
+  }
+  return true;
+}
+
+// Counts the vertex references of one `f` line, each of the form v, v/vt,
+// v//vn or v/vt/vn; anything else is refused, naming the line (tinyobjloader
+// would read "junk" as index 0 and report that instead).
+int count_face_refs(const std::string& name, std::uint32_t line_no, const char* p,
+                    const char* end) {
   int refs = 0;
   while (p < end) {
     while (p < end && is_space(*p)) ++p;
     if (p >= end || *p == '#') break;
+    const char* token = p;
+    const char* token_end = p;
+    while (token_end < end && !is_space(*token_end) && *token_end != '#') ++token_end;
+    std::string bad;
+    bool ok = read_index(p, token_end, bad);  // v
+    if (ok && p < token_end && *p == '/') {
+      ++p;
+      if (p == token_end || *p != '/') ok = read_index(p, token_end, bad);  // vt
+      if (ok && p < token_end && *p == '/') {
+        ++p;
+        ok = read_index(p, token_end, bad);  // vn
+      }
+    }
+    if (ok && p != token_end) {
+      ok = false;
+      bad = "is not of the form v, v/vt, v//vn or v/vt/vn";
+    }
+    if (!ok)
+      throw InputError(name, line_no,
+                       "face vertex '" + std::string(token, token_end) + "' " + bad);
     ++refs;
-    while (p < end && !is_space(*p)) ++p;
+    p = token_end;
   }
   return refs;
 }
@@ -87,7 +133,7 @@ LineIndex index_lines(const std::string& text, const std::string& name) {
       check_vertex_line(name, line_no, p + 2, end);
     } else if (end - p >= 2 && p[0] == 'f' && is_space(p[1])) {
       index.face_lines.push_back(line_no);
-      int refs = count_face_refs(p + 2, end);
+      int refs = count_face_refs(name, line_no, p + 2, end);
       index.face_sizes.push_back(static_cast<std::uint32_t>(refs));
       if (refs < 3)
         throw InputError(name, line_no,
@@ -185,17 +231,7 @@ LoadedMesh parse_obj(const std::string& text, const std::string& name,
 }
 
 LoadedMesh load_obj(const std::string& path, const ObjLoadOptions& options) {
-  std::error_code ec;
-  auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) throw InputError(path, 0, "no such file");
-  if (!std::filesystem::is_regular_file(status))
-    throw InputError(path, 0, "not a regular file (a directory, device or FIFO)");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream buffer;
-  buffer << file.rdbuf();
-  if (file.bad()) throw InputError(path, 0, "read error");
-  return parse_obj(buffer.str(), path, options);
+  return parse_obj(read_input_file(path), path, options);
 }
 
 }  // namespace smoothrt

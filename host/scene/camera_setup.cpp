@@ -9,7 +9,8 @@ CameraDesc auto_frame_camera(const Aabb& bounds, float aspect) {
   CameraDesc camera;
   if (bounds.empty()) return camera;
   const glm::dvec3 center = glm::dvec3(bounds.centroid());
-  const double radius = std::max(0.5 * glm::length(glm::dvec3(bounds.extent())), 1e-6);
+  // Only 0 is guarded against: an absolute floor would frame a tiny object as a dot.
+  const double radius = std::max(0.5 * glm::length(glm::dvec3(bounds.extent())), 1e-30);
   const double half_v = glm::radians(double(camera.vfov_degrees)) / 2.0;
   const double half_h = std::atan(std::tan(half_v) * double(aspect));
   const double distance = radius / std::sin(std::min(half_v, half_h)) * 1.02;

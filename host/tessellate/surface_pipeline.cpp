@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <sstream>
 
 #include "smooth/smooth_surface.h"
@@ -21,6 +22,16 @@ double ms_since(Clock::time_point start) {
 std::uint64_t physical_memory_bytes() {
   const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
   return pages > 0 && page > 0 ? std::uint64_t(pages) * std::uint64_t(page) : 0;
+}
+
+// Smoothing bulges past the input corners, so coordinates near the float
+// limit can leave it: refuse rather than hand infinities to the tracer.
+void check_finite(const TriMesh& mesh) {
+  for (const glm::vec3& p : mesh.positions)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw InputError(
+          "the smoothed surface does not fit in single precision (the coordinates are too "
+          "close to 3.4e38); scale the mesh down");
 }
 
 }  // namespace
@@ -63,6 +74,7 @@ TriMesh build_surface(const PolyMesh& mesh, const SurfaceOptions& options,
     if (surface_out) *surface_out = std::move(surface);
   }
   if (timings) timings->tessellate_ms = ms_since(start);
+  check_finite(out);
   return out;
 }
 
@@ -80,8 +92,12 @@ SurfaceResult build_surface_with(const std::string& path, const SurfaceOptions& 
   result.input_faces = loaded.mesh.face_count();
   check_memory_budget(predicted_triangle_count(loaded.mesh, options.smooth.mode, options.level),
                       path);
-  result.mesh = build_surface(loaded.mesh, options, result.diagnostics, &result.timings,
-                              options.keep_surface ? &result.surface : nullptr);
+  try {
+    result.mesh = build_surface(loaded.mesh, options, result.diagnostics, &result.timings,
+                                options.keep_surface ? &result.surface : nullptr);
+  } catch (const InputError& e) {
+    throw InputError(path, 0, e.what());  // name the file
+  }
   if (options.keep_surface) result.input = std::move(loaded.mesh);
   return result;
 }

@@ -41,7 +41,8 @@ inline constexpr std::uint64_t kBytesPerTriangleEstimate = 320;
 
 // Smooths and tessellates an already loaded mesh; `surface_out`, when given,
 // receives the smooth surface (untouched in flat mode). Throws InputError
-// when the level is out of range or the result would not fit in memory.
+// when the level is out of range, the result would not fit in memory, or the
+// smoothed surface leaves single precision (coordinates near 3.4e38).
 TriMesh build_surface(const PolyMesh& mesh, const SurfaceOptions& options,
                       MeshDiagnostics& diagnostics, SurfaceTimings* timings = nullptr,
                       std::optional<SmoothSurface>* surface_out = nullptr);

@@ -1,6 +1,8 @@
 #include "vulkan/vk_buffers.h"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdlib>
 #include <cstring>
 #include <utility>
 
@@ -22,6 +24,20 @@ std::optional<std::uint32_t> find_memory_type(const VkPhysicalDeviceMemoryProper
     if (!fallback) fallback = i;
   }
   return fallback;
+}
+
+// Failure injection for tests: SMOOTHRT_VK_FAIL_ALLOC=N makes the N-th device
+// memory allocation of the process (counting from 1) fail with
+// VK_ERROR_OUT_OF_DEVICE_MEMORY, as a full device would.
+VkResult allocate_memory(VkDevice device, const VkMemoryAllocateInfo& info,
+                         VkDeviceMemory* memory) {
+  static const long fail_at = [] {
+    const char* env = std::getenv("SMOOTHRT_VK_FAIL_ALLOC");
+    return env != nullptr ? std::strtol(env, nullptr, 10) : 0L;
+  }();
+  static std::atomic<long> allocations{0};
+  if (fail_at > 0 && ++allocations == fail_at) return VK_ERROR_OUT_OF_DEVICE_MEMORY;
+  return vkAllocateMemory(device, &info, nullptr, memory);
 }
 
 }  // namespace
@@ -63,7 +79,7 @@ Buffer::Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage
     VkMemoryAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
                                .allocationSize = requirements.size,
                                .memoryTypeIndex = *type};
-    device.check(vkAllocateMemory(device.handle(), &alloc, nullptr, &memory_),
+    device.check(allocate_memory(device.handle(), alloc, &memory_),
                  "vkAllocateMemory (" + what + ")");
     device.check(vkBindBufferMemory(device.handle(), buffer_, memory_, 0),
                  "vkBindBufferMemory (" + what + ")");
