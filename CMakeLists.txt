@@ -27,8 +27,10 @@ find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
 add_compile_options(-ffp-contract=off -fno-fast-math)
 if(SMOOTHRT_SANITIZE)
   # -O1 -g1: the usual sanitizer trade, and it keeps CI's compile time down.
+  # -Wmaybe-uninitialized is off here: the sanitizers' instrumentation makes
+  # GCC 12 report false positives inside libstdc++ (std::regex's std::function).
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=all -O1 -g1)
+                      -fno-sanitize-recover=all -O1 -g1 -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(SMOOTHRT_FUZZ)
