@@ -9,9 +9,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
 #include <cmath>
-#include <regex>
 #include <thread>
 
 #include "image/image_io.h"
@@ -40,6 +40,19 @@ std::string error_of(const std::string& text) {
 
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
+}
+
+// `before`, then at least one digit, then `after`. (No std::regex: GCC 12
+// warns inside it at -O1 with the sanitizers, and warnings are errors.)
+bool contains_number_between(const std::string& text, const std::string& before,
+                             const std::string& after) {
+  for (std::size_t at = text.find(before); at != std::string::npos;
+       at = text.find(before, at + 1)) {
+    std::size_t end = at + before.size();
+    while (end < text.size() && std::isdigit(static_cast<unsigned char>(text[end]))) ++end;
+    if (end > at + before.size() && text.compare(end, after.size(), after) == 0) return true;
+  }
+  return false;
 }
 
 // The 6-quad cube with every coordinate multiplied by `scale`.
@@ -230,7 +243,7 @@ TEST(HostileObj, AThousandVertexFaceSmoothsAndRendersWithoutNan) {
   EXPECT_GT(render_all_aovs_without_nan(dir, mesh, "--level 2"), 0u);
 }
 
-TEST(HostileObj, CoordinatesOfOneInAMillionthOfAFloatRenderNormally) {
+TEST(HostileObj, TinyAndDenormalCoordinatesInAUnitMeshRenderNormally) {
   // A unit cube where zeros became +-1e-30 and a denormal: ordinary input.
   test::TempDir dir("tiny_parts");
   const std::string mesh = dir.write(
@@ -396,7 +409,7 @@ TEST(Limits, ALevelNeedingMoreMemoryThanAnyMachineIsRefusedUpFrontWithTheEstimat
     auto r = test::run_smoothrt(command);
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_TRUE(contains(r.output, "would produce 13088325632 triangles")) << r.output;
-    EXPECT_TRUE(std::regex_search(r.output, std::regex("needing about [0-9]+ MiB"))) << r.output;
+    EXPECT_TRUE(contains_number_between(r.output, "needing about ", " MiB")) << r.output;
     EXPECT_TRUE(contains(r.output, "lower --level")) << r.output;
     EXPECT_LT(seconds_since(start), 20.0) << "refused only after starting the work";
   }
@@ -533,10 +546,14 @@ TEST(Determinism, TheCliWritesTheSameBytesForEveryThreadCount) {
 
 // The device `auto` picks, or "" when there is none.
 std::string vulkan_device_name() {
-  auto r = test::run_smoothrt("devices");
-  std::smatch m;
-  if (!std::regex_search(r.output, m, std::regex("auto picks: [0-9]+ \\((.*)\\)"))) return "";
-  return m[1];
+  const std::string out = test::run_smoothrt("devices").output;
+  const std::string tag = "auto picks: ";
+  const std::size_t at = out.find(tag);
+  if (at == std::string::npos || !std::isdigit(static_cast<unsigned char>(out[at + tag.size()])))
+    return "";
+  const std::size_t open = out.find(" (", at), close = out.rfind(')', out.find('\n', at));
+  if (open == std::string::npos || close == std::string::npos || close < open) return "";
+  return out.substr(open + 2, close - open - 2);
 }
 
 TEST(VulkanFailures, OutOfDeviceMemoryAtEveryAllocationExitsWithOneNamingTheDevice) {
