@@ -9,15 +9,6 @@
 namespace smoothrt {
 namespace {
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_obj(text, "bad.obj");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(ObjLoader, KeepsQuadsAsAuthored) {
   LoadedMesh m = load_obj(test::mesh_path("bunny_hybrid.obj"));
   EXPECT_EQ(m.mesh.face_count(), 653u);
@@ -34,24 +25,24 @@ TEST(ObjLoader, RecordsTheSourceLineOfEveryFace) {
 }
 
 TEST(ObjLoader, RejectsAFaceWithTwoVerticesNamingItsLine) {
-  const std::string e = error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2\n");
+  const std::string e = test::obj_error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2\n");
   EXPECT_NE(e.find("bad.obj:5:"), std::string::npos) << e;
   EXPECT_NE(e.find("at least 3 vertices"), std::string::npos) << e;
 }
 
 TEST(ObjLoader, RejectsIndexZero) {
-  const std::string e = error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n");
+  const std::string e = test::obj_error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n");
   EXPECT_NE(e.find("bad.obj:4:"), std::string::npos) << e;
 }
 
 TEST(ObjLoader, RejectsAnIndexPastTheEnd) {
-  const std::string e = error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n");
+  const std::string e = test::obj_error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n");
   EXPECT_NE(e.find("bad.obj:5:"), std::string::npos) << e;
   EXPECT_NE(e.find("out of range"), std::string::npos) << e;
 }
 
 TEST(ObjLoader, RejectsANegativeIndexBeforeTheStart) {
-  const std::string e = error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n");
+  const std::string e = test::obj_error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n");
   EXPECT_NE(e.find("bad.obj:4:"), std::string::npos) << e;
   EXPECT_NE(e.find("out of range"), std::string::npos) << e;
 }
@@ -65,23 +56,23 @@ TEST(ObjLoader, AcceptsNegativeIndicesAndSlashForms) {
 }
 
 TEST(ObjLoader, RejectsNonFiniteCoordinates) {
-  EXPECT_NE(error_of("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n").find("bad.obj:2:"),
+  EXPECT_NE(test::obj_error_of("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n").find("bad.obj:2:"),
             std::string::npos);
-  EXPECT_NE(error_of("v 0 0 0\nv 1 inf 0\nv 0 1 0\nf 1 2 3\n").find("bad.obj:2:"),
+  EXPECT_NE(test::obj_error_of("v 0 0 0\nv 1 inf 0\nv 0 1 0\nf 1 2 3\n").find("bad.obj:2:"),
             std::string::npos);
-  EXPECT_NE(error_of("v 0 0 0\nv 1 0 1e39\nv 0 1 0\nf 1 2 3\n").find("bad.obj:2:"),
+  EXPECT_NE(test::obj_error_of("v 0 0 0\nv 1 0 1e39\nv 0 1 0\nf 1 2 3\n").find("bad.obj:2:"),
             std::string::npos);
 }
 
 TEST(ObjLoader, RejectsBinaryData) {
   std::string garbage = "v 0 0 0\n";
   garbage += std::string("\x7f" "ELF\x02\x01\x01\x00\x00", 9);
-  EXPECT_NE(error_of(garbage).find("binary"), std::string::npos);
+  EXPECT_NE(test::obj_error_of(garbage).find("binary"), std::string::npos);
 }
 
 TEST(ObjLoader, RejectsAFileWithoutFaces) {
-  EXPECT_NE(error_of("v 0 0 0\nv 1 0 0\n").find("no faces"), std::string::npos);
-  EXPECT_NE(error_of("").find("no faces"), std::string::npos);
+  EXPECT_NE(test::obj_error_of("v 0 0 0\nv 1 0 0\n").find("no faces"), std::string::npos);
+  EXPECT_NE(test::obj_error_of("").find("no faces"), std::string::npos);
 }
 
 TEST(ObjLoader, RejectsMissingFilesAndDirectories) {
@@ -107,7 +98,7 @@ TEST(ObjLoader, DropsDegenerateFacesAndRepeatedIndices) {
 }
 
 TEST(ObjLoader, RejectsAMeshWhoseFacesAreAllDegenerate) {
-  EXPECT_NE(error_of("v 0 0 0\nv 0 0 0\nv 0 0 0\nf 1 2 3\n").find("degenerate"),
+  EXPECT_NE(test::obj_error_of("v 0 0 0\nv 0 0 0\nv 0 0 0\nf 1 2 3\n").find("degenerate"),
             std::string::npos);
 }
 

@@ -29,15 +29,6 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_obj(text, "bad.obj");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
@@ -136,25 +127,25 @@ std::size_t render_all_aovs_without_nan(const test::TempDir& dir, const std::str
 TEST(HostileObj, TrailingGarbageInAFaceIsRefusedNamingTheToken) {
   // Regression: tinyobjloader reads "junk" as index 0, and the message said
   // "face index 0 is not valid", which is not what the file says.
-  const std::string e = error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3 junk\n");
+  const std::string e = test::obj_error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3 junk\n");
   EXPECT_TRUE(contains(e, "bad.obj:4:")) << e;
   EXPECT_TRUE(contains(e, "'junk'")) << e;
-  const std::string four = error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1/1/1 2 3\n");
+  const std::string four = test::obj_error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1/1/1 2 3\n");
   EXPECT_TRUE(contains(four, "bad.obj:4:")) << four;
   EXPECT_TRUE(contains(four, "'1/1/1/1'")) << four;
-  EXPECT_TRUE(contains(error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2x 3\n"), "'2x'"));
+  EXPECT_TRUE(contains(test::obj_error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2x 3\n"), "'2x'"));
   // tinyobjloader refuses "1/" as index 0 too; say what is missing instead.
-  const std::string slash = error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/ 2/ 3/\n");
+  const std::string slash = test::obj_error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/ 2/ 3/\n");
   EXPECT_TRUE(contains(slash, "bad.obj:4: face vertex '1/' has a missing index")) << slash;
 }
 
 TEST(HostileObj, AFaceIndexTooLargeForAnIntIsRefusedNotWrappedAround) {
   // Regression: atoi("99999999999999999999") is -1, which made the face
   // silently use the last vertex.
-  const std::string e = error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999999999999\n");
+  const std::string e = test::obj_error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999999999999\n");
   EXPECT_TRUE(contains(e, "bad.obj:4:")) << e;
   EXPECT_TRUE(contains(e, "too large")) << e;
-  EXPECT_TRUE(contains(error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -2147483649\n"), "too large"));
+  EXPECT_TRUE(contains(test::obj_error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -2147483649\n"), "too large"));
 }
 
 TEST(HostileObj, ExtraNumbersAfterCoordinatesAndCommentsAfterIndicesAreTolerated) {

@@ -7,6 +7,9 @@
 #include <sstream>
 #include <string>
 
+#include "mesh/obj_loader.h"
+#include "util/errors.h"
+
 namespace smoothrt::test {
 
 inline std::string source_path(const std::string& relative) {
@@ -60,6 +63,16 @@ inline CommandResult run_smoothrt(const std::string& args, const std::string& en
   text << in.rdbuf();
   std::filesystem::remove(capture);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), text.str()};
+}
+
+// The message parse_obj rejects `text` with (as file "bad.obj"), or "" when it is accepted.
+inline std::string obj_error_of(const std::string& text) {
+  try {
+    parse_obj(text, "bad.obj");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 inline std::string read_file(const std::string& path) {
