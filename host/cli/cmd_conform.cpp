@@ -48,6 +48,8 @@ void add_conform_command(CLI::App& app) {
         if (a == aov) return true;
       return false;
     };
+    const ConformanceCriteria criteria{wants("color"), wants("depth"), wants("normal"),
+                                       wants("primid")};
     std::unique_ptr<TraceBackend> gpu = create_backend("vulkan", args->device, args->quiet);
     CpuBackend cpu;
     std::printf("device: %s\n", gpu->device_name().c_str());
@@ -60,13 +62,8 @@ void add_conform_command(CLI::App& app) {
       const PackedScene scene = build_scene(desc, args->scene.overrides(false), stats);
       const TraceResult on_gpu = gpu->trace(scene, {});
       const TraceResult on_cpu = cpu.trace(scene, {});
-      ConformanceReport r = compare_traces(on_gpu, on_cpu);
-      // Only the AOVs asked for decide the verdict.
-      bool passed = (!wants("primid") || r.primid_mismatches == 0) &&
-                    (!wants("color") || double(r.over_tolerance) <=
-                                            kMaxOverToleranceFraction * double(r.pixels)) &&
-                    (!wants("depth") || r.max_depth_rel_diff == 0.0) &&
-                    (!wants("normal") || r.max_normal_diff == 0.0);
+      const ConformanceReport r = compare_traces(on_gpu, on_cpu);
+      const bool passed = conforms(r, criteria);
       all_passed = all_passed && passed;
       const std::string name = std::filesystem::path(input).stem().string();
       const std::string base = (std::filesystem::path(args->out_dir) / name).string();

@@ -49,9 +49,13 @@ ConformanceReport compare_traces(const TraceResult& a, const TraceResult& b) {
     const std::size_t at = std::min(diffs.size() - 1, std::size_t(std::ceil(0.999 * diffs.size())) - 1);
     r.p999_color_diff = diffs[at];
   }
-  r.passed = r.primid_mismatches == 0 &&
-             double(r.over_tolerance) <= kMaxOverToleranceFraction * double(r.pixels);
   return r;
+}
+
+bool conforms(const ConformanceReport& r, const ConformanceCriteria& c) {
+  return (!c.primid || r.primid_mismatches == 0) &&
+         (!c.color || double(r.over_tolerance) <= kMaxOverToleranceFraction * double(r.pixels)) &&
+         (!c.depth || r.max_depth_rel_diff == 0.0) && (!c.normal || r.max_normal_diff == 0.0);
 }
 
 std::vector<std::uint8_t> diff_image(const TraceResult& a, const TraceResult& b) {

@@ -11,8 +11,7 @@ namespace smoothrt {
 
 // The README's tolerance: the goal is bit-identical output. A pixel is "over
 // tolerance" when any of its colour bytes differs by more than
-// kColorByteTolerance; a comparison passes when no primid differs and at most
-// kMaxOverToleranceFraction of the pixels are over tolerance.
+// kColorByteTolerance. The verdict is conforms() below.
 inline constexpr int kColorByteTolerance = 0;
 inline constexpr double kMaxOverToleranceFraction = 1e-4;
 
@@ -25,8 +24,17 @@ struct ConformanceReport {
   double max_depth_rel_diff = 0.0;    // over pixels both hit
   double max_normal_diff = 0.0;       // largest component difference
   std::uint64_t bit_different = 0;    // pixels whose PixelOut bytes differ at all
-  bool passed = false;
 };
+
+// Which AOVs decide the verdict (`conform --aov`); all of them by default.
+struct ConformanceCriteria {
+  bool color = true, depth = true, normal = true, primid = true;
+};
+
+// Passes when, for each AOV asked for: no primid differs; at most
+// kMaxOverToleranceFraction of the pixels are over the colour tolerance;
+// depth and normal do not differ at all.
+bool conforms(const ConformanceReport& report, const ConformanceCriteria& criteria = {});
 
 // `a` is the device under test, `b` the CPU reference.
 ConformanceReport compare_traces(const TraceResult& a, const TraceResult& b);
