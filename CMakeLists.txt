@@ -114,14 +114,15 @@ endif()
 
 # --- command-line program ---------------------------------------------------
 file(GLOB SMOOTHRT_CLI_SOURCES CONFIGURE_DEPENDS host/cli/*.cpp)
-list(REMOVE_ITEM SMOOTHRT_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/host/cli/embree_compare.cpp)
+list(REMOVE_ITEM SMOOTHRT_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/host/cli/embree_compare.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/host/cli/embree_builder.cpp)
 add_executable(smoothrt ${SMOOTHRT_CLI_SOURCES})
 # `smoothrt bench` against Embree on the same triangles and rays (Debian's
 # libembree-dev 3.13.5); off by default, never needed to build or test.
 option(SMOOTHRT_EMBREE "Compare with Embree in smoothrt bench" OFF)
 if(SMOOTHRT_EMBREE)
   find_package(embree 3 REQUIRED)
-  target_sources(smoothrt PRIVATE host/cli/embree_compare.cpp)
+  target_sources(smoothrt PRIVATE host/cli/embree_compare.cpp host/cli/embree_builder.cpp)
   target_link_libraries(smoothrt PRIVATE embree)
   target_compile_definitions(smoothrt PRIVATE SMOOTHRT_HAVE_EMBREE=1)
 endif()

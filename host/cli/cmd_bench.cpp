@@ -112,6 +112,28 @@ void add_bench_command(CLI::App& app) {
           j["embree_hit_agreement"] = e.hit_agreement;
           j["ratio_trace_ours_over_embree"] = our_rate / e.mrays_per_s;
           j["ratio_build_ours_over_embree"] = stats.bvh_build_ms / e.build_ms;
+          // The SAH build alone against Embree's own builder (rtcBuildBVH,
+          // binary, leaves <= 4) on the same boxes and threads.
+          std::printf("%-22s %-7s rtcBuildBVH MEDIUM SAH %.2f in %.1f ms, ours %.2f in %.1f ms "
+                      "(%u threads; %.1f ms on 1): SAH %.3fx, build %.2fx of Embree; "
+                      "HIGH (spatial splits, %.2f refs/tri) SAH %.2f in %.1f ms\n",
+                      "", "embree", e.embree_builder_sah, e.embree_builder_ms, e.our_sah,
+                      e.our_build_ms, e.builder_threads, e.our_build_ms_1thread,
+                      e.our_sah / e.embree_builder_sah, e.our_build_ms / e.embree_builder_ms,
+                      e.embree_builder_high_refs_per_prim, e.embree_builder_high_sah,
+                      e.embree_builder_high_ms);
+          j["our_sah"] = e.our_sah;
+          j["our_sah_build_ms"] = e.our_build_ms;
+          j["our_sah_build_ms_1thread"] = e.our_build_ms_1thread;
+          j["embree_builder_threads"] = e.builder_threads;
+          j["embree_builder_sah"] = e.embree_builder_sah;
+          j["embree_builder_ms"] = e.embree_builder_ms;
+          j["embree_builder_nodes"] = e.embree_builder_nodes;
+          j["embree_builder_high_sah"] = e.embree_builder_high_sah;
+          j["embree_builder_high_ms"] = e.embree_builder_high_ms;
+          j["embree_builder_high_refs_per_prim"] = e.embree_builder_high_refs_per_prim;
+          j["ratio_sah_ours_over_embree_builder"] = e.our_sah / e.embree_builder_sah;
+          j["ratio_sah_build_ours_over_embree_builder"] = e.our_build_ms / e.embree_builder_ms;
         }
 #endif
         runs.push_back(j);

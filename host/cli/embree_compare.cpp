@@ -112,6 +112,7 @@ EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, 
   figures.mrays_per_s = figures.trace_ms > 0 ? double(pixels) / figures.trace_ms / 1000.0 : 0.0;
   rtcReleaseScene(rtc_scene);
   rtcReleaseDevice(device);
+  add_embree_builder_figures(scene, threads, repeat, figures);
   return figures;
 }
 

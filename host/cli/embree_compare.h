@@ -2,6 +2,7 @@
 // SMOOTHRT_EMBREE): Embree traces exactly our triangles and our primary rays.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "render/packed_scene.h"
@@ -13,11 +14,32 @@ struct EmbreeFigures {
   double trace_ms = 0.0;          // rtcIntersect1 on every primary ray, same threads
   double mrays_per_s = 0.0;
   double hit_agreement = 0.0;     // fraction of rays whose hit triangle (or miss) matches ours
+
+  // Embree's own builder (rtcBuildBVH) against ours on the same triangle
+  // boxes, binary nodes, leaves of at most 4, Ct = Ci = 1; both trees judged
+  // by sah_cost(). Times are the build alone, best of `repeat`.
+  unsigned builder_threads = 0;      // threads both builders got (Embree's device, ours)
+  double our_sah = 0.0;              // build_bvh with the default options
+  double our_build_ms = 0.0;         // build_bvh on builder_threads threads
+  double our_build_ms_1thread = 0.0; // build_bvh with the default one thread
+  double embree_builder_sah = 0.0;   // RTC_BUILD_QUALITY_MEDIUM: binned SAH, as rtcCommitScene
+  double embree_builder_ms = 0.0;
+  std::size_t embree_builder_nodes = 0;
+  double embree_builder_high_sah = 0.0;  // HIGH with spatial splits (references copied)
+  double embree_builder_high_ms = 0.0;
+  double embree_builder_high_refs_per_prim = 0.0;
 };
 
 // Builds an Embree scene from scene.tri_geom, traces one ray per pixel
 // through the pixel centre (sample 0, the kernel's own camera_ray) on
 // `threads` threads (0 = all cores), best of `repeat`.
+// Fills in the builder fields too (add_embree_builder_figures).
 EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, unsigned repeat);
+
+// The builder half (embree_builder.cpp): rtcBuildBVH at MEDIUM and HIGH and
+// our build_bvh over scene.tri_geom's boxes. Throws RuntimeError when Embree
+// fails or its tree does not hold every primitive (exactly once for MEDIUM).
+void add_embree_builder_figures(const PackedScene& scene, unsigned threads, unsigned repeat,
+                                EmbreeFigures& figures);
 
 }  // namespace smoothrt::cli
