@@ -9,22 +9,18 @@
 
 layout(local_size_x = kWorkgroupSizeX, local_size_y = kWorkgroupSizeY, local_size_z = 1) in;
 
-// log2 of the elements per chunk; the host sets it from maxStorageBufferRange
+// log2 of the elements per chunk; the host sets it from maxTexelBufferElements
 // (tests force tiny chunks to exercise the split).
 layout(constant_id = kSpecChunkShift) const uint kChunkShift = 20u;
+// Chunks the scene uses (1 to kMaxChunks): branches for the others fold away.
+layout(constant_id = kSpecChunkCount) const uint kChunkCount = 1u;
 
 layout(std430, set = 0, binding = kBindingFrame) readonly buffer FrameBlock {
   FrameParams frame_params;
 };
-layout(std430, set = 0, binding = kBindingNodes) readonly buffer NodeChunk {
-  BvhNode v[];
-} node_chunks[kMaxChunks];
-layout(std430, set = 0, binding = kBindingTriGeom) readonly buffer TriGeomChunk {
-  TriGeom v[];
-} tri_geom_chunks[kMaxChunks];
-layout(std430, set = 0, binding = kBindingTriShade) readonly buffer TriShadeChunk {
-  TriShade v[];
-} tri_shade_chunks[kMaxChunks];
+layout(set = 0, binding = kBindingNodes) uniform usamplerBuffer node_texels[kMaxChunks];
+layout(set = 0, binding = kBindingTriGeom) uniform usamplerBuffer tri_geom_texels[kMaxChunks];
+layout(set = 0, binding = kBindingTriShade) uniform usamplerBuffer tri_shade_texels[kMaxChunks];
 layout(std430, set = 0, binding = kBindingMaterials) readonly buffer MaterialBlock {
   Material materials[];
 };
@@ -44,26 +40,47 @@ layout(push_constant) uniform TileBlock {
   TileParams tile;
 };
 
-// Element i of a chunked array: chunk i >> kChunkShift, slot i & mask. The
-// chunk is picked with constant indices only, so no descriptor-indexing
-// feature is needed; when a scene fits one chunk the branch is uniform.
-#define SMOOTHRT_CHUNKED_READ(T, name, chunks)       \
-  T name(uint i) {                                   \
-    uint c = i >> kChunkShift;                       \
-    uint j = i & ((1u << kChunkShift) - 1u);         \
-    if (c == 0u) return chunks[0].v[j];              \
-    if (c == 1u) return chunks[1].v[j];              \
-    if (c == 2u) return chunks[2].v[j];              \
-    if (c == 3u) return chunks[3].v[j];              \
-    if (c == 4u) return chunks[4].v[j];              \
-    if (c == 5u) return chunks[5].v[j];              \
-    if (c == 6u) return chunks[6].v[j];              \
-    return chunks[7].v[j];                           \
+// Texel `k` of element i of a chunked array: chunk i >> kChunkShift, element
+// i & mask there. Chunks are picked with constant indices only, so no
+// descriptor-indexing feature is needed.
+#define SMOOTHRT_CHUNKED_FETCH(name, texels, per_element)                  \
+  uvec4 name(uint i, uint k) {                                             \
+    uint c = i >> kChunkShift;                                             \
+    int t = int((i & ((1u << kChunkShift) - 1u)) * per_element + k);      \
+    if (kChunkCount <= 1u || c == 0u) return texelFetch(texels[0], t);     \
+    if (kChunkCount <= 2u || c == 1u) return texelFetch(texels[1], t);     \
+    if (kChunkCount <= 3u || c == 2u) return texelFetch(texels[2], t);     \
+    if (kChunkCount <= 4u || c == 3u) return texelFetch(texels[3], t);     \
+    if (kChunkCount <= 5u || c == 4u) return texelFetch(texels[4], t);     \
+    if (kChunkCount <= 6u || c == 5u) return texelFetch(texels[5], t);     \
+    if (kChunkCount <= 7u || c == 6u) return texelFetch(texels[6], t);     \
+    return texelFetch(texels[7], t);                                       \
   }
-SMOOTHRT_CHUNKED_READ(BvhNode, read_node, node_chunks)
-SMOOTHRT_CHUNKED_READ(TriGeom, read_tri_geom, tri_geom_chunks)
-SMOOTHRT_CHUNKED_READ(TriShade, read_tri_shade, tri_shade_chunks)
-#undef SMOOTHRT_CHUNKED_READ
+SMOOTHRT_CHUNKED_FETCH(fetch_node, node_texels, kNodeTexels)
+SMOOTHRT_CHUNKED_FETCH(fetch_tri_geom, tri_geom_texels, kTriGeomTexels)
+SMOOTHRT_CHUNKED_FETCH(fetch_tri_shade, tri_shade_texels, kTriShadeTexels)
+#undef SMOOTHRT_CHUNKED_FETCH
+
+// The structs of gpu_layout.h rebuilt from their texels, bit for bit.
+BvhNode read_node(uint i) {
+  uvec4 a = fetch_node(i, 0u);
+  uvec4 b = fetch_node(i, 1u);
+  return BvhNode(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b.xyz), b.w);
+}
+TriGeom read_tri_geom(uint i) {
+  uvec4 a = fetch_tri_geom(i, 0u);
+  uvec4 b = fetch_tri_geom(i, 1u);
+  uvec4 c = fetch_tri_geom(i, 2u);
+  return TriGeom(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b.xyz), b.w,
+                 uintBitsToFloat(c.xyz), c.w);
+}
+TriShade read_tri_shade(uint i) {
+  uvec4 a = fetch_tri_shade(i, 0u);
+  uvec4 b = fetch_tri_shade(i, 1u);
+  uvec4 c = fetch_tri_shade(i, 2u);
+  return TriShade(uintBitsToFloat(a.xyz), uintBitsToFloat(a.w), uintBitsToFloat(b.xyz),
+                  uintBitsToFloat(b.w), uintBitsToFloat(c.xyz), uintBitsToFloat(c.w));
+}
 
 // The kernel's vocabulary (cpu_ref/kernel_prelude.h is the C++ twin). GLSL
 // has `precise` itself; the kernel context is the global bindings above.

@@ -436,13 +436,21 @@ TEST_F(VulkanBackendTest, MatchesCpuWithSmallTilesAndBatches) {
   }
 }
 
-// 5.1 million triangles: 245 MB of TriGeom, more than lavapipe's 128 MiB
-// maxStorageBufferRange, so the default chunking splits it for real.
-TEST_F(VulkanBackendTest, MatchesCpuOnFiveMillionTriangles) {
+// 5.1 million triangles (245 MB of TriGeom) in chunks of 2^21 elements: three
+// chunks of triangles and more of nodes, so the pipeline specialised for that
+// chunk count runs on a real split. Then a one-chunk scene on the same
+// backend: it must switch back to the one-chunk pipeline.
+TEST_F(VulkanBackendTest, MatchesCpuOnFiveMillionTrianglesInSeveralChunks) {
   SKIP_WITHOUT_VULKAN();
+  VulkanBackendOptions options;
+  options.chunk_shift = 21;
+  const auto backend = make(options);
   const PackedScene scene = make_heightfield_scene(1600);
-  ASSERT_GT(scene.tri_geom.size() * sizeof(gpu::TriGeom), std::size_t(128) << 20);
-  expect_matches_cpu(*backend_, scene);
+  ASSERT_GT(scene.tri_geom.size(), std::size_t(2) << 21);
+  expect_matches_cpu(*backend, scene);
+  SceneSpec small;
+  small.triangles = twelve_triangles();
+  expect_matches_cpu(*backend, make_scene(small));
 }
 
 TEST_F(VulkanBackendTest, ReusesBuffersAcrossScenesOfDifferentSizes) {

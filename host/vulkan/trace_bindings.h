@@ -21,9 +21,13 @@ SMOOTHRT_START_BINDINGS(TraceBinding)
   // A storage buffer rather than a uniform buffer: lavapipe inlines uniform
   // values into the shader and recompiles it (seconds) for every new frame.
   kBindingFrame = 0,      // storage buffer: one FrameParams
-  kBindingNodes = 1,      // storage buffer[kMaxChunks]: BvhNode chunks
-  kBindingTriGeom = 2,    // storage buffer[kMaxChunks]: TriGeom chunks
-  kBindingTriShade = 3,   // storage buffer[kMaxChunks]: TriShade chunks
+  // The big arrays are uniform texel buffers of RGBA32UI texels (a BvhNode
+  // is 2, a TriGeom or TriShade 3): llvmpipe gathers a texel fetch with eight
+  // vector loads, where it reads a storage buffer one lane and one component
+  // at a time in a loop (Mesa 22, lp_bld_nir_soa.c): primary rays 1.4x faster.
+  kBindingNodes = 1,      // uniform texel buffer[kMaxChunks]: BvhNode chunks
+  kBindingTriGeom = 2,    // uniform texel buffer[kMaxChunks]: TriGeom chunks
+  kBindingTriShade = 3,   // uniform texel buffer[kMaxChunks]: TriShade chunks
   kBindingMaterials = 4,  // storage buffer: Material[]
   kBindingLights = 5,     // storage buffer: Light[]
   kBindingSamples = 6,    // storage buffer: vec2[] sub-pixel offsets
@@ -31,11 +35,19 @@ SMOOTHRT_START_BINDINGS(TraceBinding)
   kBindingRays = 8        // dynamic storage buffer: uint[] rays per pixel of one tile
 SMOOTHRT_END_BINDINGS()
 
-// Each big array is bound as up to kMaxChunks buffers of 2^kChunkShift
-// elements, so no single binding exceeds maxStorageBufferRange.
+// Each big array is bound as up to kMaxChunks texel buffers of 2^kChunkShift
+// elements, so no single binding exceeds maxTexelBufferElements.
 SMOOTHRT_CONST kMaxChunks = 8u;
-// Specialization constant id of the chunk shift.
+// Texels (16 bytes, RGBA32UI) per element of each chunked array.
+SMOOTHRT_CONST kNodeTexels = 2u;
+SMOOTHRT_CONST kTriGeomTexels = 3u;
+SMOOTHRT_CONST kTriShadeTexels = 3u;
+// Specialization constant ids: the chunk shift, and how many chunks the
+// current scene uses. The count lets the compiler drop the unused chunks'
+// branches: llvmpipe runs every branch of an if-chain under a mask, and
+// with eight of them traversal was 3.5x slower.
 SMOOTHRT_CONST kSpecChunkShift = 0u;
+SMOOTHRT_CONST kSpecChunkCount = 1u;
 
 #undef SMOOTHRT_START_BINDINGS
 #undef SMOOTHRT_END_BINDINGS

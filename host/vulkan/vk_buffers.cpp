@@ -131,6 +131,40 @@ void ensure_buffer(Buffer& buffer, const Device& device, VkDeviceSize size,
   buffer = Buffer(device, size, usage, use, label);
 }
 
+TexelView::TexelView(const Device& device, VkBuffer buffer, VkDeviceSize range)
+    : device_(&device), buffer_(buffer), range_(range) {
+  const VkBufferViewCreateInfo info{.sType = VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO,
+                                    .buffer = buffer,
+                                    .format = kFormat,
+                                    .offset = 0,
+                                    .range = range};
+  device.check(vkCreateBufferView(device.handle(), &info, nullptr, &view_),
+               "vkCreateBufferView (" + format_bytes(range) + ")");
+}
+
+TexelView::~TexelView() {
+  if (device_ != nullptr && view_ != VK_NULL_HANDLE)
+    vkDestroyBufferView(device_->handle(), view_, nullptr);
+}
+
+TexelView::TexelView(TexelView&& other) noexcept
+    : device_(other.device_),
+      view_(std::exchange(other.view_, VK_NULL_HANDLE)),
+      buffer_(std::exchange(other.buffer_, VK_NULL_HANDLE)),
+      range_(std::exchange(other.range_, 0)) {}
+
+TexelView& TexelView::operator=(TexelView&& other) noexcept {
+  if (this != &other) {
+    if (device_ != nullptr && view_ != VK_NULL_HANDLE)
+      vkDestroyBufferView(device_->handle(), view_, nullptr);
+    device_ = other.device_;
+    view_ = std::exchange(other.view_, VK_NULL_HANDLE);
+    buffer_ = std::exchange(other.buffer_, VK_NULL_HANDLE);
+    range_ = std::exchange(other.range_, 0);
+  }
+  return *this;
+}
+
 Uploader::Uploader(const Device& device, Buffer& staging) : device_(device), staging_(staging) {}
 
 void Uploader::upload(const Buffer& dst, const void* data, VkDeviceSize size) {

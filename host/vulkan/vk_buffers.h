@@ -41,6 +41,30 @@ class Buffer {
   void* mapped_ = nullptr;
 };
 
+// A VkBufferView of RGBA32UI texels over the first `range` bytes of a
+// buffer made with VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT: how the shader
+// sees the chunked scene arrays (trace_bindings.h says why).
+class TexelView {
+ public:
+  static constexpr VkFormat kFormat = VK_FORMAT_R32G32B32A32_UINT;
+
+  TexelView() = default;
+  TexelView(const Device& device, VkBuffer buffer, VkDeviceSize range);
+  ~TexelView();
+  TexelView(TexelView&& other) noexcept;
+  TexelView& operator=(TexelView&& other) noexcept;
+
+  VkBufferView handle() const { return view_; }
+  VkBuffer buffer() const { return buffer_; }
+  VkDeviceSize range() const { return range_; }
+
+ private:
+  const Device* device_ = nullptr;
+  VkBufferView view_ = VK_NULL_HANDLE;
+  VkBuffer buffer_ = VK_NULL_HANDLE;
+  VkDeviceSize range_ = 0;
+};
+
 // Keeps `buffer` if it already holds `size` bytes with the same usage,
 // replaces it otherwise: lets trace() reuse device memory across calls.
 void ensure_buffer(Buffer& buffer, const Device& device, VkDeviceSize size,

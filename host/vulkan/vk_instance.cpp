@@ -201,6 +201,18 @@ std::optional<std::uint32_t> compute_queue_family(VkPhysicalDevice device) {
   return std::nullopt;
 }
 
+namespace {
+
+// Vulkan requires it of every device; checked so that a driver that lacks it
+// is refused with a reason rather than failing in vkCreateBufferView.
+bool has_uniform_texel_format(VkPhysicalDevice device) {
+  VkFormatProperties properties{};
+  vkGetPhysicalDeviceFormatProperties(device, VK_FORMAT_R32G32B32A32_UINT, &properties);
+  return (properties.bufferFeatures & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT) != 0;
+}
+
+}  // namespace
+
 VulkanDeviceInfo describe_device(VkPhysicalDevice device, std::uint32_t index) {
   VkPhysicalDeviceProperties properties{};
   vkGetPhysicalDeviceProperties(device, &properties);
@@ -234,6 +246,17 @@ VulkanDeviceInfo describe_device(VkPhysicalDevice device, std::uint32_t index) {
                            std::to_string(kStorageBuffersNeeded);
   else if (limits.maxDescriptorSetStorageBuffersDynamic < 2)
     info.unusable_reason = "fewer than 2 dynamic storage buffers";
+  else if (limits.maxPerStageDescriptorSampledImages < kTexelBuffersNeeded ||
+           limits.maxDescriptorSetSampledImages < kTexelBuffersNeeded)
+    info.unusable_reason = "only " + std::to_string(limits.maxPerStageDescriptorSampledImages) +
+                           " sampled images (texel buffers) per shader stage; the tracer needs " +
+                           std::to_string(kTexelBuffersNeeded);
+  else if (limits.maxPerStageResources < kStorageBuffersNeeded + kTexelBuffersNeeded)
+    info.unusable_reason = "only " + std::to_string(limits.maxPerStageResources) +
+                           " resources per shader stage; the tracer needs " +
+                           std::to_string(kStorageBuffersNeeded + kTexelBuffersNeeded);
+  else if (!has_uniform_texel_format(device))
+    info.unusable_reason = "no uniform texel buffers of VK_FORMAT_R32G32B32A32_UINT";
   return info;
 }
 

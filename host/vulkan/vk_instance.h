@@ -11,10 +11,11 @@
 
 namespace smoothrt::vk {
 
-// Storage-buffer descriptors trace.comp uses in its one stage: frame, three
-// chunked arrays, materials, lights, samples, pixels and rays (30 of the 32
-// lavapipe allows).
-inline constexpr std::uint32_t kStorageBuffersNeeded = 3 * kMaxChunks + 6;
+// Storage-buffer descriptors trace.comp uses in its one stage: frame,
+// materials, lights, samples, pixels and rays.
+inline constexpr std::uint32_t kStorageBuffersNeeded = 6;
+// Uniform texel buffers (they count as sampled images): three chunked arrays.
+inline constexpr std::uint32_t kTexelBuffersNeeded = 3 * kMaxChunks;
 
 class Instance {
  public:

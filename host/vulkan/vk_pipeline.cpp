@@ -1,6 +1,9 @@
 #include "vulkan/vk_pipeline.h"
 
+#include <cstddef>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "gpu_layout/gpu_layout.h"
@@ -15,11 +18,13 @@ struct BindingShape {
   std::uint32_t count;
 };
 
+constexpr VkDescriptorType kTexels = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+
 constexpr std::array<BindingShape, 9> kBindings = {{
     {kBindingFrame, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
-    {kBindingNodes, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kMaxChunks},
-    {kBindingTriGeom, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kMaxChunks},
-    {kBindingTriShade, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kMaxChunks},
+    {kBindingNodes, kTexels, kMaxChunks},
+    {kBindingTriGeom, kTexels, kMaxChunks},
+    {kBindingTriShade, kTexels, kMaxChunks},
     {kBindingMaterials, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
     {kBindingLights, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
     {kBindingSamples, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
@@ -29,21 +34,22 @@ constexpr std::array<BindingShape, 9> kBindings = {{
 
 }  // namespace
 
-TracePipeline::TracePipeline(const Device& device, std::uint32_t chunk_shift) : device_(device) {
+TracePipeline::TracePipeline(const Device& device, std::uint32_t chunk_shift)
+    : device_(device), chunk_shift_(chunk_shift) {
   try {
-    create(chunk_shift);
+    create();
   } catch (...) {
     destroy();  // a constructor that throws gets no destructor call
     throw;
   }
 }
 
-void TracePipeline::create(std::uint32_t chunk_shift) {
+void TracePipeline::create() {
   const VkDevice vk_device = device_.handle();
   const Device& device = device_;
 
   std::vector<VkDescriptorSetLayoutBinding> bindings;
-  std::uint32_t storage = 0, dynamic = 0;
+  std::uint32_t storage = 0, dynamic = 0, texels = 0;
   for (const BindingShape& shape : kBindings) {
     bindings.push_back({.binding = shape.binding,
                         .descriptorType = shape.type,
@@ -51,6 +57,7 @@ void TracePipeline::create(std::uint32_t chunk_shift) {
                         .stageFlags = VK_SHADER_STAGE_COMPUTE_BIT});
     if (shape.type == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER) storage += shape.count;
     if (shape.type == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC) dynamic += shape.count;
+    if (shape.type == kTexels) texels += shape.count;
   }
   VkDescriptorSetLayoutCreateInfo set_info{
       .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
@@ -76,28 +83,12 @@ void TracePipeline::create(std::uint32_t chunk_shift) {
   device.check(vkCreateShaderModule(vk_device, &module_info, nullptr, &module_),
                "vkCreateShaderModule");
 
-  const VkSpecializationMapEntry entry{.constantID = kSpecChunkShift,
-                                       .offset = 0,
-                                       .size = sizeof(std::uint32_t)};
-  const VkSpecializationInfo specialization{.mapEntryCount = 1,
-                                            .pMapEntries = &entry,
-                                            .dataSize = sizeof chunk_shift,
-                                            .pData = &chunk_shift};
-  VkComputePipelineCreateInfo pipeline_info{
-      .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
-      .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-                .stage = VK_SHADER_STAGE_COMPUTE_BIT,
-                .module = module_,
-                .pName = "main",
-                .pSpecializationInfo = &specialization},
-      .layout = layout_};
-  device.check(vkCreateComputePipelines(vk_device, VK_NULL_HANDLE, 1, &pipeline_info, nullptr,
-                                        &pipeline_),
-               "vkCreateComputePipelines");
+  pipelines_[0] = create_pipeline(1);
 
-  const std::array<VkDescriptorPoolSize, 2> sizes = {{
+  const std::array<VkDescriptorPoolSize, 3> sizes = {{
       {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, storage},
       {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, dynamic},
+      {kTexels, texels},
   }};
   VkDescriptorPoolCreateInfo pool_info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                        .maxSets = 1,
@@ -112,17 +103,60 @@ void TracePipeline::create(std::uint32_t chunk_shift) {
   device.check(vkAllocateDescriptorSets(vk_device, &alloc, &set_), "vkAllocateDescriptorSets");
 }
 
+VkPipeline TracePipeline::create_pipeline(std::uint32_t chunk_count) const {
+  struct Constants {
+    std::uint32_t chunk_shift, chunk_count;
+  } constants{chunk_shift_, chunk_count};
+  const std::array<VkSpecializationMapEntry, 2> entries = {{
+      {.constantID = kSpecChunkShift,
+       .offset = offsetof(Constants, chunk_shift),
+       .size = sizeof(std::uint32_t)},
+      {.constantID = kSpecChunkCount,
+       .offset = offsetof(Constants, chunk_count),
+       .size = sizeof(std::uint32_t)},
+  }};
+  const VkSpecializationInfo specialization{.mapEntryCount = std::uint32_t(entries.size()),
+                                            .pMapEntries = entries.data(),
+                                            .dataSize = sizeof constants,
+                                            .pData = &constants};
+  VkComputePipelineCreateInfo pipeline_info{
+      .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
+      .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                .stage = VK_SHADER_STAGE_COMPUTE_BIT,
+                .module = module_,
+                .pName = "main",
+                .pSpecializationInfo = &specialization},
+      .layout = layout_};
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  device_.check(vkCreateComputePipelines(device_.handle(), VK_NULL_HANDLE, 1, &pipeline_info,
+                                         nullptr, &pipeline),
+                "vkCreateComputePipelines");
+  return pipeline;
+}
+
+bool TracePipeline::use_chunk_count(std::uint32_t chunk_count) {
+  if (chunk_count < 1 || chunk_count > kMaxChunks)
+    throw std::invalid_argument("TracePipeline: chunk count " + std::to_string(chunk_count));
+  chunk_count_ = chunk_count;
+  VkPipeline& pipeline = pipelines_[chunk_count - 1];
+  if (pipeline != VK_NULL_HANDLE) return false;
+  pipeline = create_pipeline(chunk_count);
+  return true;
+}
+
 TracePipeline::~TracePipeline() { destroy(); }
 
 void TracePipeline::destroy() {
   const VkDevice vk_device = device_.handle();
   if (pool_ != VK_NULL_HANDLE) vkDestroyDescriptorPool(vk_device, pool_, nullptr);  // frees set_
-  if (pipeline_ != VK_NULL_HANDLE) vkDestroyPipeline(vk_device, pipeline_, nullptr);
+  for (VkPipeline& pipeline : pipelines_) {
+    if (pipeline != VK_NULL_HANDLE) vkDestroyPipeline(vk_device, pipeline, nullptr);
+    pipeline = VK_NULL_HANDLE;
+  }
   if (module_ != VK_NULL_HANDLE) vkDestroyShaderModule(vk_device, module_, nullptr);
   if (layout_ != VK_NULL_HANDLE) vkDestroyPipelineLayout(vk_device, layout_, nullptr);
   if (set_layout_ != VK_NULL_HANDLE) vkDestroyDescriptorSetLayout(vk_device, set_layout_, nullptr);
   pool_ = VK_NULL_HANDLE;
-  pipeline_ = VK_NULL_HANDLE;
   module_ = VK_NULL_HANDLE;
   layout_ = VK_NULL_HANDLE;
   set_layout_ = VK_NULL_HANDLE;
@@ -147,9 +181,6 @@ void TracePipeline::write(const TraceDescriptors& d) const {
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   const VkDescriptorType dynamic = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC;
   add(kBindingFrame, storage, &d.frame, 1);
-  add(kBindingNodes, storage, d.nodes.data(), kMaxChunks);
-  add(kBindingTriGeom, storage, d.tri_geom.data(), kMaxChunks);
-  add(kBindingTriShade, storage, d.tri_shade.data(), kMaxChunks);
   add(kBindingMaterials, storage, &d.materials, 1);
   add(kBindingLights, storage, &d.lights, 1);
   add(kBindingSamples, storage, &d.samples, 1);
@@ -165,12 +196,24 @@ void TracePipeline::write(const TraceDescriptors& d) const {
                       .descriptorCount = std::uint32_t(g.count),
                       .descriptorType = g.type,
                       .pBufferInfo = infos.data() + g.first});
+  auto add_texels = [&](std::uint32_t binding, const std::array<VkBufferView, kMaxChunks>& views) {
+    writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                      .dstSet = set_,
+                      .dstBinding = binding,
+                      .dstArrayElement = 0,
+                      .descriptorCount = kMaxChunks,
+                      .descriptorType = kTexels,
+                      .pTexelBufferView = views.data()});
+  };
+  add_texels(kBindingNodes, d.nodes);
+  add_texels(kBindingTriGeom, d.tri_geom);
+  add_texels(kBindingTriShade, d.tri_shade);
   vkUpdateDescriptorSets(device_.handle(), std::uint32_t(writes.size()), writes.data(), 0,
                          nullptr);
 }
 
 void TracePipeline::bind_pipeline(VkCommandBuffer commands) const {
-  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines_[chunk_count_ - 1]);
 }
 
 void TracePipeline::bind_set(VkCommandBuffer commands, std::uint32_t pixels_offset,

@@ -1,4 +1,5 @@
-// The one compute pipeline (trace.comp with its chunk shift specialised), its
+// The compute pipeline (trace.comp with its chunk shift and chunk count
+// specialised; one per chunk count, made when a scene first needs it), its
 // descriptor set layout and the single descriptor set the tracer rewrites.
 #pragma once
 
@@ -19,7 +20,7 @@ struct BufferRange {
 // What one trace binds, in the shader's binding order.
 struct TraceDescriptors {
   BufferRange frame;
-  std::array<BufferRange, kMaxChunks> nodes, tri_geom, tri_shade;
+  std::array<VkBufferView, kMaxChunks> nodes{}, tri_geom{}, tri_shade{};
   BufferRange materials, lights, samples;
   BufferRange pixels, rays;  // one tile's slot; the offset is dynamic
 };
@@ -31,6 +32,12 @@ class TracePipeline {
   TracePipeline(const TracePipeline&) = delete;
   TracePipeline& operator=(const TracePipeline&) = delete;
 
+  // Makes the pipeline for scenes of `chunk_count` chunks (1 to kMaxChunks)
+  // the one bind_pipeline binds, creating it on first use; returns whether
+  // it is new (lavapipe compiles at the first dispatch, so warm it up).
+  bool use_chunk_count(std::uint32_t chunk_count);
+  std::uint32_t chunk_count() const { return chunk_count_; }
+
   // Rewrites the descriptor set; no submitted work may still use it.
   void write(const TraceDescriptors& descriptors) const;
   void bind_pipeline(VkCommandBuffer commands) const;
@@ -40,14 +47,17 @@ class TracePipeline {
   VkPipelineLayout layout() const { return layout_; }
 
  private:
-  void create(std::uint32_t chunk_shift);
+  void create();
+  VkPipeline create_pipeline(std::uint32_t chunk_count) const;
   void destroy();
 
   const Device& device_;
+  std::uint32_t chunk_shift_;
+  std::uint32_t chunk_count_ = 1;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkShaderModule module_ = VK_NULL_HANDLE;
-  VkPipeline pipeline_ = VK_NULL_HANDLE;
+  std::array<VkPipeline, kMaxChunks> pipelines_{};  // [chunk count - 1]
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
 };

@@ -6,12 +6,18 @@
 namespace smoothrt::vk {
 namespace {
 
+constexpr VkDeviceSize kTexelBytes = 16;  // RGBA32UI
+static_assert(sizeof(gpu::BvhNode) == kNodeTexels * kTexelBytes);
+static_assert(sizeof(gpu::TriGeom) == kTriGeomTexels * kTexelBytes);
+static_assert(sizeof(gpu::TriShade) == kTriShadeTexels * kTexelBytes);
 constexpr VkDeviceSize kLargestChunkedElement =
     std::max({sizeof(gpu::BvhNode), sizeof(gpu::TriGeom), sizeof(gpu::TriShade)});
 constexpr std::uint32_t kMaxChunkShift = 30;  // 1 << shift stays a valid uint in GLSL
 
 constexpr VkBufferUsageFlags kStorageUsage =
     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+constexpr VkBufferUsageFlags kTexelUsage =
+    VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 
 VkDeviceSize chunk_capacity(std::uint32_t chunk_shift) { return VkDeviceSize(1) << chunk_shift; }
 
@@ -38,7 +44,7 @@ VkDeviceSize scene_upload_bytes(const PackedScene& s) {
 }
 
 std::uint32_t max_chunk_shift(const Device& device) {
-  VkDeviceSize limit = device.limits().maxStorageBufferRange;
+  VkDeviceSize limit = VkDeviceSize(device.limits().maxTexelBufferElements) * kTexelBytes;
   if (device.max_allocation_size() > 0) limit = std::min(limit, device.max_allocation_size());
   std::uint32_t shift = 0;
   while (shift < kMaxChunkShift && (chunk_capacity(shift + 1) * kLargestChunkedElement) <= limit)
@@ -78,10 +84,10 @@ SceneFootprint scene_footprint(const PackedScene& scene, const Device& device,
     if (!footprint.problem.empty() || chunks_needed(count, chunk_shift) <= kMaxChunks) return;
     footprint.problem =
         where + std::to_string(count) + " " + what + " take " + format_bytes(count * element) +
-        ", more than " + std::to_string(kMaxChunks) + " storage buffers of " +
+        ", more than " + std::to_string(kMaxChunks) + " texel buffers of " +
         std::to_string(capacity) + " (" + format_bytes(capacity * element) +
-        ") can hold; maxStorageBufferRange is " +
-        format_bytes(device.limits().maxStorageBufferRange) + ". Use a lower --level.";
+        ") can hold; maxTexelBufferElements is " +
+        std::to_string(device.limits().maxTexelBufferElements) + ". Use a lower --level.";
   };
   check_array(scene.nodes.size(), sizeof(gpu::BvhNode), "BVH nodes");
   check_array(scene.tri_geom.size(), sizeof(gpu::TriGeom), "triangles (TriGeom)");
@@ -101,17 +107,25 @@ SceneBuffers::SceneBuffers(const Device& device, std::uint32_t chunk_shift)
     : device_(device), chunk_shift_(chunk_shift) {}
 
 template <class T>
-void SceneBuffers::upload_chunked(Uploader& uploader, Chunks& chunks,
-                                  std::array<VkDeviceSize, kMaxChunks>& used,
-                                  const std::vector<T>& data, const char* label) {
+void SceneBuffers::upload_chunked(Uploader& uploader, Chunks& chunks, const std::vector<T>& data,
+                                  const char* label) {
   const std::size_t capacity = std::size_t(chunk_capacity(chunk_shift_));
+  chunk_count_ = std::max(chunk_count_, std::uint32_t(chunks_needed(data.size(), chunk_shift_)));
   for (std::uint32_t c = 0; c < kMaxChunks; ++c) {
     const std::size_t first = std::min(data.size(), std::size_t(c) * capacity);
     const std::size_t count = std::min(data.size() - first, capacity);
-    used[c] = VkDeviceSize(count) * sizeof(T);
-    if (count == 0) continue;
-    ensure_buffer(chunks[c], device_, used[c], kStorageUsage, MemoryUse::kDeviceLocal, label);
-    uploader.upload(chunks[c], data.data() + first, used[c]);
+    const VkDeviceSize used = VkDeviceSize(count) * sizeof(T);
+    Buffer& buffer = chunks.buffers[c];
+    TexelView& view = chunks.views[c];
+    if (count == 0) {
+      view = TexelView();
+      continue;
+    }
+    if (!buffer || buffer.size() < used) view = TexelView();  // before its buffer goes
+    ensure_buffer(buffer, device_, used, kTexelUsage, MemoryUse::kDeviceLocal, label);
+    if (view.handle() == VK_NULL_HANDLE || view.range() != used)
+      view = TexelView(device_, buffer.handle(), used);
+    uploader.upload(buffer, data.data() + first, used);
   }
 }
 
@@ -131,13 +145,14 @@ void SceneBuffers::upload(const PackedScene& scene, Buffer& staging) {
   upload_whole(materials_, materials_used_, scene.materials, "materials");
   upload_whole(lights_, lights_used_, scene.lights, "lights");
   upload_whole(samples_, samples_used_, scene.samples, "samples");
-  upload_chunked(uploader, nodes_, nodes_used_, scene.nodes, "BVH node");
-  upload_chunked(uploader, tri_geom_, tri_geom_used_, scene.tri_geom, "TriGeom");
-  upload_chunked(uploader, tri_shade_, tri_shade_used_, scene.tri_shade, "TriShade");
+  chunk_count_ = 1;
+  upload_chunked(uploader, nodes_, scene.nodes, "BVH node");
+  upload_chunked(uploader, tri_geom_, scene.tri_geom, "TriGeom");
+  upload_chunked(uploader, tri_shade_, scene.tri_shade, "TriShade");
   uploader.finish();
 }
 
-void SceneBuffers::fill(TraceDescriptors& d, VkBuffer dummy) const {
+void SceneBuffers::fill(TraceDescriptors& d, VkBuffer dummy, VkBufferView dummy_texels) const {
   auto range = [&](const Buffer& buffer, VkDeviceSize used) {
     return used > 0 ? BufferRange{buffer.handle(), used} : BufferRange{dummy, VK_WHOLE_SIZE};
   };
@@ -145,11 +160,15 @@ void SceneBuffers::fill(TraceDescriptors& d, VkBuffer dummy) const {
   d.materials = range(materials_, materials_used_);
   d.lights = range(lights_, lights_used_);
   d.samples = range(samples_, samples_used_);
-  for (std::uint32_t c = 0; c < kMaxChunks; ++c) {
-    d.nodes[c] = range(nodes_[c], nodes_used_[c]);
-    d.tri_geom[c] = range(tri_geom_[c], tri_geom_used_[c]);
-    d.tri_shade[c] = range(tri_shade_[c], tri_shade_used_[c]);
-  }
+  auto views = [&](const Chunks& chunks, std::array<VkBufferView, kMaxChunks>& out) {
+    for (std::uint32_t c = 0; c < kMaxChunks; ++c) {
+      const VkBufferView view = chunks.views[c].handle();
+      out[c] = view != VK_NULL_HANDLE ? view : dummy_texels;
+    }
+  };
+  views(nodes_, d.nodes);
+  views(tri_geom_, d.tri_geom);
+  views(tri_shade_, d.tri_shade);
 }
 
 }  // namespace smoothrt::vk

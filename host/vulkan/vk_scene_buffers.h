@@ -1,6 +1,7 @@
 // The PackedScene on the device: the big arrays (nodes, tri_geom, tri_shade)
-// split into chunks of 2^chunk_shift elements so that no binding exceeds
-// maxStorageBufferRange, the small ones and FrameParams whole.
+// as texel buffers split into chunks of 2^chunk_shift elements so that no
+// view exceeds maxTexelBufferElements, the small ones and FrameParams whole
+// as storage buffers.
 #pragma once
 
 #include <array>
@@ -14,7 +15,7 @@
 namespace smoothrt::vk {
 
 // The largest chunk shift whose chunks of the biggest element type stay
-// within maxStorageBufferRange and maxMemoryAllocationSize.
+// within maxTexelBufferElements and maxMemoryAllocationSize.
 std::uint32_t max_chunk_shift(const Device& device);
 
 // Bytes of all the scene's arrays and its FrameParams.
@@ -41,22 +42,31 @@ class SceneBuffers {
   // through `staging`. The caller has checked the footprint.
   void upload(const PackedScene& scene, Buffer& staging);
 
-  // The scene's bindings; `dummy` stands in for unused chunks and empty arrays.
-  void fill(TraceDescriptors& descriptors, VkBuffer dummy) const;
+  // Chunks the uploaded scene's longest array takes (at least 1).
+  std::uint32_t chunk_count() const { return chunk_count_; }
+
+  // The scene's bindings; `dummy` and `dummy_texels` stand in for empty
+  // arrays and unused chunks.
+  void fill(TraceDescriptors& descriptors, VkBuffer dummy, VkBufferView dummy_texels) const;
 
  private:
-  using Chunks = std::array<Buffer, kMaxChunks>;
+  // One chunked array: its buffers and, where the scene uses a chunk, the
+  // view of the bytes it uses (a null view: bind the dummy).
+  struct Chunks {
+    std::array<Buffer, kMaxChunks> buffers;
+    std::array<TexelView, kMaxChunks> views;
+  };
   template <class T>
-  void upload_chunked(Uploader& uploader, Chunks& chunks, std::array<VkDeviceSize, kMaxChunks>& used,
-                      const std::vector<T>& data, const char* label);
+  void upload_chunked(Uploader& uploader, Chunks& chunks, const std::vector<T>& data,
+                      const char* label);
 
   const Device& device_;
   std::uint32_t chunk_shift_;
+  std::uint32_t chunk_count_ = 1;
   Buffer frame_, materials_, lights_, samples_;
   Chunks nodes_, tri_geom_, tri_shade_;
   // Bytes of each buffer the current scene uses (0: bind the dummy).
   VkDeviceSize materials_used_ = 0, lights_used_ = 0, samples_used_ = 0;
-  std::array<VkDeviceSize, kMaxChunks> nodes_used_{}, tri_geom_used_{}, tri_shade_used_{};
 };
 
 }  // namespace smoothrt::vk

@@ -56,13 +56,15 @@ class VulkanBackend final : public TraceBackend {
         dispatcher_(device_, pipeline_, options.tile_size, options.max_tiles_per_batch),
         scene_(device_, chunk_shift_),
         dummy_(device_, kDummyBytes,
-               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::kDeviceLocal, "placeholder") {
+               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
+               vk::MemoryUse::kDeviceLocal, "placeholder"),
+        dummy_texels_(device_, dummy_.handle(), kDummyBytes) {
     // Bind placeholders everywhere and compile the shader (lavapipe runs LLVM
     // at the first dispatch) so that trace_ms measures tracing only.
     vk::TraceDescriptors descriptors;
     descriptors.frame = descriptors.materials = descriptors.lights = descriptors.samples = {
         dummy_.handle(), VK_WHOLE_SIZE};
-    descriptors.nodes.fill({dummy_.handle(), VK_WHOLE_SIZE});
+    descriptors.nodes.fill(dummy_texels_.handle());
     descriptors.tri_geom = descriptors.tri_shade = descriptors.nodes;
     dispatcher_.fill(descriptors);
     pipeline_.write(descriptors);
@@ -97,9 +99,12 @@ class VulkanBackend final : public TraceBackend {
                       vk::MemoryUse::kUpload, "staging");
     scene_.upload(scene, staging_);
     vk::TraceDescriptors descriptors;
-    scene_.fill(descriptors, dummy_.handle());
+    scene_.fill(descriptors, dummy_.handle(), dummy_texels_.handle());
     dispatcher_.fill(descriptors);
     pipeline_.write(descriptors);
+    // A scene in more chunks than any before needs its own pipeline; compile
+    // it now so that trace_ms stays tracing only.
+    if (pipeline_.use_chunk_count(scene_.chunk_count())) dispatcher_.warm_up();
     result.upload_ms = ms_since(upload_start);
 
     const auto trace_start = Clock::now();
@@ -117,7 +122,9 @@ class VulkanBackend final : public TraceBackend {
   vk::TracePipeline pipeline_;
   vk::TileDispatcher dispatcher_;
   vk::SceneBuffers scene_;
-  vk::Buffer dummy_, staging_;
+  vk::Buffer dummy_;
+  vk::TexelView dummy_texels_;
+  vk::Buffer staging_;
 };
 
 }  // namespace
