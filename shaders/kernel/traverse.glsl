@@ -71,24 +71,37 @@ uint bvh_base(KCTX_DECL IN(vec3) d) {
 // index; a hit box (leaf or not) continues with the next node in the array.
 // The box test uses the nearest hit so far, so far subtrees drop out; with
 // any_hit the first intersection ends the walk.
+//
+// Written as two loops (Aila & Laine 2009, "while-while"): the inner one
+// walks boxes until the next hit leaf, the outer one tests that leaf's
+// triangles. Each ray visits the same nodes in the same order either way;
+// in SIMD execution (llvmpipe runs 8 rays a vector) the rays' triangle tests
+// then run together instead of each box step paying for a neighbour's leaf.
 Hit trace_ray(KCTX_DECL IN(Ray) r, float t_max, bool any_hit) {
   Hit hit = no_hit(t_max);
   uint node_count = FRAME.node_count;
   uint base = bvh_base(KCTX r.dir);
   uint i = 0u;
   while (i < node_count) {
-    BvhNode node = NODE(base + i);
-    if (slab_hit(r, node.bmin, node.bmax, hit.t)) {
-      uint count = node.prim_first_and_count & kLeafCountMask;
-      uint first = node.prim_first_and_count >> kLeafCountBits;
-      for (uint k = 0u; k < count; ++k) {
-        if (intersect_triangle(r, TRI_GEOM(first + k), first + k, hit) && any_hit) {
-          return hit;
-        }
+    uint leaf = 0u;  // prim_first_and_count of the next hit leaf; 0: none
+    while (i < node_count) {
+      BvhNode node = NODE(base + i);
+      if (!slab_hit(r, node.bmin, node.bmax, hit.t)) {
+        i = node.skip;
+        continue;
       }
       i = i + 1u;
-    } else {
-      i = node.skip;
+      if (node.prim_first_and_count != 0u) {
+        leaf = node.prim_first_and_count;
+        break;
+      }
+    }
+    uint count = leaf & kLeafCountMask;
+    uint first = leaf >> kLeafCountBits;
+    for (uint k = 0u; k < count; ++k) {
+      if (intersect_triangle(r, TRI_GEOM(first + k), first + k, hit) && any_hit) {
+        return hit;
+      }
     }
   }
   return hit;
