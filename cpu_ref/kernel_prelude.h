@@ -37,6 +37,7 @@ struct KernelContext {
 #define KCTX_DECL const KernelContext &ctx,
 #define KCTX ctx,
 #define FRAME ctx.frame
+#define FRAME_MODE ctx.frame.mode
 #define NODE(i) ctx.nodes[i]
 #define TRI_GEOM(i) ctx.tri_geom[i]
 #define TRI_SHADE(i) ctx.tri_shade[i]
@@ -60,6 +61,7 @@ namespace {
 #undef KCTX_DECL
 #undef KCTX
 #undef FRAME
+#undef FRAME_MODE
 #undef NODE
 #undef TRI_GEOM
 #undef TRI_SHADE

@@ -14,6 +14,9 @@ layout(local_size_x = kWorkgroupSizeX, local_size_y = kWorkgroupSizeY, local_siz
 layout(constant_id = kSpecChunkShift) const uint kChunkShift = 20u;
 // Chunks the scene uses (1 to kMaxChunks): branches for the others fold away.
 layout(constant_id = kSpecChunkCount) const uint kChunkCount = 1u;
+// FrameParams.mode, fixed per pipeline: a primary-ray pipeline has no
+// shading code, which llvmpipe would otherwise run under an empty mask.
+layout(constant_id = kSpecMode) const uint kFrameMode = kModeColor;
 
 layout(std430, set = 0, binding = kBindingFrame) readonly buffer FrameBlock {
   FrameParams frame_params;
@@ -90,6 +93,7 @@ TriShade read_tri_shade(uint i) {
 #define KCTX_DECL
 #define KCTX
 #define FRAME frame_params
+#define FRAME_MODE kFrameMode
 #define NODE(i) read_node(i)
 #define TRI_GEOM(i) read_tri_geom(i)
 #define TRI_SHADE(i) read_tri_shade(i)

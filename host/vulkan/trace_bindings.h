@@ -48,6 +48,9 @@ SMOOTHRT_CONST kTriShadeTexels = 3u;
 // with eight of them traversal was 3.5x slower.
 SMOOTHRT_CONST kSpecChunkShift = 0u;
 SMOOTHRT_CONST kSpecChunkCount = 1u;
+// And FrameParams.mode (kModeColor or kModePrimary), for the same reason:
+// primary rays ran 1.4x faster without the masked-off shading code.
+SMOOTHRT_CONST kSpecMode = 2u;
 
 #undef SMOOTHRT_START_BINDINGS
 #undef SMOOTHRT_END_BINDINGS

@@ -83,7 +83,7 @@ void TracePipeline::create() {
   device.check(vkCreateShaderModule(vk_device, &module_info, nullptr, &module_),
                "vkCreateShaderModule");
 
-  pipelines_[0] = create_pipeline(1);
+  use_variant(1, gpu::kModeColor);
 
   const std::array<VkDescriptorPoolSize, 3> sizes = {{
       {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, storage},
@@ -103,17 +103,18 @@ void TracePipeline::create() {
   device.check(vkAllocateDescriptorSets(vk_device, &alloc, &set_), "vkAllocateDescriptorSets");
 }
 
-VkPipeline TracePipeline::create_pipeline(std::uint32_t chunk_count) const {
+VkPipeline TracePipeline::create_pipeline(std::uint32_t chunk_count, std::uint32_t mode) const {
   struct Constants {
-    std::uint32_t chunk_shift, chunk_count;
-  } constants{chunk_shift_, chunk_count};
-  const std::array<VkSpecializationMapEntry, 2> entries = {{
+    std::uint32_t chunk_shift, chunk_count, mode;
+  } constants{chunk_shift_, chunk_count, mode};
+  const std::array<VkSpecializationMapEntry, 3> entries = {{
       {.constantID = kSpecChunkShift,
        .offset = offsetof(Constants, chunk_shift),
        .size = sizeof(std::uint32_t)},
       {.constantID = kSpecChunkCount,
        .offset = offsetof(Constants, chunk_count),
        .size = sizeof(std::uint32_t)},
+      {.constantID = kSpecMode, .offset = offsetof(Constants, mode), .size = sizeof(std::uint32_t)},
   }};
   const VkSpecializationInfo specialization{.mapEntryCount = std::uint32_t(entries.size()),
                                             .pMapEntries = entries.data(),
@@ -134,14 +135,15 @@ VkPipeline TracePipeline::create_pipeline(std::uint32_t chunk_count) const {
   return pipeline;
 }
 
-bool TracePipeline::use_chunk_count(std::uint32_t chunk_count) {
-  if (chunk_count < 1 || chunk_count > kMaxChunks)
-    throw std::invalid_argument("TracePipeline: chunk count " + std::to_string(chunk_count));
-  chunk_count_ = chunk_count;
-  VkPipeline& pipeline = pipelines_[chunk_count - 1];
-  if (pipeline != VK_NULL_HANDLE) return false;
-  pipeline = create_pipeline(chunk_count);
-  return true;
+bool TracePipeline::use_variant(std::uint32_t chunk_count, std::uint32_t mode) {
+  if (chunk_count < 1 || chunk_count > kMaxChunks || mode >= kModes)
+    throw std::invalid_argument("TracePipeline: chunk count " + std::to_string(chunk_count) +
+                                ", mode " + std::to_string(mode));
+  VkPipeline& pipeline = pipelines_[mode * kMaxChunks + chunk_count - 1];
+  const bool created = pipeline == VK_NULL_HANDLE;
+  if (created) pipeline = create_pipeline(chunk_count, mode);
+  current_ = pipeline;
+  return created;
 }
 
 TracePipeline::~TracePipeline() { destroy(); }
@@ -153,6 +155,7 @@ void TracePipeline::destroy() {
     if (pipeline != VK_NULL_HANDLE) vkDestroyPipeline(vk_device, pipeline, nullptr);
     pipeline = VK_NULL_HANDLE;
   }
+  current_ = VK_NULL_HANDLE;
   if (module_ != VK_NULL_HANDLE) vkDestroyShaderModule(vk_device, module_, nullptr);
   if (layout_ != VK_NULL_HANDLE) vkDestroyPipelineLayout(vk_device, layout_, nullptr);
   if (set_layout_ != VK_NULL_HANDLE) vkDestroyDescriptorSetLayout(vk_device, set_layout_, nullptr);
@@ -213,7 +216,7 @@ void TracePipeline::write(const TraceDescriptors& d) const {
 }
 
 void TracePipeline::bind_pipeline(VkCommandBuffer commands) const {
-  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines_[chunk_count_ - 1]);
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, current_);
 }
 
 void TracePipeline::bind_set(VkCommandBuffer commands, std::uint32_t pixels_offset,

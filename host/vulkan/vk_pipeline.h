@@ -1,6 +1,7 @@
-// The compute pipeline (trace.comp with its chunk shift and chunk count
-// specialised; one per chunk count, made when a scene first needs it), its
-// descriptor set layout and the single descriptor set the tracer rewrites.
+// The compute pipeline (trace.comp with its chunk shift, chunk count and
+// frame mode specialised; one per count and mode, made when a scene first
+// needs it), its descriptor set layout and the single descriptor set the
+// tracer rewrites.
 #pragma once
 
 #include <array>
@@ -33,10 +34,10 @@ class TracePipeline {
   TracePipeline& operator=(const TracePipeline&) = delete;
 
   // Makes the pipeline for scenes of `chunk_count` chunks (1 to kMaxChunks)
-  // the one bind_pipeline binds, creating it on first use; returns whether
-  // it is new (lavapipe compiles at the first dispatch, so warm it up).
-  bool use_chunk_count(std::uint32_t chunk_count);
-  std::uint32_t chunk_count() const { return chunk_count_; }
+  // and FrameParams.mode `mode` the one bind_pipeline binds, creating it on
+  // first use; returns whether it is new (lavapipe compiles at the first
+  // dispatch, so warm it up).
+  bool use_variant(std::uint32_t chunk_count, std::uint32_t mode);
 
   // Rewrites the descriptor set; no submitted work may still use it.
   void write(const TraceDescriptors& descriptors) const;
@@ -48,16 +49,18 @@ class TracePipeline {
 
  private:
   void create();
-  VkPipeline create_pipeline(std::uint32_t chunk_count) const;
+  VkPipeline create_pipeline(std::uint32_t chunk_count, std::uint32_t mode) const;
   void destroy();
+
+  static constexpr std::uint32_t kModes = 2;  // kModeColor, kModePrimary
 
   const Device& device_;
   std::uint32_t chunk_shift_;
-  std::uint32_t chunk_count_ = 1;
+  VkPipeline current_ = VK_NULL_HANDLE;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkShaderModule module_ = VK_NULL_HANDLE;
-  std::array<VkPipeline, kMaxChunks> pipelines_{};  // [chunk count - 1]
+  std::array<VkPipeline, kModes * kMaxChunks> pipelines_{};  // [mode * kMaxChunks + count - 1]
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
 };

@@ -12,7 +12,7 @@ PixelOut render_pixel(KCTX_DECL uint px, uint py, OUT(uint) rays) {
   out_pixel.normal = vec3(0.0f);
   out_pixel.depth = uintBitsToFloat(0x7F800000u);  // +inf: a miss
   rays = 0u;
-  uint samples = FRAME.mode == kModePrimary ? 1u : FRAME.spp;
+  uint samples = FRAME_MODE == kModePrimary ? 1u : FRAME.spp;
   vec3 sum = vec3(0.0f);
   for (uint s = 0u; s < samples; ++s) {
     vec2 offset = SAMPLE(s);
@@ -25,12 +25,12 @@ PixelOut render_pixel(KCTX_DECL uint px, uint py, OUT(uint) rays) {
       out_pixel.normal = sp.shading_normal;
       out_pixel.depth = h.t;
     }
-    if (FRAME.mode == kModeColor) {
+    if (FRAME_MODE == kModeColor) {
       sum = sum + shade_path(KCTX r, h, rays);
     }
   }
   float inv = 1.0f / float(samples);
-  out_pixel.color = FRAME.mode == kModeColor ? sum * inv : vec3(0.0f);
+  out_pixel.color = FRAME_MODE == kModeColor ? sum * inv : vec3(0.0f);
   return out_pixel;
 }
 
