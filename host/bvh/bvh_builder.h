@@ -19,11 +19,10 @@ struct BvhBuildOptions {
   float traversal_cost = 1.0f;     // Ct: one box test
   float intersection_cost = 1.0f;  // Ci: one primitive test
   // Worker threads for the subtrees below the top levels (of at most 16K
-  // primitives); 0 means one per hardware thread. The tree is bit-identical
-  // for every value. One by default: on the shared two-core development
-  // machine two threads were no faster, and they cost extra CPU for the
-  // scratch copy.
-  std::uint32_t threads = 1;
+  // primitives); 0 means one per hardware thread, the default. The tree is
+  // bit-identical for every value. On the two-core development machine two
+  // threads build 970k triangles in 200-250 ms against 270-330 ms on one.
+  std::uint32_t threads = 0;
 };
 
 // One node of the canonical tree. `count` tells which half of the fields

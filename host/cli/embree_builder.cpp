@@ -305,9 +305,8 @@ void add_embree_builder_figures(const PackedScene& scene, unsigned threads, unsi
   const BvhBuildOptions defaults;  // Ct, Ci and the leaf limit both builders get
   figures.builder_threads = n_threads;
 
-  // Ours: build_bvh alone (no flattening, no ordered copies), with the
-  // default options (one thread, what pack_geometry uses) and on the same
-  // threads as Embree; the tree is the same bits either way.
+  // Ours: build_bvh alone (no flattening, no ordered copies), on one thread
+  // and on the same threads as Embree; the tree is the same bits either way.
   auto time_ours = [&](const BvhBuildOptions& options, BvhTree* keep) {
     double best = 1e300;
     for (unsigned rep = 0; rep < std::max(repeat, 1u); ++rep) {
@@ -319,7 +318,9 @@ void add_embree_builder_figures(const PackedScene& scene, unsigned threads, unsi
     return best;
   };
   BvhTree ours;
-  figures.our_build_ms_1thread = time_ours(defaults, &ours);
+  BvhBuildOptions one_thread = defaults;
+  one_thread.threads = 1;
+  figures.our_build_ms_1thread = time_ours(one_thread, &ours);
   figures.our_sah = sah_cost(ours, defaults);
   BvhBuildOptions threaded = defaults;
   threaded.threads = n_threads;

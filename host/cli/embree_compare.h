@@ -19,9 +19,9 @@ struct EmbreeFigures {
   // boxes, binary nodes, leaves of at most 4, Ct = Ci = 1; both trees judged
   // by sah_cost(). Times are the build alone, best of `repeat`.
   unsigned builder_threads = 0;      // threads both builders got (Embree's device, ours)
-  double our_sah = 0.0;              // build_bvh with the default options
+  double our_sah = 0.0;              // build_bvh with the default options (any thread count)
   double our_build_ms = 0.0;         // build_bvh on builder_threads threads
-  double our_build_ms_1thread = 0.0; // build_bvh with the default one thread
+  double our_build_ms_1thread = 0.0; // build_bvh on one thread
   double embree_builder_sah = 0.0;   // RTC_BUILD_QUALITY_MEDIUM: binned SAH, as rtcCommitScene
   double embree_builder_ms = 0.0;
   std::size_t embree_builder_nodes = 0;

@@ -10,6 +10,7 @@
 #include "bvh/bvh_builder.h"
 #include "bvh/bvh_flatten.h"
 #include "bvh/bvh_ordered.h"
+#include "bvh/huge_pages.h"
 #include "scene/camera_setup.h"
 #include "tessellate/surface_pipeline.h"
 #include "tessellate/tessellator.h"
@@ -161,7 +162,10 @@ void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
                    std::vector<gpu::TriShade> shade, SceneStats& stats,
                    std::optional<bool> ordered_bvh) {
   auto start = Clock::now();
-  std::vector<Aabb> bounds(geom.size());
+  std::vector<Aabb> bounds;
+  bounds.reserve(geom.size());
+  bvh_detail::advise_huge_pages(bounds.data(), geom.size() * sizeof(Aabb));
+  bounds.resize(geom.size());
   for (std::size_t t = 0; t < geom.size(); ++t) {
     const gpu::TriGeom& g = geom[t];
     bounds[t].grow(g.v0);
