@@ -102,15 +102,20 @@ void add_bench_command(CLI::App& app) {
           const EmbreeFigures e = run_embree_comparison(primary, args->threads, args->repeat);
           const double our_rate = j["primary_mrays_per_s"].get<double>();
           std::printf("%-22s %-7s build %.1f ms (ours %.1f ms: %.2fx), primary %.2f Mrays/s "
-                      "(ours %.2f: %.2fx of Embree), same hit on %.3f%% of rays\n",
+                      "(our kernel on the same rays %.2f: %.2fx of Embree; our render %.2f: "
+                      "%.2fx), same hit on %.3f%% of rays\n",
                       "", "embree", e.build_ms, stats.bvh_build_ms,
-                      stats.bvh_build_ms / e.build_ms, e.mrays_per_s, our_rate,
+                      stats.bvh_build_ms / e.build_ms, e.mrays_per_s, e.our_kernel_mrays_per_s,
+                      e.our_kernel_mrays_per_s / e.mrays_per_s, our_rate,
                       our_rate / e.mrays_per_s, 100.0 * e.hit_agreement);
           j["embree_build_ms"] = e.build_ms;
           j["embree_trace_ms"] = e.trace_ms;
           j["embree_primary_mrays_per_s"] = e.mrays_per_s;
           j["embree_hit_agreement"] = e.hit_agreement;
-          j["ratio_trace_ours_over_embree"] = our_rate / e.mrays_per_s;
+          j["our_kernel_trace_ms"] = e.our_kernel_trace_ms;
+          j["our_kernel_primary_mrays_per_s"] = e.our_kernel_mrays_per_s;
+          j["ratio_trace_ours_over_embree"] = e.our_kernel_mrays_per_s / e.mrays_per_s;
+          j["ratio_render_ours_over_embree"] = our_rate / e.mrays_per_s;
           j["ratio_build_ours_over_embree"] = stats.bvh_build_ms / e.build_ms;
           // The SAH build alone against Embree's own builder (rtcBuildBVH,
           // binary, leaves <= 4) on the same boxes and threads.

@@ -14,6 +14,9 @@ struct EmbreeFigures {
   double trace_ms = 0.0;          // rtcIntersect1 on every primary ray, same threads
   double mrays_per_s = 0.0;
   double hit_agreement = 0.0;     // fraction of rays whose hit triangle (or miss) matches ours
+  // Our kernel's trace_closest on the same rays, threads and batches.
+  double our_kernel_trace_ms = 0.0;
+  double our_kernel_mrays_per_s = 0.0;
 
   // Embree's own builder (rtcBuildBVH) against ours on the same triangle
   // boxes, binary nodes, leaves of at most 4, Ct = Ci = 1; both trees judged
