@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "cpu_ref/kernel_prelude.h"
+#include "util/huge_pages.h"
 
 namespace smoothrt {
 namespace {
@@ -26,7 +27,7 @@ TraceResult CpuBackend::trace(const PackedScene& scene, const TraceOptions& opti
   TraceResult result;
   result.width = frame.width;
   result.height = frame.height;
-  result.pixels.resize(std::size_t(frame.width) * frame.height);
+  resize_on_huge_pages(result.pixels, std::size_t(frame.width) * frame.height);
 
   const kernel::KernelContext ctx{scene.nodes.data(),     scene.tri_geom.data(),
                                   scene.tri_shade.data(), scene.materials.data(),

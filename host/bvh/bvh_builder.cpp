@@ -24,13 +24,12 @@
 #include <thread>
 
 #include "bvh/bvh_split.h"
-#include "bvh/huge_pages.h"
+#include "util/huge_pages.h"
 #include "gpu_layout/gpu_layout.h"
 
 namespace smoothrt {
 namespace {
 
-using bvh_detail::advise_huge_pages;
 using bvh_detail::NodeRange;
 using bvh_detail::PrimRef;
 using bvh_detail::SplitSettings;

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "bvh/huge_pages.h"
+#include "util/huge_pages.h"
 #include "util/errors.h"
 
 namespace smoothrt {
@@ -58,7 +58,7 @@ void depth_first(const BvhTree& tree, Visit&& visit) {
 FlatBvh flatten_depth_first(const BvhTree& tree) {
   FlatBvh flat;
   flat.nodes.reserve(tree.nodes.size());
-  bvh_detail::advise_huge_pages(flat.nodes.data(),
+  advise_huge_pages(flat.nodes.data(),
                                 tree.nodes.size() * sizeof(gpu::BvhNode));
   flat.prim_order.reserve(tree.prim_order.size());
 

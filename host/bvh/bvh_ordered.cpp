@@ -5,7 +5,7 @@
 #include <cmath>
 #include <thread>
 
-#include "bvh/huge_pages.h"
+#include "util/huge_pages.h"
 
 namespace smoothrt {
 namespace {
@@ -55,7 +55,7 @@ FlatBvh flatten_ordered(const BvhTree& tree) {
   if (n == 0) return flat;
   flat.prim_order = std::move(plain.prim_order);  // every copy keeps the plain leaf ranges
   flat.nodes.reserve(n * kBvhOrders);
-  bvh_detail::advise_huge_pages(flat.nodes.data(), flat.nodes.capacity() * sizeof(gpu::BvhNode));
+  advise_huge_pages(flat.nodes.data(), flat.nodes.capacity() * sizeof(gpu::BvhNode));
   flat.nodes.resize(n * kBvhOrders);
   // Each copy is written by one thread into its own slice: the same bytes
   // for any thread count.

@@ -10,7 +10,7 @@
 #include "bvh/bvh_builder.h"
 #include "bvh/bvh_flatten.h"
 #include "bvh/bvh_ordered.h"
-#include "bvh/huge_pages.h"
+#include "util/huge_pages.h"
 #include "scene/camera_setup.h"
 #include "tessellate/surface_pipeline.h"
 #include "tessellate/tessellator.h"
@@ -163,9 +163,7 @@ void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
                    std::optional<bool> ordered_bvh) {
   auto start = Clock::now();
   std::vector<Aabb> bounds;
-  bounds.reserve(geom.size());
-  bvh_detail::advise_huge_pages(bounds.data(), geom.size() * sizeof(Aabb));
-  bounds.resize(geom.size());
+  resize_on_huge_pages(bounds, geom.size());
   for (std::size_t t = 0; t < geom.size(); ++t) {
     const gpu::TriGeom& g = geom[t];
     bounds[t].grow(g.v0);

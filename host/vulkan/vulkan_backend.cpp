@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdlib>
 
+#include "util/huge_pages.h"
 #include "vulkan/vk_buffers.h"
 #include "vulkan/vk_device.h"
 #include "vulkan/vk_dispatch.h"
@@ -108,7 +109,7 @@ class VulkanBackend final : public TraceBackend {
     result.upload_ms = ms_since(upload_start);
 
     const auto trace_start = Clock::now();
-    result.pixels.resize(std::size_t(frame.width) * frame.height);
+    resize_on_huge_pages(result.pixels, std::size_t(frame.width) * frame.height);
     result.rays = dispatcher_.run(frame.width, frame.height, options.progress, result.pixels);
     result.trace_ms = ms_since(trace_start);
     return result;

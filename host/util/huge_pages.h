@@ -1,14 +1,16 @@
-// A hint for the large arrays the BVH code fills once, front to back.
+// A hint for the large arrays filled once, front to back: BVH arrays, the
+// triangle boxes, a trace's pixels.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
 
-namespace smoothrt::bvh_detail {
+namespace smoothrt {
 
 // Asks Linux to back the whole 2 MiB pages inside [p, p + bytes) with huge
 // pages. A million primitives make about 150 MB of fresh arrays, and faulting
@@ -29,4 +31,15 @@ inline void advise_huge_pages([[maybe_unused]] const void* p,
 #endif
 }
 
-}  // namespace smoothrt::bvh_detail
+// `v` resized to n value-initialised elements, on huge pages where it needs
+// fresh memory for them.
+template <class T>
+void resize_on_huge_pages(std::vector<T>& v, std::size_t n) {
+  if (v.capacity() < n) {
+    v.reserve(n);
+    advise_huge_pages(v.data(), n * sizeof(T));
+  }
+  v.resize(n);
+}
+
+}  // namespace smoothrt
