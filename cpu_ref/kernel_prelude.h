@@ -19,7 +19,7 @@ using std::floor;
 using std::sqrt;
 
 // The buffers one kernel invocation reads; the GLSL build reads the same
-// arrays as storage buffers.
+// arrays as texel and storage buffers.
 struct KernelContext {
   const BvhNode* nodes;
   const TriGeom* tri_geom;
