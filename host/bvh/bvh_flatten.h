@@ -7,15 +7,20 @@
 
 #include "bvh/bvh_builder.h"
 #include "gpu_layout/gpu_layout.h"
+#include "util/default_init_allocator.h"
 
 namespace smoothrt {
+
+// The node array: resize() leaves new nodes unwritten (the six ordered
+// copies are 200 MB at a million triangles, written by several threads).
+using BvhNodeArray = std::vector<gpu::BvhNode, DefaultInitAllocator<gpu::BvhNode>>;
 
 struct FlatBvh {
   // Depth first, left child before right: an interior node i's children are
   // i + 1 and nodes[i + 1].skip; every node's `skip` is the index just past
   // its subtree (nodes.size() for the last one). This is what trace_closest
   // in shaders/kernel/traverse.glsl walks.
-  std::vector<gpu::BvhNode> nodes;
+  BvhNodeArray nodes;
   // Triangle order for the GPU arrays: reordered[k] = input[prim_order[k]].
   // Leaves index the reordered array, in the order the traversal meets them.
   std::vector<std::uint32_t> prim_order;

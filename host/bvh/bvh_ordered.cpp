@@ -28,7 +28,7 @@ bool second_is_nearer(const gpu::BvhNode& a, const gpu::BvhNode& b, std::uint32_
 // new position is known when it is reached: the nearer child goes right after
 // its parent, the other after the nearer one's subtree. Reads are sequential;
 // only the writes scatter.
-void reorder_copy(const std::vector<gpu::BvhNode>& plain, std::uint32_t order,
+void reorder_copy(const BvhNodeArray& plain, std::uint32_t order,
                   gpu::BvhNode* out) {
   const auto n = static_cast<std::uint32_t>(plain.size());
   std::vector<std::uint32_t> position(n, 0);

@@ -4,12 +4,13 @@
 
 #include <vector>
 
+#include "bvh/bvh_flatten.h"
 #include "gpu_layout/gpu_layout.h"
 
 namespace smoothrt {
 
 struct PackedScene {
-  std::vector<gpu::BvhNode> nodes;       // depth-first, skip-linked
+  BvhNodeArray nodes;                    // depth-first, skip-linked
   std::vector<gpu::TriGeom> tri_geom;    // in BVH leaf order
   std::vector<gpu::TriShade> tri_shade;  // parallel to tri_geom
   std::vector<gpu::Material> materials;  // never empty

@@ -171,8 +171,8 @@ void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
     bounds[t].grow(g.v0 + g.e2);
   }
   const BvhTree tree = build_bvh(bounds);
-  // Six near-first copies unless they pass kMaxOrderedBvhNodes (what
-  // lavapipe's 8 chunks of 2^21 nodes hold); one plain copy otherwise.
+  // Six near-first copies unless they pass kMaxOrderedBvhNodes; one plain
+  // copy otherwise.
   const bool ordered =
       ordered_bvh.value_or(tree.nodes.size() * kBvhOrders <= kMaxOrderedBvhNodes);
   FlatBvh flat = ordered ? flatten_ordered(tree) : flatten_depth_first(tree);

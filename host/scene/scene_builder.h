@@ -41,7 +41,9 @@ struct SceneStats {
   std::vector<Segment> overlay_lines;
 };
 
-// Above this many nodes in all six ordered copies, the BVH is stored once.
+// Above this many nodes in all six ordered copies (512 MB, about 2.5 M
+// triangles), the BVH is stored once: five more copies of a bigger tree cost
+// more memory and build time than their 1.6x in traversal is worth there.
 inline constexpr std::size_t kMaxOrderedBvhNodes = std::size_t(16) << 20;
 
 // Builds the BVH over world-space triangles and stores them in its leaf

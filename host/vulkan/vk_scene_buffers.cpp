@@ -108,9 +108,10 @@ SceneFootprint scene_footprint(const PackedScene& scene, const Device& device,
 SceneBuffers::SceneBuffers(const Device& device, std::uint32_t chunk_shift)
     : device_(device), chunk_shift_(chunk_shift) {}
 
-template <class T>
-void SceneBuffers::upload_chunked(Uploader& uploader, Chunks& chunks, const std::vector<T>& data,
+template <class Array>
+void SceneBuffers::upload_chunked(Uploader& uploader, Chunks& chunks, const Array& data,
                                   const char* label) {
+  using T = typename Array::value_type;
   const std::size_t capacity = std::size_t(chunk_capacity(chunk_shift_));
   chunk_count_ = std::max(chunk_count_, std::uint32_t(chunks_needed(data.size(), chunk_shift_)));
   for (std::uint32_t c = 0; c < kMaxChunks; ++c) {

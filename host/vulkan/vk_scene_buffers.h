@@ -56,9 +56,8 @@ class SceneBuffers {
     std::array<Buffer, kMaxChunks> buffers;
     std::array<TexelView, kMaxChunks> views;
   };
-  template <class T>
-  void upload_chunked(Uploader& uploader, Chunks& chunks, const std::vector<T>& data,
-                      const char* label);
+  template <class Array>  // a std::vector of one of the chunked element types
+  void upload_chunked(Uploader& uploader, Chunks& chunks, const Array& data, const char* label);
 
   const Device& device_;
   std::uint32_t chunk_shift_;
