@@ -44,6 +44,7 @@ struct KernelContext {
 #define MATERIAL(i) ctx.materials[i]
 #define LIGHT(i) ctx.lights[i]
 #define SAMPLE(i) ctx.samples[i]
+#define PREFETCH_NODE(i) __builtin_prefetch(ctx.nodes + (i))
 
 // Each translation unit that includes the kernel gets its own copy (GLSL has
 // no `inline`); which of them a unit does not call is no one's concern.
@@ -68,5 +69,6 @@ namespace {
 #undef MATERIAL
 #undef LIGHT
 #undef SAMPLE
+#undef PREFETCH_NODE
 
 }  // namespace smoothrt::kernel

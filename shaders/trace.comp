@@ -100,6 +100,7 @@ TriShade read_tri_shade(uint i) {
 #define MATERIAL(i) materials[i]
 #define LIGHT(i) lights[i]
 #define SAMPLE(i) sample_offsets[i]
+#define PREFETCH_NODE(i)
 
 #include "kernel/render_pixel.glsl"
 

@@ -86,6 +86,9 @@ Hit trace_ray(KCTX_DECL IN(Ray) r, float t_max, bool any_hit) {
     uint leaf = 0u;  // prim_first_and_count of the next hit leaf; 0: none
     while (i < node_count) {
       BvhNode node = NODE(base + i);
+      // A missed box jumps to `skip`, often far off in the array: start
+      // loading it during the box test (C++ only; GLSL has no prefetch).
+      PREFETCH_NODE(base + node.skip);
       bool entered = slab_hit(r, node.bmin, node.bmax, hit.t);
       i = entered ? i + 1u : node.skip;
       if (entered && node.prim_first_and_count != 0u) {
