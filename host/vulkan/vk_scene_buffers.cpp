@@ -1,6 +1,7 @@
 #include "vulkan/vk_scene_buffers.h"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace smoothrt::vk {
@@ -46,6 +47,8 @@ VkDeviceSize scene_upload_bytes(const PackedScene& s) {
 std::uint32_t max_chunk_shift(const Device& device) {
   VkDeviceSize limit = VkDeviceSize(device.limits().maxTexelBufferElements) * kTexelBytes;
   if (device.max_allocation_size() > 0) limit = std::min(limit, device.max_allocation_size());
+  // texelFetch takes an int: some drivers allow 2^32 - 1 texels.
+  limit = std::min(limit, VkDeviceSize(std::numeric_limits<std::int32_t>::max()) * kTexelBytes);
   std::uint32_t shift = 0;
   while (shift < kMaxChunkShift && (chunk_capacity(shift + 1) * kLargestChunkedElement) <= limit)
     ++shift;
