@@ -100,45 +100,7 @@ void add_bench_command(CLI::App& app) {
 #ifdef SMOOTHRT_HAVE_EMBREE
         if (backend->name() == "cpu") {
           const EmbreeFigures e = run_embree_comparison(primary, args->threads, args->repeat);
-          const double our_rate = j["primary_mrays_per_s"].get<double>();
-          std::printf("%-22s %-7s build %.1f ms (ours %.1f ms: %.2fx), primary %.2f Mrays/s "
-                      "(our kernel on the same rays %.2f: %.2fx of Embree; our render %.2f: "
-                      "%.2fx), same hit on %.3f%% of rays\n",
-                      "", "embree", e.build_ms, stats.bvh_build_ms,
-                      stats.bvh_build_ms / e.build_ms, e.mrays_per_s, e.our_kernel_mrays_per_s,
-                      e.our_kernel_mrays_per_s / e.mrays_per_s, our_rate,
-                      our_rate / e.mrays_per_s, 100.0 * e.hit_agreement);
-          j["embree_build_ms"] = e.build_ms;
-          j["embree_trace_ms"] = e.trace_ms;
-          j["embree_primary_mrays_per_s"] = e.mrays_per_s;
-          j["embree_hit_agreement"] = e.hit_agreement;
-          j["our_kernel_trace_ms"] = e.our_kernel_trace_ms;
-          j["our_kernel_primary_mrays_per_s"] = e.our_kernel_mrays_per_s;
-          j["ratio_trace_ours_over_embree"] = e.our_kernel_mrays_per_s / e.mrays_per_s;
-          j["ratio_render_ours_over_embree"] = our_rate / e.mrays_per_s;
-          j["ratio_build_ours_over_embree"] = stats.bvh_build_ms / e.build_ms;
-          // The SAH build alone against Embree's own builder (rtcBuildBVH,
-          // binary, leaves <= 4) on the same boxes and threads.
-          std::printf("%-22s %-7s rtcBuildBVH MEDIUM SAH %.2f in %.1f ms, ours %.2f in %.1f ms "
-                      "(%u threads; %.1f ms on 1): SAH %.3fx, build %.2fx of Embree; "
-                      "HIGH (spatial splits, %.2f refs/tri) SAH %.2f in %.1f ms\n",
-                      "", "embree", e.embree_builder_sah, e.embree_builder_ms, e.our_sah,
-                      e.our_build_ms, e.builder_threads, e.our_build_ms_1thread,
-                      e.our_sah / e.embree_builder_sah, e.our_build_ms / e.embree_builder_ms,
-                      e.embree_builder_high_refs_per_prim, e.embree_builder_high_sah,
-                      e.embree_builder_high_ms);
-          j["our_sah"] = e.our_sah;
-          j["our_sah_build_ms"] = e.our_build_ms;
-          j["our_sah_build_ms_1thread"] = e.our_build_ms_1thread;
-          j["embree_builder_threads"] = e.builder_threads;
-          j["embree_builder_sah"] = e.embree_builder_sah;
-          j["embree_builder_ms"] = e.embree_builder_ms;
-          j["embree_builder_nodes"] = e.embree_builder_nodes;
-          j["embree_builder_high_sah"] = e.embree_builder_high_sah;
-          j["embree_builder_high_ms"] = e.embree_builder_high_ms;
-          j["embree_builder_high_refs_per_prim"] = e.embree_builder_high_refs_per_prim;
-          j["ratio_sah_ours_over_embree_builder"] = e.our_sah / e.embree_builder_sah;
-          j["ratio_sah_build_ours_over_embree_builder"] = e.our_build_ms / e.embree_builder_ms;
+          report_embree_figures(e, stats.bvh_build_ms, j["primary_mrays_per_s"].get<double>(), j);
         }
 #endif
         runs.push_back(j);

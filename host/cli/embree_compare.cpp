@@ -3,8 +3,10 @@
 #include <embree3/rtcore.h>
 
 #include <atomic>
+#include <cstdio>
 #include <chrono>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "cpu_ref/kernel_prelude.h"
@@ -128,6 +130,52 @@ EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, 
   rtcReleaseDevice(device);
   add_embree_builder_figures(scene, threads, repeat, figures);
   return figures;
+}
+
+void report_embree_figures(const EmbreeFigures& e, double our_bvh_ms, double our_render_rate,
+                           nlohmann::json& j) {
+  std::printf("%-22s %-7s build %.1f ms (ours %.1f ms: %.2fx), primary %.2f Mrays/s "
+              "(our kernel on the same rays %.2f: %.2fx of Embree; our render %.2f: %.2fx), "
+              "same hit on %.3f%% of rays\n",
+              "", "embree", e.build_ms, our_bvh_ms, our_bvh_ms / e.build_ms, e.mrays_per_s,
+              e.our_kernel_mrays_per_s, e.our_kernel_mrays_per_s / e.mrays_per_s,
+              our_render_rate, our_render_rate / e.mrays_per_s, 100.0 * e.hit_agreement);
+  // The SAH build alone against Embree's own builder (rtcBuildBVH, binary,
+  // leaves <= 4) on the same boxes and threads.
+  std::printf("%-22s %-7s rtcBuildBVH MEDIUM SAH %.2f in %.1f ms, ours %.2f in %.1f ms "
+              "(%u threads; %.1f ms on 1): SAH %.3fx, build %.2fx of Embree; "
+              "HIGH (spatial splits, %.2f refs/tri) SAH %.2f in %.1f ms\n",
+              "", "embree", e.embree_builder_sah, e.embree_builder_ms, e.our_sah,
+              e.our_build_ms, e.builder_threads, e.our_build_ms_1thread,
+              e.our_sah / e.embree_builder_sah, e.our_build_ms / e.embree_builder_ms,
+              e.embree_builder_high_refs_per_prim, e.embree_builder_high_sah,
+              e.embree_builder_high_ms);
+  std::fflush(stdout);
+
+  const std::pair<const char*, double> figures[] = {
+      {"embree_build_ms", e.build_ms},
+      {"embree_trace_ms", e.trace_ms},
+      {"embree_primary_mrays_per_s", e.mrays_per_s},
+      {"embree_hit_agreement", e.hit_agreement},
+      {"our_kernel_trace_ms", e.our_kernel_trace_ms},
+      {"our_kernel_primary_mrays_per_s", e.our_kernel_mrays_per_s},
+      {"ratio_trace_ours_over_embree", e.our_kernel_mrays_per_s / e.mrays_per_s},
+      {"ratio_render_ours_over_embree", our_render_rate / e.mrays_per_s},
+      {"ratio_build_ours_over_embree", our_bvh_ms / e.build_ms},
+      {"our_sah", e.our_sah},
+      {"our_sah_build_ms", e.our_build_ms},
+      {"our_sah_build_ms_1thread", e.our_build_ms_1thread},
+      {"embree_builder_sah", e.embree_builder_sah},
+      {"embree_builder_ms", e.embree_builder_ms},
+      {"embree_builder_high_sah", e.embree_builder_high_sah},
+      {"embree_builder_high_ms", e.embree_builder_high_ms},
+      {"embree_builder_high_refs_per_prim", e.embree_builder_high_refs_per_prim},
+      {"ratio_sah_ours_over_embree_builder", e.our_sah / e.embree_builder_sah},
+      {"ratio_sah_build_ours_over_embree_builder", e.our_build_ms / e.embree_builder_ms},
+  };
+  for (const auto& [key, value] : figures) j[key] = value;
+  j["embree_builder_threads"] = e.builder_threads;
+  j["embree_builder_nodes"] = e.embree_builder_nodes;
 }
 
 }  // namespace smoothrt::cli

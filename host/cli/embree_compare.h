@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include <nlohmann/json.hpp>
+
 #include "render/packed_scene.h"
 
 namespace smoothrt::cli {
@@ -44,5 +46,11 @@ EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, 
 // fails or its tree does not hold every primitive (exactly once for MEDIUM).
 void add_embree_builder_figures(const PackedScene& scene, unsigned threads, unsigned repeat,
                                 EmbreeFigures& figures);
+
+// Prints the two `embree` lines of `smoothrt bench` under the CPU line and
+// adds the figures and ratios to that run's JSON; `our_bvh_ms` is the whole
+// BVH stage, `our_render_rate` the primary render's Mrays/s.
+void report_embree_figures(const EmbreeFigures& e, double our_bvh_ms, double our_render_rate,
+                           nlohmann::json& j);
 
 }  // namespace smoothrt::cli

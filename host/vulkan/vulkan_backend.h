@@ -42,7 +42,7 @@ std::optional<std::uint32_t> pick_best_device(const std::vector<VulkanDeviceInfo
 // Knobs for tests and experiments; the defaults are what the CLI uses.
 struct VulkanBackendOptions {
   // log2 of the elements per buffer chunk of nodes / tri_geom / tri_shade.
-  // Default: the largest that keeps a chunk within maxStorageBufferRange, or
+  // Default: the largest that keeps a chunk within maxTexelBufferElements, or
   // the environment variable SMOOTHRT_VK_CHUNK_SHIFT when set.
   std::optional<std::uint32_t> chunk_shift;
   std::uint32_t tile_size = 256;          // pixels per dispatch side
