@@ -64,9 +64,10 @@ void add_bench_command(CLI::App& app) {
       backends = {args->backend};
 
     nlohmann::json runs = nlohmann::json::array();
-    std::printf("%-22s %-7s %-34s %10s %8s %7s %6s %8s %8s %8s %8s %8s %9s %9s %8s\n", "input",
-                "backend", "device", "triangles", "nodes", "SAH", "B/tri", "load_ms", "smooth",
-                "tess_ms", "bvh_ms", "upload", "trace_ms", "prim_Mr/s", "Mrays/s");
+    std::printf("%-22s %-7s %-34s %10s %8s %7s %6s %8s %8s %8s %8s %8s %9s %9s %8s %8s\n",
+                "input", "backend", "device", "triangles", "nodes", "SAH", "B/tri", "load_ms",
+                "smooth", "tess_ms", "bvh_ms", "upload", "trace_ms", "prim_Mr/s", "Mrays/s",
+                "peak_MB");
     for (const std::string& input : args->inputs) {
       const auto start = std::chrono::steady_clock::now();
       const SceneDesc desc = load_scene_input(input);
@@ -89,13 +90,14 @@ void add_bench_command(CLI::App& app) {
         j["primary_mrays_per_s"] =
             prim.trace_ms > 0 ? double(prim.primary_rays) / prim.trace_ms / 1000.0 : 0.0;
         j["threads"] = args->threads;
-        std::printf("%-22s %-7s %-34.34s %10zu %8zu %7.2f %6.1f %8.1f %8.1f %8.1f %8.1f %8.1f %9.1f %9.2f %8.2f\n",
+        std::printf("%-22s %-7s %-34.34s %10zu %8zu %7.2f %6.1f %8.1f %8.1f %8.1f %8.1f %8.1f %9.1f %9.2f %8.2f %8.0f\n",
                     std::filesystem::path(input).filename().string().c_str(),
                     backend->name().c_str(), backend->device_name().c_str(), stats.triangles,
                     stats.bvh_nodes, stats.sah_cost,
                     j["device_bytes_per_triangle"].get<double>(), stats.load_ms, stats.smooth_ms,
                     stats.tessellate_ms, stats.bvh_build_ms, full.upload_ms, full.trace_ms,
-                    j["primary_mrays_per_s"].get<double>(), j["mrays_per_s"].get<double>());
+                    j["primary_mrays_per_s"].get<double>(), j["mrays_per_s"].get<double>(),
+                    j["peak_rss_mb"].get<double>());
         std::fflush(stdout);
 #ifdef SMOOTHRT_HAVE_EMBREE
         if (backend->name() == "cpu") {
