@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "smooth/vertex_normals.h"
+#include "util/huge_pages.h"
 
 namespace smoothrt {
 namespace {
@@ -40,7 +41,8 @@ std::vector<EdgeCurve> build_edge_curves(const PatchMesh& pm, const HalfEdgeMesh
     if (slot[he.edge] == kNoHalfEdge) slot[he.edge] = h;
   }
 
-  std::vector<EdgeCurve> curves(edge_count);
+  std::vector<EdgeCurve> curves;  // 168 bytes an edge: 340 MB for a million quads
+  resize_on_huge_pages(curves, edge_count);
   for (std::size_t e = 0; e < edge_count; ++e) {
     const std::uint32_t lo = topo.edge_vertices[e][0], hi = topo.edge_vertices[e][1];
     const glm::dvec3 pa = pm.positions[lo], pb = pm.positions[hi];
@@ -83,8 +85,16 @@ std::array<glm::dvec3, 4> curve_points_from(const EdgeCurve& c, bool from_lo) {
 ControlNets build_control_nets(const PatchMesh& pm, const HalfEdgeMesh& topo,
                                const SmartEdges& se, const std::vector<EdgeCurve>& curves,
                                double tangent_scale) {
+  // Sized up front (a QuadPatch is 480 bytes): growing by push_back copied
+  // and faulted in a million quads' nets twice over.
   ControlNets nets;
   nets.patch_slot.resize(pm.patch_count());
+  std::size_t quads = 0;
+  for (std::uint32_t f = 0; f < pm.patch_count(); ++f) quads += pm.patch_size(f) == 4 ? 1 : 0;
+  nets.quads.reserve(quads);
+  advise_huge_pages(nets.quads.data(), quads * sizeof(QuadPatch));
+  nets.triangles.reserve(pm.patch_count() - quads);
+  advise_huge_pages(nets.triangles.data(), (pm.patch_count() - quads) * sizeof(TriPatch));
   const double diagonal_scale = tangent_scale * std::sqrt(2.0);
   for (std::uint32_t f = 0; f < pm.patch_count(); ++f) {
     const std::uint32_t h0 = topo.face_offsets[f];

@@ -1,6 +1,7 @@
 #include "smooth/smart_edges.h"
 
 #include "smooth/vertex_normals.h"
+#include "util/huge_pages.h"
 
 namespace smoothrt {
 
@@ -15,8 +16,8 @@ SmartEdge make_smart_edge(const glm::dvec3& origin, const glm::dvec3& end,
 
 SmartEdges build_smart_edges(const PatchMesh& pm, const HalfEdgeMesh& topo) {
   SmartEdges se;
-  se.along.resize(topo.half_edges.size());
-  se.diagonal.resize(topo.half_edges.size());
+  resize_on_huge_pages(se.along, topo.half_edges.size());
+  resize_on_huge_pages(se.diagonal, topo.half_edges.size());
   for (std::uint32_t h = 0; h < topo.half_edges.size(); ++h) {
     const std::uint32_t a = topo.half_edges[h].origin, b = topo.dest(h);
     se.along[h] = make_smart_edge(pm.positions[a], pm.positions[b], pm.normals[a]);

@@ -18,7 +18,14 @@ SmoothSurface build_smooth_surface(const PolyMesh& mesh, const HalfEdgeMesh& inp
   const auto normals =
       blended_vertex_normals(mesh, input_topology.face_orientation, options.weighting);
   s.patches = build_patch_mesh(mesh, normals, input_topology.face_orientation, options.mode);
-  s.topology = build_half_edge_mesh(s.patches.face_offsets, s.patches.face_vertices);
+  // Without n-gons (or quads split for pn) the patches are the input faces,
+  // whose connectivity is already built: the same function of the same
+  // arrays, so a copy gives the same bits at a fraction of the cost.
+  const bool same_faces = s.patches.face_offsets == mesh.face_offsets &&
+                          s.patches.face_vertices == mesh.face_vertices;
+  s.topology = same_faces
+                   ? input_topology
+                   : build_half_edge_mesh(s.patches.face_offsets, s.patches.face_vertices);
   s.smart_edges = build_smart_edges(s.patches, s.topology);
   s.curves = build_edge_curves(s.patches, s.topology, s.smart_edges, options.tangent_scale);
   s.nets = build_control_nets(s.patches, s.topology, s.smart_edges, s.curves,
