@@ -1,65 +1,11 @@
 #include "mesh/half_edge.h"
 
+#include <algorithm>
+#include <deque>
+
 #include "util/huge_pages.h"
 
-#include <algorithm>
-#include <bit>
-#include <deque>
-#include <utility>
-
 namespace smoothrt {
-namespace {
-
-std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
-  if (a > b) std::swap(a, b);
-  return (std::uint64_t(a) << 32) | b;
-}
-
-// Undirected edge -> id, open addressing with linear probing: a million-face
-// mesh has two million edges, and std::unordered_map's one allocation per
-// entry made this pass most of the smoothing time.
-class EdgeIds {
- public:
-  explicit EdgeIds(std::size_t max_edges)
-      : mask_(std::bit_ceil(std::max<std::size_t>(2 * max_edges, 16)) - 1) {
-    resize_on_huge_pages(keys_, mask_ + 1);
-    std::fill(keys_.begin(), keys_.end(), kEmpty);
-    resize_on_huge_pages(ids_, mask_ + 1);
-  }
-
-  // The id of `key`, or `next_id` (stored) when it is new; `inserted` says which.
-  std::uint32_t find_or_insert(std::uint64_t key, std::uint32_t next_id, bool& inserted) {
-    for (std::size_t slot = hash(key) & mask_;; slot = (slot + 1) & mask_) {
-      if (keys_[slot] == key) {
-        inserted = false;
-        return ids_[slot];
-      }
-      if (keys_[slot] == kEmpty) {
-        keys_[slot] = key;
-        ids_[slot] = next_id;
-        inserted = true;
-        return next_id;
-      }
-    }
-  }
-
- private:
-  // No edge has this key: it would join vertex 2^32 - 1 to itself.
-  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
-  static std::uint64_t hash(std::uint64_t x) {  // splitmix64's finaliser
-    x ^= x >> 30;
-    x *= 0xbf58476d1ce4e5b9ull;
-    x ^= x >> 27;
-    x *= 0x94d049bb133111ebull;
-    return x ^ (x >> 31);
-  }
-
-  std::size_t mask_;
-  std::vector<std::uint64_t> keys_;
-  std::vector<std::uint32_t> ids_;
-};
-
-}  // namespace
 
 HalfEdgeMesh build_half_edge_mesh(std::span<const std::uint32_t> face_offsets,
                                   std::span<const std::uint32_t> face_vertices) {
@@ -67,36 +13,78 @@ HalfEdgeMesh build_half_edge_mesh(std::span<const std::uint32_t> face_offsets,
   m.face_offsets.assign(face_offsets.begin(), face_offsets.end());
   const std::size_t faces = m.face_count();
   resize_on_huge_pages(m.half_edges, face_vertices.size());
-  m.edge_vertices.reserve(face_vertices.size());
-  advise_huge_pages(m.edge_vertices.data(), face_vertices.size() * sizeof(m.edge_vertices[0]));
 
-  // Link half-edges around faces and give each undirected edge an id in the
-  // order it is first met.
-  EdgeIds edge_ids(face_vertices.size());
+  // Link half-edges around faces.
   for (std::uint32_t f = 0; f < faces; ++f) {
     const std::uint32_t begin = face_offsets[f], n = face_offsets[f + 1] - begin;
     for (std::uint32_t c = 0; c < n; ++c) {
       const std::uint32_t h = begin + c;
-      const std::uint32_t a = face_vertices[h], b = face_vertices[begin + (c + 1) % n];
-      bool inserted = false;
-      const std::uint32_t edge = edge_ids.find_or_insert(
-          edge_key(a, b), static_cast<std::uint32_t>(m.edge_vertices.size()), inserted);
-      if (inserted) m.edge_vertices.push_back({std::min(a, b), std::max(a, b)});
-      m.half_edges[h] = {a, begin + (c + 1) % n, kNoHalfEdge, f, edge};
+      m.half_edges[h] = {face_vertices[h], begin + (c + 1) % n, kNoHalfEdge, f, 0};
+    }
+  }
+  const auto half_edge_count = static_cast<std::uint32_t>(m.half_edges.size());
+  auto lo = [&](std::uint32_t h) { return std::min(m.half_edges[h].origin, m.dest(h)); };
+  auto hi = [&](std::uint32_t h) { return std::max(m.half_edges[h].origin, m.dest(h)); };
+
+  // Half-edges bucketed by their lower vertex, each bucket sorted by the
+  // upper vertex and then by index: the half-edges of one undirected edge
+  // are then a run, in increasing order. Vertex-local, so it stays in cache
+  // where a hash table of millions of edges did not, and a vertex shared by
+  // a million faces costs a sort, not a quadratic scan.
+  std::uint32_t vertex_count = 0;
+  for (std::uint32_t v : face_vertices) vertex_count = std::max(vertex_count, v + 1);
+  std::vector<std::uint32_t> bucket_begin(std::size_t(vertex_count) + 1, 0);
+  for (std::uint32_t h = 0; h < half_edge_count; ++h) ++bucket_begin[lo(h) + 1];
+  for (std::uint32_t v = 0; v < vertex_count; ++v) bucket_begin[v + 1] += bucket_begin[v];
+  std::vector<std::uint32_t> by_edge;
+  resize_on_huge_pages(by_edge, half_edge_count);
+  {
+    std::vector<std::uint32_t> fill(bucket_begin.begin(), bucket_begin.end() - 1);
+    for (std::uint32_t h = 0; h < half_edge_count; ++h) by_edge[fill[lo(h)]++] = h;
+  }
+  for (std::uint32_t v = 0; v < vertex_count; ++v) {
+    const auto first = by_edge.begin() + bucket_begin[v], last = by_edge.begin() + bucket_begin[v + 1];
+    if (last - first > 1)
+      std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) {
+        return hi(a) < hi(b) || (hi(a) == hi(b) && a < b);
+      });
+  }
+
+  // Each run's first half-edge stands for its edge. Ids go in the order the
+  // edges are first met, walking the half-edges in order.
+  std::vector<std::uint32_t> run_first;  // per half-edge: the first of its run
+  resize_on_huge_pages(run_first, half_edge_count);
+  for (std::uint32_t k = 0; k < half_edge_count;) {
+    std::uint32_t end = k + 1;
+    while (end < half_edge_count && lo(by_edge[end]) == lo(by_edge[k]) &&
+           hi(by_edge[end]) == hi(by_edge[k]))
+      ++end;
+    for (std::uint32_t j = k; j < end; ++j) run_first[by_edge[j]] = by_edge[k];
+    k = end;
+  }
+  m.edge_vertices.reserve(half_edge_count / 2 + 1);
+  for (std::uint32_t h = 0; h < half_edge_count; ++h) {
+    const std::uint32_t first = run_first[h];
+    if (first == h) {
+      m.half_edges[h].edge = static_cast<std::uint32_t>(m.edge_vertices.size());
+      m.edge_vertices.push_back({lo(h), hi(h)});
+    } else {
+      m.half_edges[h].edge = m.half_edges[first].edge;  // first < h: already set
     }
   }
 
-  // Every edge's half-edges in increasing order, as one array with offsets.
+  // Every edge's half-edges in increasing order, as one array with offsets:
+  // the runs, ordered by edge id.
   const std::size_t edges = m.edge_vertices.size();
   m.edge_face_count.assign(edges, 0);
   for (const HalfEdge& he : m.half_edges) ++m.edge_face_count[he.edge];
   std::vector<std::uint32_t> edge_begin(edges + 1, 0);
   for (std::size_t e = 0; e < edges; ++e) edge_begin[e + 1] = edge_begin[e] + m.edge_face_count[e];
   std::vector<std::uint32_t> edge_half_edges;
-  resize_on_huge_pages(edge_half_edges, m.half_edges.size());
+  resize_on_huge_pages(edge_half_edges, half_edge_count);
   {
     std::vector<std::uint32_t> fill(edge_begin.begin(), edge_begin.end() - 1);
-    for (std::uint32_t h = 0; h < m.half_edges.size(); ++h)
+    for (std::uint32_t h = 0; h < half_edge_count; ++h)
       edge_half_edges[fill[m.half_edges[h].edge]++] = h;
   }
 

@@ -1,5 +1,7 @@
 #include "smooth/smooth_surface.h"
 
+#include <utility>
+
 #include "smooth/vertex_normals.h"
 
 namespace smoothrt {
@@ -12,7 +14,7 @@ HalfEdgeMesh analyse_input_topology(const PolyMesh& mesh, MeshDiagnostics& diagn
   return topo;
 }
 
-SmoothSurface build_smooth_surface(const PolyMesh& mesh, const HalfEdgeMesh& input_topology,
+SmoothSurface build_smooth_surface(const PolyMesh& mesh, HalfEdgeMesh input_topology,
                                    const SmoothOptions& options) {
   SmoothSurface s;
   const auto normals =
@@ -20,11 +22,11 @@ SmoothSurface build_smooth_surface(const PolyMesh& mesh, const HalfEdgeMesh& inp
   s.patches = build_patch_mesh(mesh, normals, input_topology.face_orientation, options.mode);
   // Without n-gons (or quads split for pn) the patches are the input faces,
   // whose connectivity is already built: the same function of the same
-  // arrays, so a copy gives the same bits at a fraction of the cost.
+  // arrays, so it is taken over rather than built again.
   const bool same_faces = s.patches.face_offsets == mesh.face_offsets &&
                           s.patches.face_vertices == mesh.face_vertices;
   s.topology = same_faces
-                   ? input_topology
+                   ? std::move(input_topology)
                    : build_half_edge_mesh(s.patches.face_offsets, s.patches.face_vertices);
   s.smart_edges = build_smart_edges(s.patches, s.topology);
   s.curves = build_edge_curves(s.patches, s.topology, s.smart_edges, options.tangent_scale);

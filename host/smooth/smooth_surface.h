@@ -23,8 +23,10 @@ struct SmoothSurface {
 // the blended normals and fills the edge counts of `diagnostics`.
 HalfEdgeMesh analyse_input_topology(const PolyMesh& mesh, MeshDiagnostics& diagnostics);
 
-// Builds the smooth surface of a non-flat mode.
-SmoothSurface build_smooth_surface(const PolyMesh& mesh, const HalfEdgeMesh& input_topology,
+// Builds the smooth surface of a non-flat mode. `input_topology` (from
+// analyse_input_topology) becomes the surface's own when no face is split, so
+// pass it with std::move where it is not needed afterwards.
+SmoothSurface build_smooth_surface(const PolyMesh& mesh, HalfEdgeMesh input_topology,
                                    const SmoothOptions& options);
 
 }  // namespace smoothrt

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "smooth/smooth_surface.h"
 #include "tessellate/tessellator.h"
@@ -60,14 +61,14 @@ TriMesh build_surface(const PolyMesh& mesh, const SurfaceOptions& options,
                       std::optional<SmoothSurface>* surface_out) {
   check_level(options.level);
   auto start = Clock::now();
-  const HalfEdgeMesh topology = analyse_input_topology(mesh, diagnostics);
+  HalfEdgeMesh topology = analyse_input_topology(mesh, diagnostics);
   TriMesh out;
   if (options.smooth.mode == SmoothingMode::Flat) {
     if (timings) timings->smooth_ms = ms_since(start);
     start = Clock::now();
     out = tessellate_flat(mesh, topology);
   } else {
-    SmoothSurface surface = build_smooth_surface(mesh, topology, options.smooth);
+    SmoothSurface surface = build_smooth_surface(mesh, std::move(topology), options.smooth);
     if (timings) timings->smooth_ms = ms_since(start);
     start = Clock::now();
     out = tessellate(surface, options.level);
