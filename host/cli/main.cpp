@@ -3,13 +3,10 @@
 #include <cstdio>
 #include <iostream>
 
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
-
 #include "cli/commands.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/memory_policy.h"
 
 namespace {
 
@@ -22,25 +19,12 @@ extern "C" void on_interrupt(int signal_number) {
   ::_exit(128 + signal_number);
 }
 
-// The pipeline frees hundreds of megabytes between stages (smoothing's
-// temporaries, the BVH builder's scratch) and then asks for as much again.
-// glibc would hand big blocks back to the kernel and fault fresh pages in
-// for the next stage; keeping them makes the reuse free. At 970k triangles
-// the BVH stage went from 430-480 to 280-460 ms on the development VM,
-// whose page faults are slow, and peak memory fell 610 -> 582 MB.
-void keep_freed_memory() {
-#if defined(__GLIBC__)
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);  // blocks below 1 GiB come from the heap...
-  mallopt(M_TRIM_THRESHOLD, -1);       // ...and stay there when freed (-1: never trim)
-#endif
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
-  keep_freed_memory();
+  smoothrt::keep_freed_memory();
 
   CLI::App app{"smoothrt: automatic smoothing of quad & triangle meshes, ray traced on Vulkan or the CPU"};
   app.set_version_flag("--version", std::string("smoothrt ") + SMOOTHRT_VERSION);

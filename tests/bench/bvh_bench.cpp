@@ -64,5 +64,3 @@ void BM_FlattenBvh1MRandomTriangles(benchmark::State& state) {
 BENCHMARK(BM_FlattenBvh1MRandomTriangles)->Unit(benchmark::kMillisecond);
 
 }  // namespace
-
-BENCHMARK_MAIN();
