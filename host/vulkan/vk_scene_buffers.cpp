@@ -44,9 +44,10 @@ VkDeviceSize scene_upload_bytes(const PackedScene& s) {
          bytes(s.lights) + bytes(s.samples) + sizeof(gpu::FrameParams);
 }
 
-std::uint32_t max_chunk_shift(const Device& device) {
-  VkDeviceSize limit = VkDeviceSize(device.limits().maxTexelBufferElements) * kTexelBytes;
-  if (device.max_allocation_size() > 0) limit = std::min(limit, device.max_allocation_size());
+std::uint32_t max_chunk_shift(std::uint32_t max_texel_buffer_elements,
+                              VkDeviceSize max_allocation_size) {
+  VkDeviceSize limit = VkDeviceSize(max_texel_buffer_elements) * kTexelBytes;
+  if (max_allocation_size > 0) limit = std::min(limit, max_allocation_size);
   // texelFetch takes an int: some drivers allow 2^32 - 1 texels.
   limit = std::min(limit, VkDeviceSize(std::numeric_limits<std::int32_t>::max()) * kTexelBytes);
   std::uint32_t shift = 0;

@@ -15,8 +15,13 @@
 namespace smoothrt::vk {
 
 // The largest chunk shift whose chunks of the biggest element type stay
-// within maxTexelBufferElements and maxMemoryAllocationSize.
-std::uint32_t max_chunk_shift(const Device& device);
+// within maxTexelBufferElements, maxMemoryAllocationSize (0: unknown) and
+// texelFetch's int coordinate.
+std::uint32_t max_chunk_shift(std::uint32_t max_texel_buffer_elements,
+                              VkDeviceSize max_allocation_size);
+inline std::uint32_t max_chunk_shift(const Device& device) {
+  return max_chunk_shift(device.limits().maxTexelBufferElements, device.max_allocation_size());
+}
 
 // Bytes of all the scene's arrays and its FrameParams.
 VkDeviceSize scene_upload_bytes(const PackedScene& scene);
