@@ -436,9 +436,9 @@ TEST_F(VulkanBackendTest, MatchesCpuWithSmallTilesAndBatches) {
   }
 }
 
-// 5.1 million triangles (245 MB of TriGeom) in chunks of 2^21 elements: three
-// chunks of triangles and more of nodes, so the pipeline specialised for that
-// chunk count runs on a real split. Then a one-chunk scene on the same
+// 5.1 million triangles (245 MB of TriGeom) in chunks of 2^21 elements:
+// several chunks per array, so the pipeline specialised for that chunk count
+// runs on a real split. Then a one-chunk scene on the same
 // backend: it must switch back to the one-chunk pipeline.
 TEST_F(VulkanBackendTest, MatchesCpuOnFiveMillionTrianglesInSeveralChunks) {
   SKIP_WITHOUT_VULKAN();

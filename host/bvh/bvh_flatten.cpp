@@ -58,8 +58,7 @@ void depth_first(const BvhTree& tree, Visit&& visit) {
 FlatBvh flatten_depth_first(const BvhTree& tree) {
   FlatBvh flat;
   flat.nodes.reserve(tree.nodes.size());
-  advise_huge_pages(flat.nodes.data(),
-                                tree.nodes.size() * sizeof(gpu::BvhNode));
+  advise_huge_pages(flat.nodes.data(), tree.nodes.size() * sizeof(gpu::BvhNode));
   flat.prim_order.reserve(tree.prim_order.size());
 
   // Emit the nodes in depth-first order. A left child's subtree ends where its

@@ -23,75 +23,76 @@ HalfEdgeMesh build_half_edge_mesh(std::span<const std::uint32_t> face_offsets,
     }
   }
   const auto half_edge_count = static_cast<std::uint32_t>(m.half_edges.size());
-  auto lo = [&](std::uint32_t h) { return std::min(m.half_edges[h].origin, m.dest(h)); };
-  auto hi = [&](std::uint32_t h) { return std::max(m.half_edges[h].origin, m.dest(h)); };
+  // Each half-edge's endpoints, lower vertex first.
+  std::vector<std::uint32_t> lo, hi;
+  resize_on_huge_pages(lo, half_edge_count);
+  resize_on_huge_pages(hi, half_edge_count);
+  std::size_t vertex_count = 0;  // one past the largest index (64-bit: no wrap)
+  for (std::uint32_t h = 0; h < half_edge_count; ++h) {
+    const std::uint32_t a = m.half_edges[h].origin, b = m.dest(h);
+    lo[h] = std::min(a, b);
+    hi[h] = std::max(a, b);
+    vertex_count = std::max(vertex_count, std::size_t(hi[h]) + 1);
+  }
 
   // Half-edges bucketed by their lower vertex, each bucket sorted by the
   // upper vertex and then by index: the half-edges of one undirected edge
   // are then a run, in increasing order. Vertex-local, so it stays in cache
   // where a hash table of millions of edges did not, and a vertex shared by
-  // a million faces costs a sort, not a quadratic scan.
-  std::uint32_t vertex_count = 0;
-  for (std::uint32_t v : face_vertices) vertex_count = std::max(vertex_count, v + 1);
-  std::vector<std::uint32_t> bucket_begin(std::size_t(vertex_count) + 1, 0);
-  for (std::uint32_t h = 0; h < half_edge_count; ++h) ++bucket_begin[lo(h) + 1];
-  for (std::uint32_t v = 0; v < vertex_count; ++v) bucket_begin[v + 1] += bucket_begin[v];
+  // a million faces costs a sort, not a quadratic scan. (The buckets are
+  // sized by the largest vertex index: indices must index a vertex array.)
+  std::vector<std::uint32_t> bucket_begin(vertex_count + 1, 0);
+  for (std::uint32_t h = 0; h < half_edge_count; ++h) ++bucket_begin[lo[h] + 1];
+  for (std::size_t v = 0; v < vertex_count; ++v) bucket_begin[v + 1] += bucket_begin[v];
   std::vector<std::uint32_t> by_edge;
   resize_on_huge_pages(by_edge, half_edge_count);
   {
     std::vector<std::uint32_t> fill(bucket_begin.begin(), bucket_begin.end() - 1);
-    for (std::uint32_t h = 0; h < half_edge_count; ++h) by_edge[fill[lo(h)]++] = h;
+    for (std::uint32_t h = 0; h < half_edge_count; ++h) by_edge[fill[lo[h]]++] = h;
   }
-  for (std::uint32_t v = 0; v < vertex_count; ++v) {
+  for (std::size_t v = 0; v < vertex_count; ++v) {
     const auto first = by_edge.begin() + bucket_begin[v], last = by_edge.begin() + bucket_begin[v + 1];
     if (last - first > 1)
       std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) {
-        return hi(a) < hi(b) || (hi(a) == hi(b) && a < b);
+        return hi[a] < hi[b] || (hi[a] == hi[b] && a < b);
       });
   }
 
-  // Each run's first half-edge stands for its edge. Ids go in the order the
-  // edges are first met, walking the half-edges in order.
-  std::vector<std::uint32_t> run_first;  // per half-edge: the first of its run
+  // Each run's first half-edge stands for its edge; remember where its run
+  // starts. Ids go in the order the edges are first met, walking the
+  // half-edges in order, and each edge's half-edges are its run.
+  std::vector<std::uint32_t> run_first, run_begin;  // per half-edge; run_begin for firsts only
   resize_on_huge_pages(run_first, half_edge_count);
+  resize_on_huge_pages(run_begin, half_edge_count);
   for (std::uint32_t k = 0; k < half_edge_count;) {
+    const std::uint32_t first = by_edge[k];
     std::uint32_t end = k + 1;
-    while (end < half_edge_count && lo(by_edge[end]) == lo(by_edge[k]) &&
-           hi(by_edge[end]) == hi(by_edge[k]))
+    while (end < half_edge_count && lo[by_edge[end]] == lo[first] && hi[by_edge[end]] == hi[first])
       ++end;
-    for (std::uint32_t j = k; j < end; ++j) run_first[by_edge[j]] = by_edge[k];
+    for (std::uint32_t j = k; j < end; ++j) run_first[by_edge[j]] = first;
+    run_begin[first] = k;
     k = end;
   }
+  std::vector<std::uint32_t> edge_run;  // per edge: where its run starts in by_edge
+  edge_run.reserve(half_edge_count / 2 + 1);
   m.edge_vertices.reserve(half_edge_count / 2 + 1);
   for (std::uint32_t h = 0; h < half_edge_count; ++h) {
     const std::uint32_t first = run_first[h];
     if (first == h) {
       m.half_edges[h].edge = static_cast<std::uint32_t>(m.edge_vertices.size());
-      m.edge_vertices.push_back({lo(h), hi(h)});
+      m.edge_vertices.push_back({lo[h], hi[h]});
+      edge_run.push_back(run_begin[h]);
     } else {
       m.half_edges[h].edge = m.half_edges[first].edge;  // first < h: already set
     }
   }
-
-  // Every edge's half-edges in increasing order, as one array with offsets:
-  // the runs, ordered by edge id.
   const std::size_t edges = m.edge_vertices.size();
   m.edge_face_count.assign(edges, 0);
   for (const HalfEdge& he : m.half_edges) ++m.edge_face_count[he.edge];
-  std::vector<std::uint32_t> edge_begin(edges + 1, 0);
-  for (std::size_t e = 0; e < edges; ++e) edge_begin[e + 1] = edge_begin[e] + m.edge_face_count[e];
-  std::vector<std::uint32_t> edge_half_edges;
-  resize_on_huge_pages(edge_half_edges, half_edge_count);
-  {
-    std::vector<std::uint32_t> fill(edge_begin.begin(), edge_begin.end() - 1);
-    for (std::uint32_t h = 0; h < half_edge_count; ++h)
-      edge_half_edges[fill[m.half_edges[h].edge]++] = h;
-  }
 
   // Pair twins; count boundary, non-manifold and inconsistent edges.
   for (std::size_t e = 0; e < edges; ++e) {
-    const std::span<const std::uint32_t> hs(edge_half_edges.data() + edge_begin[e],
-                                            m.edge_face_count[e]);
+    const std::span<const std::uint32_t> hs(by_edge.data() + edge_run[e], m.edge_face_count[e]);
     if (hs.size() == 1) {
       ++m.boundary_edges;
       continue;

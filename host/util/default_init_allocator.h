@@ -7,7 +7,6 @@
 #include <memory>
 #include <new>
 #include <type_traits>
-#include <utility>
 
 namespace smoothrt {
 
@@ -20,13 +19,11 @@ class DefaultInitAllocator : public std::allocator<T> {
     using other = DefaultInitAllocator<U>;
   };
 
+  // Only the value-less form: with arguments, std::allocator_traits falls
+  // back to std::construct_at, as for std::allocator.
   template <class U>
   void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
     ::new (static_cast<void*>(p)) U;
-  }
-  template <class U, class... Args>
-  void construct(U* p, Args&&... args) {
-    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
   }
 };
 

@@ -13,7 +13,9 @@ namespace smoothrt {
 // to 582 MB.
 void keep_freed_memory() {
 #if defined(__GLIBC__)
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  // Some glibc releases refuse thresholds above 32 MiB; fixing the threshold
+  // also stops glibc raising it by itself, so never leave it at 128 KiB.
+  if (mallopt(M_MMAP_THRESHOLD, 1 << 30) == 0) mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, -1);  // -1: never trim
 #endif
 }

@@ -7,7 +7,8 @@
 namespace smoothrt {
 
 // Keeps freed blocks in the heap for reuse (blocks under 1 GiB come from the
-// heap, and the heap is never trimmed). Call once at start-up, before any
+// main thread's heap, and the heap is never trimmed; worker threads' arenas
+// still map blocks over 64 MiB of their own). Call once at start-up, before any
 // large allocation; a no-op outside glibc (and under the sanitizers, whose
 // allocator ignores it).
 void keep_freed_memory();

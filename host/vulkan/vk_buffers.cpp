@@ -132,7 +132,7 @@ void ensure_buffer(Buffer& buffer, const Device& device, VkDeviceSize size,
 }
 
 TexelView::TexelView(const Device& device, VkBuffer buffer, VkDeviceSize range)
-    : device_(&device), buffer_(buffer), range_(range) {
+    : device_(&device), range_(range) {
   const VkBufferViewCreateInfo info{.sType = VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO,
                                     .buffer = buffer,
                                     .format = kFormat,
@@ -150,7 +150,6 @@ TexelView::~TexelView() {
 TexelView::TexelView(TexelView&& other) noexcept
     : device_(other.device_),
       view_(std::exchange(other.view_, VK_NULL_HANDLE)),
-      buffer_(std::exchange(other.buffer_, VK_NULL_HANDLE)),
       range_(std::exchange(other.range_, 0)) {}
 
 TexelView& TexelView::operator=(TexelView&& other) noexcept {
@@ -159,7 +158,6 @@ TexelView& TexelView::operator=(TexelView&& other) noexcept {
       vkDestroyBufferView(device_->handle(), view_, nullptr);
     device_ = other.device_;
     view_ = std::exchange(other.view_, VK_NULL_HANDLE);
-    buffer_ = std::exchange(other.buffer_, VK_NULL_HANDLE);
     range_ = std::exchange(other.range_, 0);
   }
   return *this;

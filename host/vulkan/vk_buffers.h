@@ -55,13 +55,11 @@ class TexelView {
   TexelView& operator=(TexelView&& other) noexcept;
 
   VkBufferView handle() const { return view_; }
-  VkBuffer buffer() const { return buffer_; }
   VkDeviceSize range() const { return range_; }
 
  private:
   const Device* device_ = nullptr;
   VkBufferView view_ = VK_NULL_HANDLE;
-  VkBuffer buffer_ = VK_NULL_HANDLE;
   VkDeviceSize range_ = 0;
 };
 

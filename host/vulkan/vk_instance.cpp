@@ -246,10 +246,13 @@ VulkanDeviceInfo describe_device(VkPhysicalDevice device, std::uint32_t index) {
                            std::to_string(kStorageBuffersNeeded);
   else if (limits.maxDescriptorSetStorageBuffersDynamic < 2)
     info.unusable_reason = "fewer than 2 dynamic storage buffers";
-  else if (limits.maxPerStageDescriptorSampledImages < kTexelBuffersNeeded ||
-           limits.maxDescriptorSetSampledImages < kTexelBuffersNeeded)
+  else if (limits.maxPerStageDescriptorSampledImages < kTexelBuffersNeeded)
     info.unusable_reason = "only " + std::to_string(limits.maxPerStageDescriptorSampledImages) +
                            " sampled images (texel buffers) per shader stage; the tracer needs " +
+                           std::to_string(kTexelBuffersNeeded);
+  else if (limits.maxDescriptorSetSampledImages < kTexelBuffersNeeded)
+    info.unusable_reason = "only " + std::to_string(limits.maxDescriptorSetSampledImages) +
+                           " sampled images (texel buffers) per descriptor set; the tracer needs " +
                            std::to_string(kTexelBuffersNeeded);
   else if (limits.maxPerStageResources < kStorageBuffersNeeded + kTexelBuffersNeeded)
     info.unusable_reason = "only " + std::to_string(limits.maxPerStageResources) +

@@ -13,7 +13,9 @@ static_assert(sizeof(gpu::TriGeom) == kTriGeomTexels * kTexelBytes);
 static_assert(sizeof(gpu::TriShade) == kTriShadeTexels * kTexelBytes);
 constexpr VkDeviceSize kLargestChunkedElement =
     std::max({sizeof(gpu::BvhNode), sizeof(gpu::TriGeom), sizeof(gpu::TriShade)});
-constexpr std::uint32_t kMaxChunkShift = 30;  // 1 << shift stays a valid uint in GLSL
+// 1 << shift must stay a valid uint in GLSL; the int cap of max_chunk_shift
+// binds first today (at 29), this guards the loop if that cap ever goes.
+constexpr std::uint32_t kMaxChunkShift = 30;
 
 constexpr VkBufferUsageFlags kStorageUsage =
     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
