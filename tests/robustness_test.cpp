@@ -33,6 +33,12 @@ bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
+// `smoothrt render INPUT -o DIR/o.png --backend cpu`: what the scene-file
+// tests run, each then checking the exit code, the message and dir/o.png.
+test::CommandResult render_on_cpu(const std::string& input, const test::TempDir& dir) {
+  return test::run_smoothrt("render " + input + " -o " + dir.file("o.png") + " --backend cpu");
+}
+
 // `before`, then at least one digit, then `after`. (No std::regex: GCC 12
 // warns inside it at -O1 with the sanitizers, and warnings are errors.)
 bool contains_number_between(const std::string& text, const std::string& before,
@@ -351,7 +357,7 @@ TEST(HostileFiles, ASceneNestedAHundredThousandDeepExitsWithTwo) {
   const std::string scene =
       dir.write("deep.json", "{\"objects\": " + std::string(100000, '[') +
                                  std::string(100000, ']') + "}");
-  auto r = test::run_smoothrt("render " + scene + " -o " + dir.file("o.png") + " --backend cpu");
+  auto r = render_on_cpu(scene, dir);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, scene + ":1: ")) << r.output;
   EXPECT_TRUE(contains(r.output, "nested deeper than 64 levels")) << r.output;
@@ -363,7 +369,7 @@ TEST(HostileFiles, AMeshPathEscapingIntoAMissingFolderNamesTheResolvedPath) {
   std::filesystem::create_directories(dir.file("a/b"));
   const std::string scene =
       dir.write("a/b/scene.json", "{\"objects\": [{\"mesh\": \"../../nope/x.obj\"}]}");
-  auto r = test::run_smoothrt("render " + scene + " -o " + dir.file("o.png") + " --backend cpu");
+  auto r = render_on_cpu(scene, dir);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, scene + ": /objects/0: ")) << r.output;
   EXPECT_TRUE(contains(r.output, "../../nope/x.obj: no such file")) << r.output;
@@ -433,7 +439,7 @@ TEST(Limits, ImageSidesSamplesAndLevelsOutOfRangeExitWithTwo) {
   }
   const std::string scene = dir.write(
       "wide.json", "{\"image\": {\"width\": 20000}, \"objects\": [{\"mesh\": \"" + mesh + "\"}]}");
-  auto r = test::run_smoothrt("render " + scene + " -o " + dir.file("o.png") + " --backend cpu");
+  auto r = render_on_cpu(scene, dir);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "/image/width: must be an integer in [1, 16384], got 20000"))
       << r.output;
