@@ -1,10 +1,13 @@
 #include "cpu_ref/cpu_backend.h"
 
+#include <algorithm>
 #include <atomic>
+#include <limits>
 #include <chrono>
 #include <thread>
 
 #include "cpu_ref/kernel_prelude.h"
+#include "util/errors.h"
 #include "util/huge_pages.h"
 
 namespace smoothrt {
@@ -14,6 +17,19 @@ unsigned resolve_threads(unsigned requested) {
   if (requested > 0) return requested;
   const unsigned hw = std::thread::hardware_concurrency();
   return hw > 0 ? hw : 1;
+}
+
+// The same state machine the Vulkan backend resumes across dispatches, run
+// here to the end in one go (or in `budget`-sized steps, which tests use to
+// show that stopping and resuming changes no bit).
+gpu::PixelOut render_pixel(const kernel::KernelContext& ctx, std::uint32_t x, std::uint32_t y,
+                           int budget) {
+  gpu::PixelState state = kernel::begin_pixel(x, y);
+  while (state.phase < gpu::kPhaseDone) kernel::advance_pixel(ctx, state, budget);
+  if (state.phase != gpu::kPhaseDone)
+    throw RuntimeError("CPU kernel: pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+                       ") stopped early");
+  return state.result;
 }
 
 }  // namespace
@@ -39,6 +55,7 @@ TraceResult CpuBackend::trace(const PackedScene& scene, const TraceOptions& opti
   const std::uint32_t tile_count = tiles_x * tiles_y;
   std::atomic<std::uint32_t> next_tile{0}, done_tiles{0};
   std::atomic<std::uint64_t> rays{0};
+  const int budget = std::max(options.loop_budget.value_or(std::numeric_limits<int>::max()), 1);
 
   // Every pixel is independent and written by exactly one thread, so the
   // bytes do not depend on the thread count or the tile size.
@@ -50,10 +67,9 @@ TraceResult CpuBackend::trace(const PackedScene& scene, const TraceOptions& opti
       const std::uint32_t y1 = std::min(y0 + tile, frame.height);
       for (std::uint32_t y = y0; y < y1; ++y)
         for (std::uint32_t x = x0; x < x1; ++x) {
-          std::uint32_t pixel_rays = 0;
-          result.pixels[std::size_t(y) * frame.width + x] =
-              kernel::render_pixel(ctx, x, y, pixel_rays);
-          local_rays += pixel_rays;
+          const gpu::PixelOut out = render_pixel(ctx, x, y, budget);
+          result.pixels[std::size_t(y) * frame.width + x] = out;
+          local_rays += out.rays;
         }
       ++done_tiles;
     }

@@ -36,8 +36,14 @@ layout(std430, set = 0, binding = kBindingSamples) readonly buffer SampleBlock {
 layout(std430, set = 0, binding = kBindingPixels) writeonly buffer PixelBlock {
   PixelOut pixels[];
 };
-layout(std430, set = 0, binding = kBindingRays) writeonly buffer RayBlock {
-  uint pixel_rays[];
+// Where each pixel of the tile stands between dispatches (kernel/render_pixel.glsl).
+layout(std430, set = 0, binding = kBindingStates) buffer StateBlock {
+  PixelState states[];
+};
+// Pixels of this round left unfinished, and pixels a device limit broke.
+layout(std430, set = 0, binding = kBindingStatus) buffer StatusBlock {
+  uint unfinished_pixels;
+  uint broken_pixels;
 };
 layout(push_constant) uniform TileBlock {
   TileParams tile;
@@ -92,6 +98,8 @@ TriShade read_tri_shade(uint i) {
 #define INOUT(T) inout T
 #define KCTX_DECL
 #define KCTX
+#define KCTX_DECL_ONLY
+#define KCTX_ONLY
 #define FRAME frame_params
 #define FRAME_MODE kFrameMode
 #define NODE(i) read_node(i)
@@ -109,10 +117,27 @@ void main() {
   if (local_px.x >= tile.width || local_px.y >= tile.height) {
     return;
   }
-  uint rays;
-  PixelOut p = render_pixel(tile.x0 + local_px.x, tile.y0 + local_px.y, rays);
-  // The output buffers hold this tile only (bound at a dynamic offset).
+  // The buffers hold this tile only (bound at a dynamic offset).
   uint slot = local_px.y * tile.width + local_px.x;
-  pixels[slot] = p;
-  pixel_rays[slot] = rays;
+  PixelState st;
+  if (tile.resume == 0u) {
+    st = begin_pixel(tile.x0 + local_px.x, tile.y0 + local_px.y);
+  } else {
+    if (states[slot].phase >= kPhaseDone) {
+      return;
+    }
+    st = states[slot];
+  }
+  advance_pixel(st, tile.budget);
+  if (st.phase == kPhaseDone) {
+    pixels[slot] = st.result;
+    states[slot].phase = kPhaseDone;  // the rest of the state is not needed again
+  } else {
+    states[slot] = st;
+    if (st.phase == kPhaseCut) {
+      atomicAdd(broken_pixels, 1u);
+    } else {
+      atomicAdd(unfinished_pixels, 1u);
+    }
+  }
 }

@@ -19,11 +19,11 @@ PackedScene scene_of(const std::vector<Tri>& tris) {
     const Tri& t = tris[i];
     gpu::TriGeom g{};
     g.v0 = t[0];
-    g.e1 = t[1] - t[0];
-    g.e2 = t[2] - t[0];
+    g.v1 = t[1];
+    g.v2 = t[2];
     g.prim_id = i;
     geom.push_back(g);
-    const glm::vec3 n = glm::normalize(glm::cross(g.e1, g.e2));
+    const glm::vec3 n = glm::normalize(glm::cross(g.v1 - g.v0, g.v2 - g.v0));
     gpu::TriShade s{};
     s.n0 = s.n1 = s.n2 = n;
     shade.push_back(s);

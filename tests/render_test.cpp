@@ -87,10 +87,10 @@ TEST(Render, TheSameBytesForEveryThreadCountAndTileSize) {
   SceneDesc desc = sphere_scene(37, 29);
   desc.image.spp = 3;
   desc.floor = FloorDesc{-2.0f, 20.0f, 0};
-  const TraceResult reference = render(desc, {}, TraceOptions{1, 32, {}});
+  const TraceResult reference = render(desc, {}, TraceOptions{1, 32, {}, {}});
   for (unsigned threads : {2u, 3u, 8u})
     for (std::uint32_t tile : {1u, 7u, 16u, 64u}) {
-      const TraceResult r = render(desc, {}, TraceOptions{threads, tile, {}});
+      const TraceResult r = render(desc, {}, TraceOptions{threads, tile, {}, {}});
       ASSERT_EQ(r.pixels.size(), reference.pixels.size());
       EXPECT_EQ(std::memcmp(r.pixels.data(), reference.pixels.data(),
                             r.pixels.size() * sizeof(gpu::PixelOut)),
@@ -98,6 +98,29 @@ TEST(Render, TheSameBytesForEveryThreadCountAndTileSize) {
           << threads << " threads, tile " << tile;
       EXPECT_EQ(r.rays, reference.rays);
     }
+}
+
+// The kernel stops each pixel when its loop budget is spent and resumes it
+// (render_pixel.glsl); where it stops must not change a bit, even when it
+// stops after every BVH node.
+TEST(Render, TheSameBytesForEveryLoopBudget) {
+  SceneDesc desc = sphere_scene(23, 17);
+  desc.image.spp = 3;
+  desc.max_bounces = 2;
+  desc.floor = FloorDesc{-2.0f, 20.0f, 0};
+  MaterialDesc shiny;
+  shiny.mirror = 0.5f;
+  desc.materials = {shiny};
+  const TraceResult reference = render(desc, {}, TraceOptions{2, 32, {}, {}});
+  for (int budget : {1, 2, 7, 41, 300}) {
+    const TraceResult r = render(desc, {}, TraceOptions{2, 32, {}, budget});
+    ASSERT_EQ(r.pixels.size(), reference.pixels.size());
+    EXPECT_EQ(std::memcmp(r.pixels.data(), reference.pixels.data(),
+                          r.pixels.size() * sizeof(gpu::PixelOut)),
+              0)
+        << "budget " << budget;
+    EXPECT_EQ(r.rays, reference.rays);
+  }
 }
 
 TEST(Render, AnEmptySceneIsAllBackground) {

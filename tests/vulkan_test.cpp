@@ -12,6 +12,8 @@
 #include <string>
 
 #include "cpu_ref/cpu_backend.h"
+#include "scene/scene_builder.h"
+#include "test_support.h"
 #include "vulkan/vulkan_backend.h"
 
 namespace smoothrt {
@@ -110,15 +112,15 @@ PackedScene make_scene(const SceneSpec& spec) {
     const Triangle& t = spec.triangles[i];
     gpu::TriGeom g{};
     g.v0 = t.a;
-    g.e1 = t.b - t.a;
-    g.e2 = t.c - t.a;
+    g.v1 = t.b;
+    g.v2 = t.c;
     g.prim_id = std::uint32_t(i);
     g.material = 0;
     g.object = 0;
     scene.tri_geom.push_back(g);
     // Vertex normals tilted away from the face normal, so that shading
     // interpolates something and the terminator offset moves points.
-    const vec3 n = glm::normalize(glm::cross(g.e1, g.e2));
+    const vec3 n = glm::normalize(glm::cross(g.v1 - g.v0, g.v2 - g.v0));
     const vec3 centre = (t.a + t.b + t.c) / 3.0f;
     gpu::TriShade s{};
     s.n0 = glm::normalize(n + 0.3f * (t.a - centre));
@@ -175,7 +177,6 @@ PackedScene make_scene(const SceneSpec& spec) {
   f.aspect = float(spec.width) / float(spec.height);
   f.node_count = std::uint32_t(scene.nodes.size());
   f.tri_count = std::uint32_t(scene.tri_geom.size());
-  f.ray_epsilon = 1e-4f;
   return scene;
 }
 
@@ -211,12 +212,12 @@ PackedScene make_heightfield_scene(std::uint32_t side) {
     for (const Triangle& t : {Triangle{p00, p01, p11}, Triangle{p00, p11, p10}}) {
       gpu::TriGeom g{};
       g.v0 = t.a;
-      g.e1 = t.b - t.a;
-      g.e2 = t.c - t.a;
+      g.v1 = t.b;
+      g.v2 = t.c;
       g.prim_id = std::uint32_t(scene.tri_geom.size());
       scene.tri_geom.push_back(g);
       gpu::TriShade sh{};
-      sh.n0 = sh.n1 = sh.n2 = glm::normalize(glm::cross(g.e1, g.e2));
+      sh.n0 = sh.n1 = sh.n2 = glm::normalize(glm::cross(g.v1 - g.v0, g.v2 - g.v0));
       scene.tri_shade.push_back(sh);
     }
   }
@@ -230,7 +231,7 @@ PackedScene make_heightfield_scene(std::uint32_t side) {
     node.bmax = vec3(-1e30f);
     for (std::uint32_t k = first; k < first + count; ++k) {
       const gpu::TriGeom& g = scene.tri_geom[k];
-      for (const vec3& p : {g.v0, g.v0 + g.e1, g.v0 + g.e2}) {
+      for (const vec3& p : {g.v0, g.v1, g.v2}) {
         node.bmin = glm::min(node.bmin, p);
         node.bmax = glm::max(node.bmax, p);
       }
@@ -482,6 +483,69 @@ TEST_F(VulkanBackendTest, ReportsProgressUpToOne) {
   for (std::size_t i = 1; i < reported.size(); ++i) EXPECT_LE(reported[i - 1], reported[i]);
   EXPECT_GT(result.trace_ms, 0.0);
   EXPECT_GT(result.upload_ms, 0.0);
+}
+
+// The bunny at 16x12 with 1024 samples, a point light and a mirror floor:
+// far more loop iterations per pixel than llvmpipe allows one invocation
+// (65535 for all its loops), which once came out at 30-50 % brightness.
+PackedScene heavy_pixel_scene(std::uint32_t spp, std::uint32_t lights, std::uint32_t bounces) {
+  SceneDesc desc = default_scene_for_mesh(test::mesh_path("bunny_1k_quad.obj"));
+  desc.image = {16, 12, spp};
+  desc.max_bounces = bounces;
+  MaterialDesc mirror;
+  mirror.mirror = 0.5f;
+  desc.materials.push_back(mirror);
+  desc.floor = FloorDesc{};
+  desc.floor->material = 1;
+  for (std::uint32_t i = 0; i < lights; ++i) {
+    LightDesc light;
+    light.type = LightDesc::Type::Point;
+    light.position = {-3.0f + 0.05f * float(i), 6.0f, 4.0f};
+    light.intensity = 20.0f / float(lights);
+    desc.lights.push_back(light);
+  }
+  SceneOverrides overrides;
+  overrides.level = 4;
+  SceneStats stats;
+  return build_scene(desc, overrides, stats);
+}
+
+TEST_F(VulkanBackendTest, MatchesCpuOnPixelsOfAThousandSamples) {
+  SKIP_WITHOUT_VULKAN();
+  const PackedScene scene = heavy_pixel_scene(1024, 1, 1);
+  const TraceResult gpu = backend_->trace(scene, {});
+  expect_identical(trace_cpu(scene), gpu);
+  // The pixels needed several dispatches on llvmpipe; one anywhere else.
+  if (backend_->device_name().find("llvmpipe") != std::string::npos) {
+    EXPECT_GT(gpu.dispatch_rounds, 1u);
+  }
+}
+
+TEST_F(VulkanBackendTest, MatchesCpuWithTwoHundredLightsAndFourBounces) {
+  SKIP_WITHOUT_VULKAN();
+  expect_matches_cpu(*backend_, heavy_pixel_scene(1, 200, 4));
+}
+
+TEST_F(VulkanBackendTest, MatchesCpuWhenEveryPixelStopsAfterEachFewNodes) {
+  SKIP_WITHOUT_VULKAN();
+  const PackedScene scene = heavy_pixel_scene(2, 2, 2);
+  TraceOptions options;
+  options.loop_budget = 3;
+  const TraceResult gpu = backend_->trace(scene, options);
+  expect_identical(trace_cpu(scene), gpu);
+  EXPECT_GT(gpu.dispatch_rounds, 50u);
+}
+
+// With a budget past llvmpipe's limit the driver cuts the loops short: the
+// backend must say so, not return a wrong image.
+TEST_F(VulkanBackendTest, RefusesToReturnAnImageTheDriverCutShort) {
+  SKIP_WITHOUT_VULKAN();
+  if (backend_->device_name().find("llvmpipe") == std::string::npos)
+    GTEST_SKIP() << "only llvmpipe has the loop limit";
+  const PackedScene scene = heavy_pixel_scene(1024, 1, 1);
+  TraceOptions options;
+  options.loop_budget = 1 << 24;
+  EXPECT_THROW(backend_->trace(scene, options), RuntimeError);
 }
 
 TEST_F(VulkanBackendTest, NamesItsDevice) {

@@ -33,8 +33,9 @@ void add_conform_command(CLI::App& app) {
   cmd->add_option("INPUT", args->inputs, "scene files (.json) or meshes (.obj)")->required();
   cmd->add_option("--out-dir", args->out_dir, "where NAME.gpu.png, NAME.cpu.png, NAME.diff.png go");
   cmd->add_option("--device", args->device, "Vulkan device index");
-  cmd->add_option("--aov", args->aovs, "AOVs compared: color depth normal primid (default all)")
-      ->check(CLI::IsMember({"color", "depth", "normal", "primid"}));
+  cmd->add_option("--aov", args->aovs,
+                  "AOVs compared: color depth normal primid objid (default all)")
+      ->check(CLI::IsMember({"color", "depth", "normal", "primid", "objid"}));
   add_scene_options(*cmd, args->scene);
   cmd->add_flag("--quiet", args->quiet, "print only the table");
   cmd->callback([args] {
@@ -49,12 +50,12 @@ void add_conform_command(CLI::App& app) {
       return false;
     };
     const ConformanceCriteria criteria{wants("color"), wants("depth"), wants("normal"),
-                                       wants("primid")};
+                                       wants("primid"), wants("objid")};
     std::unique_ptr<TraceBackend> gpu = create_backend("vulkan", args->device, args->quiet);
     CpuBackend cpu;
     std::printf("device: %s\n", gpu->device_name().c_str());
-    std::printf("%-28s %9s %8s %6s %7s %8s %11s %10s  %s\n", "scene", "pixels", "primid", "max",
-                "p99.9", "over_tol", "depth_rel", "normal", "result");
+    std::printf("%-28s %9s %8s %7s %6s %7s %8s %11s %10s %12s  %s\n", "scene", "pixels", "primid",
+                "objid", "max", "p99.9", "over_tol", "depth_rel", "normal", "rays_diff", "result");
     bool all_passed = true;
     for (const std::string& input : args->inputs) {
       const SceneDesc desc = load_scene_input(input);
@@ -71,10 +72,12 @@ void add_conform_command(CLI::App& app) {
       write_file_atomically(base + ".cpu.png", encode_aov(on_cpu, Aov::Color, base + ".cpu.png"));
       write_file_atomically(base + ".diff.png",
                             encode_png_rgb8(on_gpu.width, on_gpu.height, diff_image(on_gpu, on_cpu)));
-      std::printf("%-28s %9llu %8llu %6d %7.1f %8llu %11.3g %10.3g  %s %s\n", name.c_str(),
-                  (unsigned long long)r.pixels, (unsigned long long)r.primid_mismatches,
+      std::printf("%-28s %9llu %8llu %7llu %6d %7.1f %8llu %11.3g %10.3g %12lld  %s %s\n",
+                  name.c_str(), (unsigned long long)r.pixels,
+                  (unsigned long long)r.primid_mismatches, (unsigned long long)r.objid_mismatches,
                   r.max_color_diff, r.p999_color_diff, (unsigned long long)r.over_tolerance,
-                  r.max_depth_rel_diff, r.max_normal_diff, passed ? "PASS" : "FAIL",
+                  r.max_depth_rel_diff, r.max_normal_diff,
+                  (long long)r.rays_a - (long long)r.rays_b, passed ? "PASS" : "FAIL",
                   passed ? "" : (base + ".diff.png").c_str());
     }
     std::fflush(stdout);

@@ -32,8 +32,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--backend", args->backend, "auto | vulkan | cpu (default auto)")
       ->check(CLI::IsMember({"auto", "vulkan", "cpu"}));
   cmd->add_option("--device", args->device, "Vulkan device index (see `smoothrt devices`)");
-  cmd->add_option("--aov", args->aov, "color | depth | normal | primid (default color)")
-      ->check(CLI::IsMember({"color", "depth", "normal", "primid"}));
+  cmd->add_option("--aov", args->aov, "color | depth | normal | primid | objid (default color)")
+      ->check(CLI::IsMember({"color", "depth", "normal", "primid", "objid"}));
   cmd->add_option("--overlay", args->overlay,
                   "none | edges | control: draw the input polygon edges or the control nets "
                   "over the colour image, hidden lines hidden (default none)")

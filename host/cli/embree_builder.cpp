@@ -114,7 +114,7 @@ void* create_leaf(RTCThreadLocalAllocator alloc, const RTCBuildPrimitive* prims,
 void split_primitive(const RTCBuildPrimitive* prim, unsigned dim, float pos, RTCBounds* left_out,
                      RTCBounds* right_out, void* user) {
   const gpu::TriGeom& g = static_cast<const BuildContext*>(user)->tris[prim->primID];
-  const glm::vec3 v[3] = {g.v0, g.v0 + g.e1, g.v0 + g.e2};
+  const glm::vec3 v[3] = {g.v0, g.v1, g.v2};
   Aabb left, right;
   for (int i = 0; i < 3; ++i) {
     const glm::vec3& a = v[i];
@@ -289,8 +289,8 @@ void add_embree_builder_figures(const PackedScene& scene, unsigned threads, unsi
   for (std::size_t t = 0; t < n; ++t) {
     const gpu::TriGeom& g = scene.tri_geom[t];
     bounds[t].grow(g.v0);
-    bounds[t].grow(g.v0 + g.e1);
-    bounds[t].grow(g.v0 + g.e2);
+    bounds[t].grow(g.v1);
+    bounds[t].grow(g.v2);
     // Our builder reads a non-finite box as a point at the origin; so does this.
     Aabb b = bounds[t];
     if (!(std::isfinite(b.lo.x) && std::isfinite(b.lo.y) && std::isfinite(b.lo.z) &&

@@ -68,7 +68,7 @@ EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, 
       geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), tris));
   for (std::size_t t = 0; t < tris; ++t) {
     const gpu::TriGeom& g = scene.tri_geom[t];
-    const glm::vec3 p[3] = {g.v0, g.v0 + g.e1, g.v0 + g.e2};
+    const glm::vec3 p[3] = {g.v0, g.v1, g.v2};
     for (int c = 0; c < 3; ++c) {
       for (int k = 0; k < 3; ++k) vertices[9 * t + 3 * c + k] = p[c][k];
       indices[3 * t + c] = unsigned(3 * t + c);

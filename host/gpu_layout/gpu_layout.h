@@ -51,14 +51,16 @@ struct BvhNode {
   uint prim_first_and_count; // offset 28: leaf: first << 4 | count (1..15); interior: 0
 };                           // total 32 bytes
 
-// What Möller-Trumbore reads: one vertex and the two edges leaving it.
+// What the intersection test reads: the three vertices as the tessellator
+// wrote them. Vertices, not edges: two triangles sharing an edge must see
+// bit-identical endpoints for the watertight test (v0 + (v1 - v0) is not v1).
 struct TriGeom {
   vec3 v0;        // offset  0
   uint prim_id;   // offset 12: index in the object's `tessellate` output order
-  vec3 e1;        // offset 16: v1 - v0
+  vec3 v1;        // offset 16
   uint material;  // offset 28: index into the material array
-  vec3 e2;        // offset 32: v2 - v0
-  uint object;    // offset 44: index of the scene object
+  vec3 v2;        // offset 32
+  uint object;    // offset 44: index of the scene object (the floor: the object count)
 };                // total 48 bytes
 
 // Shading data, touched only once per hit: the three vertex normals.
@@ -106,19 +108,24 @@ struct FrameParams {
   float aspect;          // offset 100: width / height
   uint node_count;       // offset 104: nodes in one depth-first copy of the BVH
   uint tri_count;        // offset 108
-  float ray_epsilon;     // offset 112: secondary-ray offset, scaled to the scene
+  uint pad0;             // offset 112
   uint bvh_orders;       // offset 116: 1 (one copy) or 6 (one per dominant ray direction)
   uint pad1;             // offset 120
   uint pad2;             // offset 124
 };                       // total 128 bytes
 
-// One pixel of output: the averaged colour and the first sample's AOVs.
+// One pixel of output: the averaged colour, the first sample's AOVs and the
+// number of rays the pixel traced.
 struct PixelOut {
   vec3 color;    // offset  0: linear RGB, mean over the samples
   uint primid;   // offset 12: kNoPrim on a miss
   vec3 normal;   // offset 16: shading normal at the first hit (0 on a miss)
   float depth;   // offset 28: t of the first hit along the unit primary ray (+inf on miss)
-};               // total 32 bytes
+  uint objid;    // offset 32: scene object of the first hit, kNoPrim on a miss
+  uint rays;     // offset 36: every ray this pixel traced
+  uint pad0;     // offset 40
+  uint pad1;     // offset 44
+};               // total 48 bytes
 
 // The tile a dispatch covers (push constants on Vulkan, arguments on the CPU).
 struct TileParams {
@@ -126,14 +133,74 @@ struct TileParams {
   uint y0;      // offset  4
   uint width;   // offset  8
   uint height;  // offset 12
-};              // total 16 bytes
+  int budget;   // offset 16: loop iterations each pixel may run in this dispatch
+  uint resume;  // offset 20: 0: start every pixel; 1: continue from the saved state
+  uint pad0;    // offset 24
+  uint pad1;    // offset 28
+};              // total 32 bytes
+
+// A ray part-way through the BVH. The walk is stackless, so the next node
+// and the nearest hit so far are all it needs to stop and go on later.
+struct WalkState {
+  vec3 origin;     // offset  0
+  float t_max;     // offset 12
+  vec3 dir;        // offset 16: unit length
+  uint next_node;  // offset 28: node_count once the walk is over
+  float hit_t;     // offset 32
+  uint hit_prim;   // offset 36: kNoPrim until something is hit
+  float hit_u;     // offset 40
+  float hit_v;     // offset 44
+};                 // total 48 bytes
+
+// The surface point a path is at, in the terms shading needs.
+struct SurfacePoint {
+  vec3 position;          // offset  0: on the triangle, from the barycentrics
+  uint material;          // offset 12
+  vec3 geometric_normal;  // offset 16: unit, facing the incoming ray
+  uint prim_id;           // offset 28
+  vec3 shading_normal;    // offset 32: unit, interpolated vertex normals, facing the ray
+  uint object;            // offset 44
+  vec3 shadow_origin;     // offset 48: where shadow rays start (kernel/surface.glsl)
+  uint tri;               // offset 60: the hit triangle (BVH order)
+};                        // total 64 bytes
+
+// Everything a pixel's work needs to stop after any BVH walk step and go on
+// in a later dispatch (kernel/render_pixel.glsl): the Vulkan backend keeps it
+// in a buffer between dispatches, the CPU backend in a local variable.
+struct PixelState {
+  WalkState walk;          // offset   0: the ray being traced
+  SurfacePoint surface;    // offset  48: the hit being shaded
+  vec3 path_dir;           // offset 112: direction of the path segment that reached `surface`
+  uint phase;              // offset 124: kPhase*
+  vec3 throughput;         // offset 128
+  uint sample_index;       // offset 140
+  vec3 radiance;           // offset 144: of the current sample so far
+  uint bounce;             // offset 156
+  vec3 light_sum;          // offset 160: direct light at `surface`, lights so far
+  uint light;              // offset 172: next light to shade
+  vec3 sample_sum;         // offset 176: colour summed over the finished samples
+  uint px;                 // offset 188
+  uint py;                 // offset 192
+  uint pad0;               // offset 196
+  uint pad1;               // offset 200
+  uint pad2;               // offset 204
+  PixelOut result;         // offset 208
+};                         // total 256 bytes
+
+// PixelState::phase
+SMOOTHRT_CONST uint kPhaseCamera = 0u;   // start the next sample's camera ray
+SMOOTHRT_CONST uint kPhaseClosest = 1u;  // walking a camera or mirror ray
+SMOOTHRT_CONST uint kPhaseLight = 2u;    // shading `surface`, light by light
+SMOOTHRT_CONST uint kPhaseShadow = 3u;   // walking the shadow ray of light `light`
+SMOOTHRT_CONST uint kPhaseDone = 4u;     // `result` is final
+SMOOTHRT_CONST uint kPhaseCut = 5u;      // a loop ended early: the device broke the kernel
 
 #ifdef __cplusplus
 static_assert(sizeof(BvhNode) == 32 && offsetof(BvhNode, skip) == 12 &&
               offsetof(BvhNode, bmax) == 16 && offsetof(BvhNode, prim_first_and_count) == 28);
 static_assert(sizeof(TriGeom) == 48 && offsetof(TriGeom, prim_id) == 12 &&
-              offsetof(TriGeom, e1) == 16 && offsetof(TriGeom, material) == 28 &&
-              offsetof(TriGeom, e2) == 32 && offsetof(TriGeom, object) == 44);
+              offsetof(TriGeom, v1) == 16 && offsetof(TriGeom, material) == 28 &&
+              offsetof(TriGeom, v2) == 32 && offsetof(TriGeom, object) == 44);
 static_assert(sizeof(TriShade) == 48 && offsetof(TriShade, n1) == 16 &&
               offsetof(TriShade, n2) == 32);
 static_assert(sizeof(Material) == 48 && offsetof(Material, specular_exponent) == 12 &&
@@ -149,11 +216,23 @@ static_assert(sizeof(FrameParams) == 128 && offsetof(FrameParams, width) == 12 &
               offsetof(FrameParams, ambient) == 80 && offsetof(FrameParams, mode) == 92 &&
               offsetof(FrameParams, tan_half_vfov) == 96 && offsetof(FrameParams, aspect) == 100 &&
               offsetof(FrameParams, node_count) == 104 && offsetof(FrameParams, tri_count) == 108 &&
-              offsetof(FrameParams, ray_epsilon) == 112 &&
               offsetof(FrameParams, bvh_orders) == 116);
-static_assert(sizeof(PixelOut) == 32 && offsetof(PixelOut, primid) == 12 &&
-              offsetof(PixelOut, normal) == 16 && offsetof(PixelOut, depth) == 28);
-static_assert(sizeof(TileParams) == 16);
+static_assert(sizeof(PixelOut) == 48 && offsetof(PixelOut, primid) == 12 &&
+              offsetof(PixelOut, normal) == 16 && offsetof(PixelOut, depth) == 28 &&
+              offsetof(PixelOut, objid) == 32 && offsetof(PixelOut, rays) == 36);
+static_assert(sizeof(TileParams) == 32 && offsetof(TileParams, budget) == 16 &&
+              offsetof(TileParams, resume) == 20);
+static_assert(sizeof(WalkState) == 48 && offsetof(WalkState, dir) == 16 &&
+              offsetof(WalkState, next_node) == 28 && offsetof(WalkState, hit_t) == 32 &&
+              offsetof(WalkState, hit_v) == 44);
+static_assert(sizeof(SurfacePoint) == 64 && offsetof(SurfacePoint, geometric_normal) == 16 &&
+              offsetof(SurfacePoint, shading_normal) == 32 &&
+              offsetof(SurfacePoint, shadow_origin) == 48);
+static_assert(sizeof(PixelState) == 256 && offsetof(PixelState, surface) == 48 &&
+              offsetof(PixelState, path_dir) == 112 && offsetof(PixelState, phase) == 124 &&
+              offsetof(PixelState, throughput) == 128 && offsetof(PixelState, radiance) == 144 &&
+              offsetof(PixelState, light_sum) == 160 && offsetof(PixelState, sample_sum) == 176 &&
+              offsetof(PixelState, px) == 188 && offsetof(PixelState, result) == 208);
 }  // namespace smoothrt::gpu
 #endif
 

@@ -11,6 +11,7 @@ std::optional<Aov> parse_aov(const std::string& name) {
   if (name == "depth") return Aov::Depth;
   if (name == "normal") return Aov::Normal;
   if (name == "primid") return Aov::Primid;
+  if (name == "objid") return Aov::Objid;
   return std::nullopt;
 }
 
@@ -20,6 +21,7 @@ const char* to_string(Aov aov) {
     case Aov::Depth: return "depth";
     case Aov::Normal: return "normal";
     case Aov::Primid: return "primid";
+    case Aov::Objid: return "objid";
   }
   return "color";
 }
@@ -63,6 +65,11 @@ std::string encode_aov(const TraceResult& r, Aov aov, const std::string& path) {
       values.reserve(n);
       for (const auto& p : r.pixels)
         values.push_back(p.primid == gpu::kNoPrim ? -1.0f : float(p.primid));
+      return encode_pfm(r.width, r.height, 1, values);
+    case Aov::Objid:
+      values.reserve(n);
+      for (const auto& p : r.pixels)
+        values.push_back(p.objid == gpu::kNoPrim ? -1.0f : float(p.objid));
       return encode_pfm(r.width, r.height, 1, values);
   }
   return {};

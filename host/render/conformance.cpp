@@ -26,12 +26,15 @@ ConformanceReport compare_traces(const TraceResult& a, const TraceResult& b) {
     return r;
   }
   r.pixels = a.pixels.size();
+  r.rays_a = a.rays;
+  r.rays_b = b.rays;
   std::vector<int> diffs(a.pixels.size());
   for (std::size_t i = 0; i < a.pixels.size(); ++i) {
     const gpu::PixelOut& pa = a.pixels[i];
     const gpu::PixelOut& pb = b.pixels[i];
     if (std::memcmp(&pa, &pb, sizeof pa) != 0) ++r.bit_different;
     if (pa.primid != pb.primid) ++r.primid_mismatches;
+    if (pa.objid != pb.objid) ++r.objid_mismatches;
     diffs[i] = max_byte_difference(pa, pb);
     r.max_color_diff = std::max(r.max_color_diff, diffs[i]);
     if (diffs[i] > kColorByteTolerance) ++r.over_tolerance;
@@ -53,7 +56,8 @@ ConformanceReport compare_traces(const TraceResult& a, const TraceResult& b) {
 }
 
 bool conforms(const ConformanceReport& r, const ConformanceCriteria& c) {
-  return (!c.primid || r.primid_mismatches == 0) &&
+  return r.rays_a == r.rays_b && (!c.primid || r.primid_mismatches == 0) &&
+         (!c.objid || r.objid_mismatches == 0) &&
          (!c.color || double(r.over_tolerance) <= kMaxOverToleranceFraction * double(r.pixels)) &&
          (!c.depth || r.max_depth_rel_diff == 0.0) && (!c.normal || r.max_normal_diff == 0.0);
 }
@@ -63,7 +67,9 @@ std::vector<std::uint8_t> diff_image(const TraceResult& a, const TraceResult& b)
   if (a.pixels.size() != b.pixels.size()) return rgb;
   for (std::size_t i = 0; i < a.pixels.size(); ++i) {
     rgb[3 * i] = std::uint8_t(std::min(255, max_byte_difference(a.pixels[i], b.pixels[i]) * 32));
-    rgb[3 * i + 1] = a.pixels[i].primid != b.pixels[i].primid ? 255 : 0;
+    const bool ids = a.pixels[i].primid != b.pixels[i].primid ||
+                     a.pixels[i].objid != b.pixels[i].objid;
+    rgb[3 * i + 1] = ids ? 255 : 0;
     const bool bits = std::memcmp(&a.pixels[i], &b.pixels[i], sizeof a.pixels[i]) != 0;
     rgb[3 * i + 2] = bits ? 96 : 0;  // any difference at all, even below one colour level
   }

@@ -18,6 +18,8 @@ inline constexpr double kMaxOverToleranceFraction = 1e-4;
 struct ConformanceReport {
   std::uint64_t pixels = 0;
   std::uint64_t primid_mismatches = 0;
+  std::uint64_t objid_mismatches = 0;
+  std::uint64_t rays_a = 0, rays_b = 0;  // every ray each backend traced
   int max_color_diff = 0;             // 0-255
   double p999_color_diff = 0.0;       // 99.9th percentile of the per-pixel max byte difference
   std::uint64_t over_tolerance = 0;   // pixels whose colour differs by more than the tolerance
@@ -28,12 +30,13 @@ struct ConformanceReport {
 
 // Which AOVs decide the verdict (`conform --aov`); all of them by default.
 struct ConformanceCriteria {
-  bool color = true, depth = true, normal = true, primid = true;
+  bool color = true, depth = true, normal = true, primid = true, objid = true;
 };
 
-// Passes when, for each AOV asked for: no primid differs; at most
-// kMaxOverToleranceFraction of the pixels are over the colour tolerance;
-// depth and normal do not differ at all.
+// Passes when both traced the same number of rays and, for each AOV asked
+// for: no primid or objid differs; at most kMaxOverToleranceFraction of the
+// pixels are over the colour tolerance; depth and normal do not differ at
+// all. (A backend that silently stops work early traces fewer rays.)
 bool conforms(const ConformanceReport& report, const ConformanceCriteria& criteria = {});
 
 // `a` is the device under test, `b` the CPU reference.

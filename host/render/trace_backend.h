@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,12 +17,17 @@ struct TraceOptions {
   // Called with the finished fraction (0..1) from the calling thread, at most
   // a few times a second; may be empty.
   std::function<void(double)> progress;
+  // Loop iterations a pixel runs before the kernel stops and resumes it
+  // (render_pixel.glsl). Any value gives the same bytes; unset: unlimited on
+  // the CPU, the device's budget on Vulkan. Tests set it small.
+  std::optional<int> loop_budget;
 };
 
 struct TraceResult {
   std::uint32_t width = 0, height = 0;
   std::vector<gpu::PixelOut> pixels;  // row-major, row 0 the top
   std::uint64_t rays = 0;             // every ray traced: primary, shadow and mirror
+  std::uint32_t dispatch_rounds = 0;  // Vulkan: most rounds any batch of tiles needed
   std::uint64_t primary_rays = 0;
   double upload_ms = 0.0;             // 0 on the CPU
   double trace_ms = 0.0;

@@ -37,8 +37,8 @@ struct WorldTriangles {
            std::uint32_t material, std::uint32_t object) {
     gpu::TriGeom g{};
     g.v0 = p[0];
-    g.e1 = p[1] - p[0];
-    g.e2 = p[2] - p[0];
+    g.v1 = p[1];
+    g.v2 = p[2];
     g.prim_id = prim_id;
     g.material = material;
     g.object = object;
@@ -167,8 +167,8 @@ void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
   for (std::size_t t = 0; t < geom.size(); ++t) {
     const gpu::TriGeom& g = geom[t];
     bounds[t].grow(g.v0);
-    bounds[t].grow(g.v0 + g.e1);
-    bounds[t].grow(g.v0 + g.e2);
+    bounds[t].grow(g.v1);
+    bounds[t].grow(g.v2);
   }
   const BvhTree tree = build_bvh(bounds);
   // Six near-first copies unless they pass kMaxOrderedBvhNodes; one plain
@@ -256,15 +256,6 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
   frame.light_count = static_cast<std::uint32_t>(scene.lights.size());
   const float aspect = float(frame.width) / float(frame.height);
   set_camera(frame, desc.camera.value_or(auto_frame_camera(world.object_bounds, aspect)));
-  // Secondary rays start this far off the surface: a few float ulps at the
-  // scene's scale, so self-intersection cannot happen and contact shadows stay.
-  const Aabb& b = world.object_bounds;
-  const float scale = b.empty() ? 1.0f
-                                : std::max({std::abs(b.lo.x), std::abs(b.lo.y), std::abs(b.lo.z),
-                                            std::abs(b.hi.x), std::abs(b.hi.y), std::abs(b.hi.z),
-                                            glm::length(b.extent())});
-  // (Relative only: an absolute floor would be the whole object for a tiny one.)
-  frame.ray_epsilon = scale * 2e-5f;
   scene.samples = sample_offsets(frame.spp);
   return scene;
 }

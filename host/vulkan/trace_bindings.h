@@ -32,7 +32,8 @@ SMOOTHRT_START_BINDINGS(TraceBinding)
   kBindingLights = 5,     // storage buffer: Light[]
   kBindingSamples = 6,    // storage buffer: vec2[] sub-pixel offsets
   kBindingPixels = 7,     // dynamic storage buffer: PixelOut[] of one tile
-  kBindingRays = 8        // dynamic storage buffer: uint[] rays per pixel of one tile
+  kBindingStates = 8,     // dynamic storage buffer: PixelState[] of one tile
+  kBindingStatus = 9      // storage buffer: unfinished and broken pixel counts
 SMOOTHRT_END_BINDINGS()
 
 // Each big array is bound as up to kMaxChunks texel buffers of 2^kChunkShift

@@ -1,19 +1,42 @@
 #include "vulkan/vk_device.h"
 
+#include <algorithm>
 #include <cstdint>
 
 namespace smoothrt::vk {
 
+int loop_budget_for(VkDriverId driver, std::uint32_t lanes) {
+  if (driver == VK_DRIVER_ID_MESA_LLVMPIPE) {
+    // LP_MAX_TGSI_LOOP_ITERATIONS (gallivm/lp_bld_limits.h): one counter for
+    // every loop of an invocation, which llvmpipe runs as one SIMD vector of
+    // `lanes` pixels; a vector runs at most the sum of its lanes' iterations.
+    constexpr int kLlvmpipeLoopLimit = 65535;
+    constexpr int kStepOverrun = 128;  // > kStepCost + kMaxLeafSize
+    const int vector_lanes = int(std::max<std::uint32_t>(lanes, 1));
+    return std::max(kLlvmpipeLoopLimit / vector_lanes - kStepOverrun, 1);
+  }
+  // No such limit elsewhere; a few million iterations keep a dispatch well
+  // under a watchdog's timeout.
+  return 1 << 22;
+}
+
 Device::Device(const Instance& /*instance*/, VkPhysicalDevice physical,
                const VulkanDeviceInfo& info)
     : physical_(physical), name_(info.name), where_("Vulkan device '" + info.name + "'") {
+  // The device is Vulkan 1.2 or newer (describe_device refuses older ones),
+  // so the driver and subgroup properties are there.
+  VkPhysicalDeviceDriverProperties driver{.sType =
+                                              VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+  VkPhysicalDeviceSubgroupProperties subgroup{
+      .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES, .pNext = &driver};
   VkPhysicalDeviceMaintenance3Properties maintenance3{
-      .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+      .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES, .pNext = &subgroup};
   VkPhysicalDeviceProperties2 properties{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2,
                                          .pNext = &maintenance3};
   vkGetPhysicalDeviceProperties2(physical_, &properties);
   limits_ = properties.properties.limits;
   max_allocation_size_ = maintenance3.maxMemoryAllocationSize;
+  loop_budget_ = loop_budget_for(driver.driverID, subgroup.subgroupSize);
   vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
 
   const std::optional<std::uint32_t> family = compute_queue_family(physical_);

@@ -23,6 +23,8 @@ class Device {
   const VkPhysicalDeviceLimits& limits() const { return limits_; }
   const VkPhysicalDeviceMemoryProperties& memory() const { return memory_; }
   VkDeviceSize max_allocation_size() const { return max_allocation_size_; }
+  // Loop iterations one pixel may run in one dispatch (TileParams::budget).
+  int loop_budget() const { return loop_budget_; }
 
   // Throws RuntimeError naming this device unless result is VK_SUCCESS.
   void check(VkResult result, std::string_view what) const;
@@ -42,6 +44,13 @@ class Device {
   VkPhysicalDeviceLimits limits_{};
   VkPhysicalDeviceMemoryProperties memory_{};
   VkDeviceSize max_allocation_size_ = 0;
+  int loop_budget_ = 0;
 };
+
+// The per-pixel loop budget of a dispatch on a device: on llvmpipe, the share
+// of its 65535 loop iterations per SIMD vector that one of `lanes` lanes may
+// use (less the overrun of one state-machine step); elsewhere a bound that
+// keeps one dispatch short.
+int loop_budget_for(VkDriverId driver, std::uint32_t lanes);
 
 }  // namespace smoothrt::vk

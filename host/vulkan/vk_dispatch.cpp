@@ -15,6 +15,8 @@ using Clock = std::chrono::steady_clock;
 constexpr double kGrowBelowMs = 30.0;
 constexpr double kShrinkAboveMs = 250.0;
 constexpr double kProgressEveryMs = 100.0;
+// StatusBlock of trace.comp: unfinished and broken pixel counts.
+constexpr VkDeviceSize kStatusBytes = 2 * sizeof(std::uint32_t);
 
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -46,31 +48,40 @@ TileDispatcher::TileDispatcher(const Device& device, const TracePipeline& pipeli
                      " does not suit device '" + device.name() + "'");
   const VkDeviceSize align = std::max<VkDeviceSize>(limits.minStorageBufferOffsetAlignment, 1);
   pixel_stride_ = align_up(slot_pixels * sizeof(gpu::PixelOut), align);
-  ray_stride_ = align_up(slot_pixels * sizeof(std::uint32_t), align);
+  state_stride_ = align_up(slot_pixels * sizeof(gpu::PixelState), align);
+  if (slot_pixels * sizeof(gpu::PixelState) > limits.maxStorageBufferRange)
+    throw InputError("Vulkan tile size " + std::to_string(tile_size) +
+                     " needs more pixel state than one binding of device '" + device.name() +
+                     "' holds");
 
   const VkBufferUsageFlags out = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
-                                 VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+                                 VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
+                                 VK_BUFFER_USAGE_TRANSFER_DST_BIT;
   pixels_ = Buffer(device, pixel_stride_ * slots_, out, MemoryUse::kDeviceLocal, "pixel output");
-  rays_ = Buffer(device, ray_stride_ * slots_, out, MemoryUse::kDeviceLocal, "ray count output");
+  states_ = Buffer(device, state_stride_ * slots_, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                   MemoryUse::kDeviceLocal, "pixel states");
+  status_ = Buffer(device, kStatusBytes, out, MemoryUse::kDeviceLocal, "dispatch status");
   pixels_readback_ = Buffer(device, pixels_.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                             MemoryUse::kReadback, "pixel readback");
-  rays_readback_ = Buffer(device, rays_.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                          MemoryUse::kReadback, "ray count readback");
+  status_readback_ = Buffer(device, kStatusBytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                            MemoryUse::kReadback, "status readback");
 }
 
 void TileDispatcher::fill(TraceDescriptors& descriptors) const {
-  descriptors.pixels = {pixels_.handle(), VkDeviceSize(tile_size_) * tile_size_ *
-                                              sizeof(gpu::PixelOut)};
-  descriptors.rays = {rays_.handle(), VkDeviceSize(tile_size_) * tile_size_ *
-                                          sizeof(std::uint32_t)};
+  const VkDeviceSize slot_pixels = VkDeviceSize(tile_size_) * tile_size_;
+  descriptors.pixels = {pixels_.handle(), slot_pixels * sizeof(gpu::PixelOut)};
+  descriptors.states = {states_.handle(), slot_pixels * sizeof(gpu::PixelState)};
+  descriptors.status = {status_.handle(), kStatusBytes};
 }
 
-VkDeviceSize TileDispatcher::device_bytes() const { return pixels_.size() + rays_.size(); }
+VkDeviceSize TileDispatcher::device_bytes() const {
+  return pixels_.size() + states_.size() + status_.size();
+}
 
 void TileDispatcher::record_tile(VkCommandBuffer commands, const gpu::TileParams& tile,
                                  std::uint32_t slot) const {
   pipeline_.bind_set(commands, std::uint32_t(slot * pixel_stride_),
-                     std::uint32_t(slot * ray_stride_));
+                     std::uint32_t(slot * state_stride_));
   vkCmdPushConstants(commands, pipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0,
                      sizeof(gpu::TileParams), &tile);
   vkCmdDispatch(commands, (tile.width + gpu::kWorkgroupSizeX - 1) / gpu::kWorkgroupSizeX,
@@ -81,47 +92,69 @@ void TileDispatcher::warm_up() const {
   device_.submit_and_wait([&](VkCommandBuffer commands) {
     pipeline_.bind_pipeline(commands);
     pipeline_.bind_set(commands, 0, 0);
-    const gpu::TileParams empty{0, 0, 0, 0};  // every invocation returns at once
+    const gpu::TileParams empty{0, 0, 0, 0, 0, 0, 0, 0};  // every invocation returns at once
     vkCmdPushConstants(commands, pipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0,
                        sizeof(gpu::TileParams), &empty);
     vkCmdDispatch(commands, 1, 1, 1);
   });
 }
 
-std::uint64_t TileDispatcher::run(std::uint32_t width, std::uint32_t height,
+std::uint32_t TileDispatcher::run(std::uint32_t width, std::uint32_t height, int loop_budget,
                                   const std::function<void(double)>& progress,
                                   std::vector<gpu::PixelOut>& pixels) const {
   std::vector<gpu::TileParams> tiles;
   for (std::uint32_t y0 = 0; y0 < height; y0 += tile_size_)
     for (std::uint32_t x0 = 0; x0 < width; x0 += tile_size_)
-      tiles.push_back({x0, y0, std::min(tile_size_, width - x0), std::min(tile_size_, height - y0)});
+      tiles.push_back({x0, y0, std::min(tile_size_, width - x0), std::min(tile_size_, height - y0),
+                       std::max(loop_budget, 1), 0, 0, 0});
 
-  std::uint64_t rays = 0;
+  std::uint32_t most_rounds = 0;
   std::uint32_t batch = 1;
   auto last_progress = Clock::now();
   for (std::size_t next = 0; next < tiles.size();) {
     const std::uint32_t count = std::uint32_t(std::min<std::size_t>({batch, slots_, tiles.size() - next}));
     const auto start = Clock::now();
-    device_.submit_and_wait([&](VkCommandBuffer commands) {
-      // The slots were last written by a shader and read by a copy.
-      memory_barrier(commands, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-                     VK_ACCESS_SHADER_WRITE_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                     VK_ACCESS_SHADER_WRITE_BIT);
-      pipeline_.bind_pipeline(commands);
-      for (std::uint32_t slot = 0; slot < count; ++slot)
-        record_tile(commands, tiles[next + slot], slot);
-      memory_barrier(commands, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
-                     VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
-      const VkBufferCopy pixel_copy{0, 0, pixel_stride_ * count};
-      const VkBufferCopy ray_copy{0, 0, ray_stride_ * count};
-      vkCmdCopyBuffer(commands, pixels_.handle(), pixels_readback_.handle(), 1, &pixel_copy);
-      vkCmdCopyBuffer(commands, rays_.handle(), rays_readback_.handle(), 1, &ray_copy);
-      memory_barrier(commands, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
-                     VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
-    });
+    // Rounds: the first starts every pixel, each later one resumes the
+    // pixels still unfinished, until the status counts none.
+    for (std::uint32_t round = 0;; ++round) {
+      device_.submit_and_wait([&](VkCommandBuffer commands) {
+        vkCmdFillBuffer(commands, status_.handle(), 0, kStatusBytes, 0);
+        // The slots were last written by a shader and read by a copy; the
+        // status was just cleared.
+        memory_barrier(commands,
+                       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                       VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                       VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+        pipeline_.bind_pipeline(commands);
+        for (std::uint32_t slot = 0; slot < count; ++slot) {
+          gpu::TileParams tile = tiles[next + slot];
+          tile.resume = round > 0 ? 1u : 0u;
+          record_tile(commands, tile, slot);
+        }
+        memory_barrier(commands, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
+        const VkBufferCopy pixel_copy{0, 0, pixel_stride_ * count};
+        const VkBufferCopy status_copy{0, 0, kStatusBytes};
+        vkCmdCopyBuffer(commands, pixels_.handle(), pixels_readback_.handle(), 1, &pixel_copy);
+        vkCmdCopyBuffer(commands, status_.handle(), status_readback_.handle(), 1, &status_copy);
+        memory_barrier(commands, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
+      });
+      const auto* status = static_cast<const std::uint32_t*>(status_readback_.mapped());
+      if (status[1] != 0)
+        throw RuntimeError("Vulkan device '" + device_.name() + "' stopped the loops of " +
+                           std::to_string(status[1]) +
+                           " pixels early (a driver limit on loop iterations?): the image "
+                           "would be wrong. Render with --backend cpu");
+      if (status[0] == 0) {
+        most_rounds = std::max(most_rounds, round + 1);
+        break;
+      }
+    }
     const double elapsed = ms_since(start);
 
-    // Scatter each slot's rows into the image and add up its rays.
+    // Scatter each slot's rows into the image.
     for (std::uint32_t slot = 0; slot < count; ++slot) {
       const gpu::TileParams& tile = tiles[next + slot];
       const auto* src = reinterpret_cast<const gpu::PixelOut*>(
@@ -129,9 +162,6 @@ std::uint64_t TileDispatcher::run(std::uint32_t width, std::uint32_t height,
       for (std::uint32_t y = 0; y < tile.height; ++y)
         std::memcpy(&pixels[std::size_t(tile.y0 + y) * width + tile.x0], src + y * tile.width,
                     tile.width * sizeof(gpu::PixelOut));
-      const auto* counts = reinterpret_cast<const std::uint32_t*>(
-          static_cast<const unsigned char*>(rays_readback_.mapped()) + slot * ray_stride_);
-      for (std::uint32_t i = 0; i < tile.width * tile.height; ++i) rays += counts[i];
     }
     next += count;
 
@@ -143,7 +173,7 @@ std::uint64_t TileDispatcher::run(std::uint32_t width, std::uint32_t height,
     }
   }
   if (progress) progress(1.0);
-  return rays;
+  return most_rounds;
 }
 
 }  // namespace smoothrt::vk

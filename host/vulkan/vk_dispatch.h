@@ -1,6 +1,8 @@
 // Tiled dispatch: one dispatch per tile of the image, several tiles per
 // submission with a fence each, every tile writing its own slot of the output
-// buffers, which are copied back and scattered into the image per batch.
+// buffers, which are copied back and scattered into the image per batch. A
+// batch is dispatched again, resuming each pixel's saved state, until no
+// pixel is left unfinished (kernel/render_pixel.glsl says why).
 #pragma once
 
 #include <cstdint>
@@ -29,8 +31,10 @@ class TileDispatcher {
   void warm_up() const;
 
   // Traces every tile of a width x height image into `pixels` (row-major,
-  // already sized) and returns the sum of the per-pixel ray counts.
-  std::uint64_t run(std::uint32_t width, std::uint32_t height,
+  // already sized), each pixel running at most `loop_budget` loop iterations
+  // per dispatch. Returns the most dispatch rounds a batch needed. Throws
+  // RuntimeError when the device broke a pixel's loops.
+  std::uint32_t run(std::uint32_t width, std::uint32_t height, int loop_budget,
                     const std::function<void(double)>& progress,
                     std::vector<gpu::PixelOut>& pixels) const;
 
@@ -41,8 +45,8 @@ class TileDispatcher {
   const Device& device_;
   const TracePipeline& pipeline_;
   std::uint32_t tile_size_, slots_;
-  VkDeviceSize pixel_stride_, ray_stride_;  // bytes per slot, aligned for dynamic offsets
-  Buffer pixels_, rays_, pixels_readback_, rays_readback_;
+  VkDeviceSize pixel_stride_, state_stride_;  // bytes per slot, aligned for dynamic offsets
+  Buffer pixels_, states_, status_, pixels_readback_, status_readback_;
 };
 
 }  // namespace smoothrt::vk

@@ -12,8 +12,8 @@
 namespace smoothrt::vk {
 
 // Storage-buffer descriptors trace.comp uses in its one stage: frame,
-// materials, lights, samples, pixels and rays.
-inline constexpr std::uint32_t kStorageBuffersNeeded = 6;
+// materials, lights, samples, pixels, pixel states and the round's status.
+inline constexpr std::uint32_t kStorageBuffersNeeded = 7;
 // Uniform texel buffers (they count as sampled images): three chunked arrays.
 inline constexpr std::uint32_t kTexelBuffersNeeded = 3 * kMaxChunks;
 

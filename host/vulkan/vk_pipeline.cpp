@@ -20,7 +20,7 @@ struct BindingShape {
 
 constexpr VkDescriptorType kTexels = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
 
-constexpr std::array<BindingShape, 9> kBindings = {{
+constexpr std::array<BindingShape, 10> kBindings = {{
     {kBindingFrame, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
     {kBindingNodes, kTexels, kMaxChunks},
     {kBindingTriGeom, kTexels, kMaxChunks},
@@ -29,7 +29,8 @@ constexpr std::array<BindingShape, 9> kBindings = {{
     {kBindingLights, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
     {kBindingSamples, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
     {kBindingPixels, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, 1},
-    {kBindingRays, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, 1},
+    {kBindingStates, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, 1},
+    {kBindingStatus, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
 }};
 
 }  // namespace
@@ -188,7 +189,8 @@ void TracePipeline::write(const TraceDescriptors& d) const {
   add(kBindingLights, storage, &d.lights, 1);
   add(kBindingSamples, storage, &d.samples, 1);
   add(kBindingPixels, dynamic, &d.pixels, 1);
-  add(kBindingRays, dynamic, &d.rays, 1);
+  add(kBindingStates, dynamic, &d.states, 1);
+  add(kBindingStatus, storage, &d.status, 1);
 
   std::vector<VkWriteDescriptorSet> writes;
   for (const Group& g : groups)
@@ -220,8 +222,8 @@ void TracePipeline::bind_pipeline(VkCommandBuffer commands) const {
 }
 
 void TracePipeline::bind_set(VkCommandBuffer commands, std::uint32_t pixels_offset,
-                             std::uint32_t rays_offset) const {
-  const std::array<std::uint32_t, 2> offsets = {pixels_offset, rays_offset};  // binding order
+                             std::uint32_t states_offset) const {
+  const std::array<std::uint32_t, 2> offsets = {pixels_offset, states_offset};  // binding order
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_,
                           std::uint32_t(offsets.size()), offsets.data());
 }

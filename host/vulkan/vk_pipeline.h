@@ -23,7 +23,8 @@ struct TraceDescriptors {
   BufferRange frame;
   std::array<VkBufferView, kMaxChunks> nodes{}, tri_geom{}, tri_shade{};
   BufferRange materials, lights, samples;
-  BufferRange pixels, rays;  // one tile's slot; the offset is dynamic
+  BufferRange pixels, states;  // one tile's slot; the offset is dynamic
+  BufferRange status;          // the round's unfinished and broken pixel counts
 };
 
 class TracePipeline {
@@ -42,9 +43,9 @@ class TracePipeline {
   // Rewrites the descriptor set; no submitted work may still use it.
   void write(const TraceDescriptors& descriptors) const;
   void bind_pipeline(VkCommandBuffer commands) const;
-  // Binds the set with the pixel and ray slots at these byte offsets.
+  // Binds the set with the pixel and state slots at these byte offsets.
   void bind_set(VkCommandBuffer commands, std::uint32_t pixels_offset,
-                std::uint32_t rays_offset) const;
+                std::uint32_t states_offset) const;
   VkPipelineLayout layout() const { return layout_; }
 
  private:

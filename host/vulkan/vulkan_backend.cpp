@@ -110,7 +110,10 @@ class VulkanBackend final : public TraceBackend {
 
     const auto trace_start = Clock::now();
     resize_on_huge_pages(result.pixels, std::size_t(frame.width) * frame.height);
-    result.rays = dispatcher_.run(frame.width, frame.height, options.progress, result.pixels);
+    result.dispatch_rounds =
+        dispatcher_.run(frame.width, frame.height, options.loop_budget.value_or(device_.loop_budget()),
+                        options.progress, result.pixels);
+    for (const gpu::PixelOut& p : result.pixels) result.rays += p.rays;
     result.trace_ms = ms_since(trace_start);
     return result;
   }

@@ -44,6 +44,20 @@ vec3 k_madd(IN(vec3) a, IN(vec3) b, float s) {
   return r;
 }
 
+// The neighbouring float of a finite x above it (up) or below it: a step
+// of the bit pattern, exact on every device. Zero steps to the smallest
+// normal float, which no device flushes.
+float k_next_float(float x, bool up) {
+  if (x == 0.0f) {
+    return up ? 1.17549435e-38f : -1.17549435e-38f;
+  }
+  uint bits = floatBitsToUint(x);
+  bool away_from_zero = (x > 0.0f) == up;
+  return uintBitsToFloat(away_from_zero ? bits + 1u : bits - 1u);
+}
+
+vec3 k_abs3(IN(vec3) v) { return vec3(k_abs(v.x), k_abs(v.y), k_abs(v.z)); }
+
 // x^e for an integer exponent, by squaring.
 float k_pow_int(float x, uint e) {
   float result = 1.0f;

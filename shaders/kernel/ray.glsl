@@ -9,6 +9,13 @@ struct Ray {
   vec3 dir;          // unit length
   vec3 inv_dir;      // 1 / dir, with zero components replaced by a tiny signed value
   vec3 origin_term;  // origin * inv_dir, so a slab distance is one multiply and one subtract
+  // The ray-aligned frame of the watertight triangle test (Woop, Benthin &
+  // Wald 2013): kz the axis where dir is largest, kx and ky the other two;
+  // shear = (dir[kx] / dir[kz], dir[ky] / dir[kz], 1 / dir[kz]).
+  int kx;
+  int ky;
+  int kz;
+  vec3 shear;
 };
 
 struct Hit {
@@ -33,6 +40,14 @@ Ray make_ray(IN(vec3) origin, IN(vec3) dir) {
   r.inv_dir = vec3(k_safe_reciprocal(dir.x), k_safe_reciprocal(dir.y), k_safe_reciprocal(dir.z));
   precise vec3 term = origin * r.inv_dir;
   r.origin_term = term;
+  float ax = k_abs(dir.x);
+  float ay = k_abs(dir.y);
+  float az = k_abs(dir.z);
+  r.kz = (ax >= ay && ax >= az) ? 0 : ((ay >= az) ? 1 : 2);
+  r.kx = r.kz == 2 ? 0 : r.kz + 1;
+  r.ky = r.kx == 2 ? 0 : r.kx + 1;
+  float dz = dir[r.kz];
+  r.shear = vec3(dir[r.kx] / dz, dir[r.ky] / dz, 1.0f / dz);
   return r;
 }
 

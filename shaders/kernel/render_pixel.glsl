@@ -1,37 +1,208 @@
-// One pixel: every sample's camera ray shaded, the mean colour, and the first
-// sample's AOVs. The only entry point both backends call.
+// One pixel as a resumable state machine: every sample's camera ray, its
+// shadow rays and mirror bounces, the mean colour and the first sample's
+// AOVs. The only entry points both backends call.
+//
+// Why resumable: llvmpipe (lavapipe) ends every loop of a shader invocation
+// once the invocation's loops have run 65535 iterations in all
+// (LP_MAX_TGSI_LOOP_ITERATIONS, "shared between every loop", in Mesa's
+// gallivm/lp_bld_limits.h; the counter is set once per function in
+// lp_bld_ir_common.c and decremented at every loop's end), and carries on
+// with whatever the variables hold. A pixel with 1024 samples or 200 lights
+// needs more, and came out dark with no error. So a dispatch gives each pixel
+// a budget of loop iterations; the pixel stops after a BVH step when it is
+// spent and the host dispatches again until every pixel is done. The state
+// saved in between (PixelState) is all floats and integers copied as they
+// are, so the image is the same bits for any budget.
 #ifndef SMOOTHRT_KERNEL_RENDER_PIXEL_GLSL
 #define SMOOTHRT_KERNEL_RENDER_PIXEL_GLSL
 
 #include "shade.glsl"
 
-PixelOut render_pixel(KCTX_DECL uint px, uint py, OUT(uint) rays) {
-  PixelOut out_pixel;
-  out_pixel.color = vec3(0.0f);
-  out_pixel.primid = kNoPrim;
-  out_pixel.normal = vec3(0.0f);
-  out_pixel.depth = uintBitsToFloat(0x7F800000u);  // +inf: a miss
-  rays = 0u;
-  uint samples = FRAME_MODE == kModePrimary ? 1u : FRAME.spp;
-  vec3 sum = vec3(0.0f);
-  for (uint s = 0u; s < samples; ++s) {
-    vec2 offset = SAMPLE(s);
-    Ray r = camera_ray(FRAME, float(px) + offset.x, float(py) + offset.y);
-    rays = rays + 1u;
-    Hit h = trace_closest(KCTX r, kFar);
-    if (s == 0u && h.tri != kNoPrim) {
-      SurfacePoint sp = surface_point(KCTX r, h);
-      out_pixel.primid = sp.prim_id;
-      out_pixel.normal = sp.shading_normal;
-      out_pixel.depth = h.t;
-    }
-    if (FRAME_MODE == kModeColor) {
-      sum = sum + shade_path(KCTX r, h, rays);
-    }
+// Budget units one state-machine step costs besides its BVH walk: more than
+// the loop iterations a step can run outside the walk (k_pow_int's 32, and
+// one for each loop a SIMD vector enters with every lane masked off).
+const int kStepCost = 40;
+
+uint sample_count(KCTX_DECL_ONLY) { return FRAME_MODE == kModePrimary ? 1u : FRAME.spp; }
+
+SurfacePoint no_surface() {
+  SurfacePoint sp;
+  sp.position = vec3(0.0f);
+  sp.material = 0u;
+  sp.geometric_normal = vec3(0.0f);
+  sp.prim_id = kNoPrim;
+  sp.shading_normal = vec3(0.0f);
+  sp.object = kNoPrim;
+  sp.shadow_origin = vec3(0.0f);
+  sp.tri = kNoPrim;
+  return sp;
+}
+
+// A pixel before its first sample.
+PixelState begin_pixel(uint px, uint py) {
+  PixelState st;
+  st.walk = begin_walk(vec3(0.0f), vec3(0.0f), 0.0f);
+  st.surface = no_surface();
+  st.path_dir = vec3(0.0f);
+  st.phase = kPhaseCamera;
+  st.throughput = vec3(1.0f);
+  st.sample_index = 0u;
+  st.radiance = vec3(0.0f);
+  st.bounce = 0u;
+  st.light_sum = vec3(0.0f);
+  st.light = 0u;
+  st.sample_sum = vec3(0.0f);
+  st.px = px;
+  st.py = py;
+  st.pad0 = 0u;
+  st.pad1 = 0u;
+  st.pad2 = 0u;
+  st.result.color = vec3(0.0f);
+  st.result.primid = kNoPrim;
+  st.result.normal = vec3(0.0f);
+  st.result.depth = uintBitsToFloat(0x7F800000u);  // +inf: a miss
+  st.result.objid = kNoPrim;
+  st.result.rays = 0u;
+  st.result.pad0 = 0u;
+  st.result.pad1 = 0u;
+  return st;
+}
+
+void start_walk(INOUT(PixelState) st, IN(vec3) origin, IN(vec3) dir, float t_max, uint phase) {
+  st.walk = begin_walk(origin, dir, t_max);
+  st.result.rays = st.result.rays + 1u;
+  st.phase = phase;
+}
+
+void finish_sample(KCTX_DECL INOUT(PixelState) st) {
+  st.sample_sum = st.sample_sum + st.radiance;
+  st.sample_index = st.sample_index + 1u;
+  uint samples = sample_count(KCTX_ONLY);
+  if (st.sample_index < samples) {
+    st.phase = kPhaseCamera;
+    return;
   }
   float inv = 1.0f / float(samples);
-  out_pixel.color = FRAME_MODE == kModeColor ? sum * inv : vec3(0.0f);
-  return out_pixel;
+  st.result.color = FRAME_MODE == kModeColor ? st.sample_sum * inv : vec3(0.0f);
+  st.phase = kPhaseDone;
+}
+
+void start_sample(KCTX_DECL INOUT(PixelState) st) {
+  vec2 offset = SAMPLE(st.sample_index);
+  Ray r = camera_ray(FRAME, float(st.px) + offset.x, float(st.py) + offset.y);
+  st.throughput = vec3(1.0f);
+  st.radiance = vec3(0.0f);
+  st.bounce = 0u;
+  start_walk(st, r.origin, r.dir, kFar, kPhaseClosest);
+}
+
+// A camera or mirror ray's walk is over: record the AOVs of the first one,
+// add the sky on a miss, or start shading the hit.
+void end_closest_walk(KCTX_DECL INOUT(PixelState) st) {
+  Hit h = walk_hit(st.walk);
+  if (h.tri == kNoPrim) {
+    precise vec3 sky = st.throughput * FRAME.background;
+    st.radiance = st.radiance + sky;
+    finish_sample(KCTX st);
+    return;
+  }
+  SurfacePoint sp = surface_point(KCTX st.walk.dir, h);
+  if (st.sample_index == 0u && st.bounce == 0u) {
+    st.result.primid = sp.prim_id;
+    st.result.normal = sp.shading_normal;
+    st.result.depth = h.t;
+    st.result.objid = sp.object;
+  }
+  if (FRAME_MODE == kModePrimary) {
+    finish_sample(KCTX st);
+    return;
+  }
+  st.surface = sp;
+  st.path_dir = st.walk.dir;
+  st.light = 0u;
+  st.light_sum = vec3(0.0f);
+  st.phase = kPhaseLight;
+}
+
+// The shadow ray of light `light` is over: add the light if nothing blocked it.
+void end_shadow_walk(KCTX_DECL INOUT(PixelState) st) {
+  if (st.walk.hit_prim == kNoPrim) {
+    LightSample ls = sample_light(LIGHT(st.light), st.surface);
+    Material m = MATERIAL(st.surface.material);
+    vec3 albedo = albedo_at(m, st.surface.position);
+    st.light_sum = st.light_sum + light_contribution(ls, st.surface, st.path_dir, m, albedo);
+  }
+  st.light = st.light + 1u;
+  st.phase = kPhaseLight;
+}
+
+// Every light is done: the local shading, then the mirror bounce if any.
+// A mirror of reflectance m shows (1 - m) of its own shading and m of what
+// it reflects, so a perfect mirror shows exactly its reflection.
+void end_shading(KCTX_DECL INOUT(PixelState) st) {
+  Material m = MATERIAL(st.surface.material);
+  vec3 albedo = albedo_at(m, st.surface.position);
+  precise vec3 local = albedo * FRAME.ambient + st.light_sum;
+  precise vec3 weighted = st.throughput * (local * (1.0f - m.mirror));
+  st.radiance = st.radiance + weighted;
+  if (m.mirror <= 0.0f || st.bounce >= FRAME.max_bounces) {
+    finish_sample(KCTX st);
+    return;
+  }
+  st.throughput = st.throughput * m.mirror;
+  vec3 dir = reflect_dir(st.path_dir, st.surface);
+  TriGeom g = TRI_GEOM(st.surface.tri);
+  vec3 origin = spawn_point(st.surface.position, st.surface.geometric_normal, triangle_error(g));
+  st.bounce = st.bounce + 1u;
+  start_walk(st, origin, dir, kFar, kPhaseClosest);
+}
+
+// The next light's shadow ray, or the end of shading.
+void next_light(KCTX_DECL INOUT(PixelState) st) {
+  if (st.light >= FRAME.light_count) {
+    end_shading(KCTX st);
+    return;
+  }
+  LightSample ls = sample_light(LIGHT(st.light), st.surface);
+  if (ls.n_dot_l <= 0.0f) {
+    st.light = st.light + 1u;
+    return;
+  }
+  start_walk(st, st.surface.shadow_origin, ls.to_light, ls.distance, kPhaseShadow);
+}
+
+// Runs the pixel on until it is done or `budget` is spent (overrunning by
+// less than kStepCost + kMaxLeafSize). Sets kPhaseCut if a loop stopped
+// without the kernel's say: a device limit broke the invocation.
+void advance_pixel(KCTX_DECL INOUT(PixelState) st, int budget_in) {
+  int budget = budget_in;
+  // Every step starts with budget left, so a walk visits at least one node
+  // and any budget makes progress.
+  while (st.phase < kPhaseDone && budget > 0) {
+    if (st.phase == kPhaseCamera) {
+      start_sample(KCTX st);
+    }
+    if (st.phase == kPhaseClosest || st.phase == kPhaseShadow) {
+      walk_bvh(KCTX st.walk, st.phase == kPhaseShadow, budget);
+      if (!walk_over(KCTX st.walk)) {
+        if (budget > 0) {
+          st.phase = kPhaseCut;
+        }
+        break;
+      }
+      if (st.phase == kPhaseClosest) {
+        end_closest_walk(KCTX st);
+      } else {
+        end_shadow_walk(KCTX st);
+      }
+    } else if (st.phase == kPhaseLight) {
+      next_light(KCTX st);
+    }
+    budget = budget - kStepCost;
+  }
+  if (st.phase < kPhaseDone && budget > 0) {
+    st.phase = kPhaseCut;
+  }
 }
 
 #endif

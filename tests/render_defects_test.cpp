@@ -1,0 +1,256 @@
+// Regression tests for shading and intersection defects found from outside
+// (issue 18): each scene below rendered wrong before its fix.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "cpu_ref/cpu_backend.h"
+#include "image/image_io.h"
+#include "scene/scene_builder.h"
+#include "test_support.h"
+
+namespace smoothrt {
+namespace {
+
+TraceResult render(const SceneDesc& desc, const SceneOverrides& overrides = {}) {
+  SceneStats stats;
+  const PackedScene scene = build_scene(desc, overrides, stats);
+  TraceOptions options;
+  options.threads = 2;
+  return CpuBackend().trace(scene, options);
+}
+
+// Pixels whose 8-bit sRGB colour differs by more than `tolerance` in a channel.
+std::size_t pixels_differing(const TraceResult& a, const TraceResult& b, int tolerance) {
+  EXPECT_EQ(a.pixels.size(), b.pixels.size());
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < a.pixels.size() && i < b.pixels.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(int(linear_to_srgb8(a.pixels[i].color[c])) -
+                   int(linear_to_srgb8(b.pixels[i].color[c]))) > tolerance) {
+        ++n;
+        break;
+      }
+  return n;
+}
+
+CameraDesc look_at(glm::vec3 eye, glm::vec3 target, glm::vec3 up = {0.0f, 1.0f, 0.0f},
+                   float vfov_degrees = 40.0f) {
+  CameraDesc camera;
+  camera.eye = eye;
+  camera.target = target;
+  camera.up = up;
+  camera.vfov_degrees = vfov_degrees;
+  return camera;
+}
+
+ObjectDesc inline_object(const std::string& name, const std::string& obj) {
+  ObjectDesc object;
+  object.mesh_path = name;
+  object.mesh_text = obj;
+  return object;
+}
+
+// The unit cube, faces wound outwards; `reversed` faces wound inwards.
+std::string cube_obj(std::initializer_list<int> reversed = {}) {
+  const char* faces[6] = {"1 2 3 4", "5 8 7 6", "1 5 6 2", "2 6 7 3", "3 7 8 4", "5 1 4 8"};
+  const char* flipped[6] = {"4 3 2 1", "6 7 8 5", "2 6 5 1", "3 7 6 2", "4 8 7 3", "8 4 1 5"};
+  std::string obj =
+      "v -0.5 -0.5 -0.5\nv 0.5 -0.5 -0.5\nv 0.5 0.5 -0.5\nv -0.5 0.5 -0.5\n"
+      "v -0.5 -0.5 0.5\nv 0.5 -0.5 0.5\nv 0.5 0.5 0.5\nv -0.5 0.5 0.5\n";
+  for (int f = 0; f < 6; ++f) {
+    bool flip = false;
+    for (int r : reversed) flip = flip || r == f;
+    obj += std::string("f ") + (flip ? flipped[f] : faces[f]) + "\n";
+  }
+  return obj;
+}
+
+// A lit cube on a floor with two point lights, all moved by `offset`.
+SceneDesc cube_scene(const std::string& obj, glm::vec3 offset) {
+  SceneDesc desc;
+  desc.source = "cube scene";
+  desc.image = {96, 72, 1};
+  desc.max_bounces = 1;
+  ObjectDesc cube = inline_object("cube.obj", obj);
+  cube.transform = glm::translate(glm::mat4(1.0f), offset);
+  desc.objects.push_back(cube);
+  desc.floor = FloorDesc{offset.y - 0.5f, 6.0f, 1};
+  MaterialDesc floor;
+  floor.mirror = 0.3f;
+  desc.materials.push_back(floor);
+  desc.camera = look_at(offset + glm::vec3(2.0f, 1.5f, 3.0f), offset);
+  for (glm::vec3 p : {glm::vec3(-2.0f, 3.0f, 1.0f), glm::vec3(1.5f, 2.5f, -2.0f)}) {
+    LightDesc light;
+    light.type = LightDesc::Type::Point;
+    light.position = offset + p;
+    light.intensity = 8.0f;
+    desc.lights.push_back(light);
+  }
+  return desc;
+}
+
+// Rays once started 2e-5 x the scene's coordinates off the surface: 2.8
+// units for a unit cube at 1e5, which lost its shadow and its lit faces.
+// The offset now follows the hit point's own rounding (a few ulps), so the
+// picture holds as far out as the coordinates resolve the cube.
+TEST(RenderDefects, ACubeFarFromTheOriginLooksAsAtTheOrigin) {
+  SceneOverrides flat;
+  flat.smoothing = SmoothingMode::Flat;
+  const TraceResult home = render(cube_scene(cube_obj(), glm::vec3(0.0f)), flat);
+  for (float at : {1.0e4f, 1.0e5f}) {
+    const TraceResult far = render(cube_scene(cube_obj(), glm::vec3(at, 0.0f, -at)), flat);
+    // At 1e5 a float step is 1/128 of the cube: edges move by a pixel here
+    // and there, nothing more.
+    EXPECT_LT(pixels_differing(home, far, 16), home.pixels.size() / 50) << "offset " << at;
+  }
+}
+
+// The vertex normals were flipped by the geometric side before the
+// terminator lift, so faces wound against their neighbours pushed shadow
+// rays into the surface: acne over both reversed faces.
+TEST(RenderDefects, FacesWoundAgainstTheirNeighboursShadeLikeThePlainCube) {
+  SceneOverrides smooth;
+  smooth.level = 8;
+  const TraceResult plain = render(cube_scene(cube_obj(), glm::vec3(0.0f)), smooth);
+  const TraceResult reversed = render(cube_scene(cube_obj({0, 3}), glm::vec3(0.0f)), smooth);
+  EXPECT_LE(pixels_differing(plain, reversed, 2), plain.pixels.size() / 1000);
+}
+
+std::string mirrored_in_x(const std::string& obj) {
+  std::istringstream in(obj);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    if (line.rfind("v ", 0) == 0) {
+      float x = 0, y = 0, z = 0;
+      std::sscanf(line.c_str(), "v %f %f %f", &x, &y, &z);
+      char buffer[96];
+      std::snprintf(buffer, sizeof buffer, "v %.9g %.9g %.9g", -double(x), double(y), double(z));
+      line = buffer;
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+
+// A mirroring transform flips the winding but not the vertex normals: the
+// same fault as above covered the object in self-shadow specks. It must
+// render as the same mesh mirrored in the file.
+TEST(RenderDefects, ANegativeScaleRendersAsTheMeshMirroredInTheFile) {
+  const std::string bunny = test::read_file(test::mesh_path("bunny_1k_tri.obj"));
+  SceneDesc by_transform = cube_scene(bunny, glm::vec3(0.0f));
+  by_transform.objects[0].transform = glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f));
+  by_transform.floor.reset();
+  by_transform.camera.reset();  // auto-framed on the (same) bounds
+  SceneDesc in_file = by_transform;
+  in_file.objects[0] = inline_object("mirrored.obj", mirrored_in_x(bunny));
+  SceneOverrides bezier;
+  bezier.smoothing = SmoothingMode::Bezier;
+  bezier.level = 3;
+  const TraceResult a = render(by_transform, bezier);
+  const TraceResult b = render(in_file, bezier);
+  EXPECT_LE(pixels_differing(a, b, 40), a.pixels.size() / 2000);
+}
+
+// A 2x2 quad under a point light 0.25 above its centre: the centre pixel
+// sees intensity / 0.25^2 = 16 exactly below the light, however large the
+// rest of the scene (a far triangle once made it 26 % brighter by growing
+// the shadow-ray offset the falloff was measured from).
+TEST(RenderDefects, PointLightFallsOffFromTheHitPoint) {
+  for (bool far_triangle : {false, true}) {
+    SceneDesc desc;
+    desc.source = "falloff";
+    desc.image = {33, 33, 1};
+    desc.ambient = glm::vec3(0.0f);
+    desc.background = glm::vec3(0.0f);
+    desc.materials[0].diffuse = glm::vec3(1.0f);
+    desc.materials[0].specular = glm::vec3(0.0f);
+    std::string obj = "v -1 0 -1\nv -1 0 1\nv 1 0 1\nv 1 0 -1\nf 1 2 3 4\n";
+    if (far_triangle) obj += "v 1000 0 -1000\nv 1000.01 0 -1000\nv 1000 0.01 -1000\nf 5 6 7\n";
+    desc.objects.push_back(inline_object("quad.obj", obj));
+    desc.camera = look_at({0.0f, 3.0f, 0.0f}, glm::vec3(0.0f), {0.0f, 0.0f, -1.0f});
+    LightDesc light;
+    light.type = LightDesc::Type::Point;
+    light.position = {0.0f, 0.25f, 0.0f};
+    desc.lights.push_back(light);
+    SceneOverrides flat;
+    flat.smoothing = SmoothingMode::Flat;
+    const TraceResult r = render(desc, flat);
+    const gpu::PixelOut& centre = r.pixels[16 * 33 + 16];
+    ASSERT_NE(centre.primid, gpu::kNoPrim);
+    EXPECT_NEAR(centre.color.x, 16.0f, 16.0f * 1e-5f) << "far triangle: " << far_triangle;
+  }
+}
+
+// Reflectance m blends: (1 - m) x the surface's own shading + m x the
+// reflection, so a perfect mirror facing the sky shows exactly the sky.
+TEST(RenderDefects, APerfectMirrorShowsExactlyWhatItReflects) {
+  SceneDesc desc;
+  desc.source = "mirror";
+  desc.image = {16, 16, 1};
+  desc.background = {0.2f, 0.4f, 0.8f};
+  desc.ambient = glm::vec3(0.1f);
+  desc.materials[0].diffuse = glm::vec3(0.5f);
+  desc.materials[0].mirror = 1.0f;
+  desc.objects.push_back(
+      inline_object("quad.obj", "v -4 0 -4\nv -4 0 4\nv 4 0 4\nv 4 0 -4\nf 1 2 3 4\n"));
+  desc.camera = look_at({0.0f, 1.0f, 2.0f}, glm::vec3(0.0f), {0.0f, 1.0f, 0.0f}, 20.0f);
+  SceneOverrides flat;
+  flat.smoothing = SmoothingMode::Flat;
+  const TraceResult r = render(desc, flat);
+  const gpu::PixelOut& centre = r.pixels[8 * 16 + 8];
+  ASSERT_NE(centre.primid, gpu::kNoPrim);
+  EXPECT_EQ(centre.color, desc.background);
+}
+
+// A closed cone whose side is one fan of 30,000 slivers around the apex,
+// seen from above the apex: every ray inside its outline must hit. With
+// Moller-Trumbore's slack, rays slipped between the slivers.
+TEST(RenderDefects, NoRaySlipsThroughAFanOfThirtyThousandSlivers) {
+  constexpr int kRing = 30000;
+  std::string obj = "v 0 1 0\nv 0 0 0\n";  // apex 1, base centre 2
+  obj.reserve(std::size_t(kRing) * 60);
+  char line[96];
+  for (int i = 0; i < kRing; ++i) {
+    const double a = 2.0 * M_PI * i / kRing;
+    std::snprintf(line, sizeof line, "v %.9g 0 %.9g\n", std::cos(a), std::sin(a));
+    obj += line;
+  }
+  for (int i = 0; i < kRing; ++i) {
+    const int r0 = 3 + i, r1 = 3 + (i + 1) % kRing;
+    std::snprintf(line, sizeof line, "f 1 %d %d\nf 2 %d %d\n", r1, r0, r0, r1);
+    obj += line;
+  }
+  SceneDesc desc;
+  desc.source = "cone";
+  desc.image = {160, 160, 1};
+  desc.objects.push_back(inline_object("cone.obj", obj));
+  desc.camera = look_at({0.0f, 4.0f, 0.0f}, glm::vec3(0.0f), {0.0f, 0.0f, 1.0f});
+  SceneOverrides overrides;
+  overrides.smoothing = SmoothingMode::Flat;
+  overrides.primary_only = true;
+  const TraceResult r = render(desc, overrides);
+  // Where each pixel's ray meets the base plane y = 0, in double.
+  const double tan_half = std::tan(20.0 * M_PI / 180.0);
+  std::size_t inside = 0, holes = 0;
+  for (std::uint32_t py = 0; py < 160; ++py)
+    for (std::uint32_t px = 0; px < 160; ++px) {
+      const double a = (2.0 * (px + 0.5) / 160 - 1.0) * tan_half;
+      const double b = (1.0 - 2.0 * (py + 0.5) / 160) * tan_half;
+      // The camera looks straight down the cone's axis: only the radius matters.
+      const double radius = 4.0 * std::sqrt(a * a + b * b);
+      if (radius > 0.97) continue;
+      ++inside;
+      if (r.pixels[py * 160 + px].primid == gpu::kNoPrim) ++holes;
+    }
+  EXPECT_GT(inside, 8000u);
+  EXPECT_EQ(holes, 0u);
+}
+
+}  // namespace
+}  // namespace smoothrt
