@@ -36,6 +36,30 @@ TEST(Conformance, OnePrimidMismatchFailsUnlessPrimidIsNotAskedFor) {
   EXPECT_TRUE(conforms(r, ConformanceCriteria{true, true, true, false}));
 }
 
+TEST(Conformance, OneObjidMismatchFailsUnlessObjidIsNotAskedFor) {
+  const TraceResult a = flat_trace(10, 10);
+  TraceResult b = a;
+  b.pixels[5].objid = 3;
+  const ConformanceReport r = compare_traces(a, b);
+  EXPECT_EQ(r.objid_mismatches, 1u);
+  EXPECT_FALSE(conforms(r));
+  EXPECT_TRUE(conforms(r, ConformanceCriteria{true, true, true, true, false}));
+}
+
+// A backend that stops work early (lavapipe once cut heavy pixels short)
+// traces fewer rays, even where the pixels happen to agree.
+TEST(Conformance, DifferentRayCountsFailWhateverTheAovs) {
+  TraceResult a = flat_trace(10, 10);
+  TraceResult b = a;
+  a.rays = 1000;
+  b.rays = 999;
+  const ConformanceReport r = compare_traces(a, b);
+  EXPECT_EQ(r.rays_a, 1000u);
+  EXPECT_EQ(r.rays_b, 999u);
+  EXPECT_FALSE(conforms(r));
+  EXPECT_FALSE(conforms(r, ConformanceCriteria{false, false, false, false, false}));
+}
+
 TEST(Conformance, ColourMayDifferOnOnePixelInTenThousandButNotTwo) {
   const TraceResult a = flat_trace(100, 100);
   TraceResult b = a;

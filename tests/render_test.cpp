@@ -2,6 +2,8 @@
 // independent ray caster, and determinism across threads and tiles.
 #include <gtest/gtest.h>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <cstring>
 
 #include "cpu_ref/cpu_backend.h"
@@ -201,6 +203,25 @@ TEST(Render, DepthAgreesWithAnIndependentRayCasterOnTheTessellatedMesh) {
   EXPECT_LE(rel[std::size_t(0.999 * (rel.size() - 1))], 1e-5);
 }
 
+// Three cubes and a floor: objid tells them apart where primid cannot (the
+// first triangle of each object is primid 0).
+TEST(Render, ObjidNamesTheObjectInSceneOrderAndTheFloorAfterThem) {
+  SceneDesc desc = sphere_scene(60, 20);
+  desc.objects.resize(3, desc.objects[0]);
+  for (int i = 0; i < 3; ++i)
+    desc.objects[i].transform = glm::translate(glm::mat4(1.0f), glm::vec3(2.5f * (i - 1), 0, 0));
+  desc.camera->eye = {0, 0, 9};
+  desc.floor = FloorDesc{-1.2f, 30.0f, 0};
+  SceneOverrides o;
+  o.primary_only = true;
+  const TraceResult r = render(desc, o);
+  EXPECT_EQ(at(r, 30, 10).objid, 1u);  // the middle cube
+  EXPECT_EQ(at(r, 22, 10).objid, 0u);
+  EXPECT_EQ(at(r, 38, 10).objid, 2u);
+  EXPECT_EQ(at(r, 30, 19).objid, 3u);  // the floor below
+  EXPECT_EQ(at(r, 30, 0).objid, gpu::kNoPrim);
+}
+
 TEST(Render, AovFilesHaveTheSpecLayout) {
   SceneDesc desc = sphere_scene(5, 4);
   SceneOverrides o;
@@ -216,6 +237,10 @@ TEST(Render, AovFilesHaveTheSpecLayout) {
   EXPECT_EQ(prim.values[2 * 5 + 2], float(r.pixels[2 * 5 + 2].primid));
   const PfmImage normal = decode_pfm(encode_aov(r, Aov::Normal, "n.pfm"));
   EXPECT_EQ(normal.channels, 3);
+  const PfmImage objid = decode_pfm(encode_aov(r, Aov::Objid, "o.pfm"));
+  EXPECT_EQ(objid.channels, 1);
+  EXPECT_EQ(objid.values[0], -1.0f);
+  EXPECT_EQ(objid.values[2 * 5 + 2], 0.0f);  // the only object
   EXPECT_EQ(normal.values[0], 0.0f);
   // PFM stores the bottom row first.
   const std::string bytes = encode_aov(r, Aov::Primid, "p.pfm");
