@@ -2,14 +2,17 @@
 // (issue 18): each scene below rendered wrong before its fix.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <sstream>
 #include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "cpu_ref/cpu_backend.h"
+#include "cpu_ref/kernel_prelude.h"
 #include "image/image_io.h"
 #include "scene/scene_builder.h"
 #include "test_support.h"
@@ -140,13 +143,21 @@ std::string mirrored_in_x(const std::string& obj) {
 
 // A mirroring transform flips the winding but not the vertex normals: the
 // same fault as above covered the object in self-shadow specks. It must
-// render as the same mesh mirrored in the file.
+// render as the same mesh mirrored in the file (the issue's case: the
+// 1k-triangle bunny, bezier level 3, a floor and two lights).
 TEST(RenderDefects, ANegativeScaleRendersAsTheMeshMirroredInTheFile) {
   const std::string bunny = test::read_file(test::mesh_path("bunny_1k_tri.obj"));
-  SceneDesc by_transform = cube_scene(bunny, glm::vec3(0.0f));
+  SceneDesc by_transform;
+  by_transform.source = "mirrored bunny";
+  by_transform.image = {240, 180, 1};
+  by_transform.objects.push_back(inline_object("bunny.obj", bunny));
   by_transform.objects[0].transform = glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f));
-  by_transform.floor.reset();
-  by_transform.camera.reset();  // auto-framed on the (same) bounds
+  by_transform.floor = FloorDesc{};
+  for (glm::vec3 d : {glm::vec3(0.5f, -1.0f, -0.7f), glm::vec3(-0.8f, -0.6f, -0.3f)}) {
+    LightDesc light;
+    light.direction = glm::normalize(d);
+    by_transform.lights.push_back(light);
+  }
   SceneDesc in_file = by_transform;
   in_file.objects[0] = inline_object("mirrored.obj", mirrored_in_x(bunny));
   SceneOverrides bezier;
@@ -209,8 +220,11 @@ TEST(RenderDefects, APerfectMirrorShowsExactlyWhatItReflects) {
 }
 
 // A closed cone whose side is one fan of 30,000 slivers around the apex,
-// seen from above the apex: every ray inside its outline must hit. With
-// Moller-Trumbore's slack, rays slipped between the slivers.
+// smoothed (auto, level 2) and framed as a bare mesh: no ray inside its
+// outline may miss. The cone is convex, so a pixel between two hit pixels
+// of its row is inside. (The issue saw 9 such holes at 256x256 with
+// Moller-Trumbore's slack; the spoke test below hits the cause directly:
+// 1,618 misses of 20,000 rays before, none now.)
 TEST(RenderDefects, NoRaySlipsThroughAFanOfThirtyThousandSlivers) {
   constexpr int kRing = 30000;
   std::string obj = "v 0 1 0\nv 0 0 0\n";  // apex 1, base centre 2
@@ -228,28 +242,71 @@ TEST(RenderDefects, NoRaySlipsThroughAFanOfThirtyThousandSlivers) {
   }
   SceneDesc desc;
   desc.source = "cone";
-  desc.image = {160, 160, 1};
+  desc.image = {256, 256, 1};
   desc.objects.push_back(inline_object("cone.obj", obj));
-  desc.camera = look_at({0.0f, 4.0f, 0.0f}, glm::vec3(0.0f), {0.0f, 0.0f, 1.0f});
   SceneOverrides overrides;
-  overrides.smoothing = SmoothingMode::Flat;
+  overrides.level = 2;
   overrides.primary_only = true;
   const TraceResult r = render(desc, overrides);
-  // Where each pixel's ray meets the base plane y = 0, in double.
-  const double tan_half = std::tan(20.0 * M_PI / 180.0);
-  std::size_t inside = 0, holes = 0;
-  for (std::uint32_t py = 0; py < 160; ++py)
-    for (std::uint32_t px = 0; px < 160; ++px) {
-      const double a = (2.0 * (px + 0.5) / 160 - 1.0) * tan_half;
-      const double b = (1.0 - 2.0 * (py + 0.5) / 160) * tan_half;
-      // The camera looks straight down the cone's axis: only the radius matters.
-      const double radius = 4.0 * std::sqrt(a * a + b * b);
-      if (radius > 0.97) continue;
-      ++inside;
-      if (r.pixels[py * 160 + px].primid == gpu::kNoPrim) ++holes;
-    }
-  EXPECT_GT(inside, 8000u);
+  std::size_t hits = 0, holes = 0;
+  for (std::uint32_t y = 0; y < r.height; ++y) {
+    const gpu::PixelOut* row = &r.pixels[std::size_t(y) * r.width];
+    std::uint32_t first = r.width, last = 0;
+    for (std::uint32_t x = 0; x < r.width; ++x)
+      if (row[x].primid != gpu::kNoPrim) {
+        first = std::min(first, x);
+        last = x;
+        ++hits;
+      }
+    for (std::uint32_t x = first; x < last; ++x)
+      if (row[x].primid == gpu::kNoPrim) ++holes;
+  }
+  EXPECT_GT(hits, 10000u);
   EXPECT_EQ(holes, 0u);
+}
+
+
+// The same at the level of single rays: 20,000 rays from random points above
+// a flat fan of 30,000 slivers, each aimed at a random point of a spoke (the
+// edge two slivers share), where rounding alone decides. Every one must hit.
+TEST(RenderDefects, RaysAimedAtTheSpokesOfAHighValenceFanAllHit) {
+  constexpr int kRing = 30000;
+  std::vector<glm::vec3> ring(kRing);
+  std::string obj = "v 0 0 0\n";
+  char line[96];
+  for (int i = 0; i < kRing; ++i) {
+    const double a = 2.0 * M_PI * i / kRing;
+    ring[i] = glm::vec3(float(std::cos(a)), 0.0f, float(std::sin(a)));
+    std::snprintf(line, sizeof line, "v %.9g 0 %.9g\n", double(ring[i].x), double(ring[i].z));
+    obj += line;
+  }
+  for (int i = 0; i < kRing; ++i) {
+    std::snprintf(line, sizeof line, "f 1 %d %d\n", 2 + (i + 1) % kRing, 2 + i);
+    obj += line;
+  }
+  SceneDesc desc;
+  desc.source = "fan";
+  desc.image = {1, 1, 1};
+  desc.objects.push_back(inline_object("fan.obj", obj));
+  SceneOverrides flat;
+  flat.smoothing = SmoothingMode::Flat;
+  SceneStats stats;
+  const PackedScene scene = build_scene(desc, flat, stats);
+  const kernel::KernelContext ctx{scene.nodes.data(),     scene.tri_geom.data(),
+                                  scene.tri_shade.data(), scene.materials.data(),
+                                  scene.lights.data(),    scene.samples.data(),
+                                  scene.frame};
+  std::mt19937 rng(18);
+  std::uniform_real_distribution<float> along(0.02f, 0.98f), side(-0.7f, 0.7f), up(0.5f, 4.0f);
+  std::uniform_int_distribution<int> spoke(0, kRing - 1);
+  int misses = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const glm::vec3 target = ring[spoke(rng)] * along(rng);
+    const glm::vec3 origin = target + glm::vec3(side(rng), up(rng), side(rng));
+    const kernel::Ray ray = kernel::make_ray(origin, kernel::k_normalize(target - origin));
+    if (kernel::trace_closest(ctx, ray, 3e38f).tri == gpu::kNoPrim) ++misses;
+  }
+  EXPECT_EQ(misses, 0);
 }
 
 }  // namespace
