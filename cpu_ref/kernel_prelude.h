@@ -4,6 +4,7 @@
 // header (std::ios_base has members named in/out) and undefined at the end.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include <glm/glm.hpp>
@@ -16,7 +17,6 @@ using namespace smoothrt::gpu;
 using glm::floatBitsToUint;
 using glm::uintBitsToFloat;
 using std::floor;
-using std::sqrt;
 
 // The buffers one kernel invocation reads; the GLSL build reads the same
 // arrays as texel and storage buffers.
@@ -47,6 +47,7 @@ struct KernelContext {
 #define LIGHT(i) ctx.lights[i]
 #define SAMPLE(i) ctx.samples[i]
 #define PREFETCH_NODE(i) __builtin_prefetch(ctx.nodes + (i))
+#define K_NATIVE_SQRT(x) std::sqrt(x)
 
 // Each translation unit that includes the kernel gets its own copy (GLSL has
 // no `inline`); which of them a unit does not call is no one's concern.
@@ -74,5 +75,6 @@ namespace {
 #undef LIGHT
 #undef SAMPLE
 #undef PREFETCH_NODE
+#undef K_NATIVE_SQRT
 
 }  // namespace smoothrt::kernel

@@ -109,6 +109,7 @@ TriShade read_tri_shade(uint i) {
 #define LIGHT(i) lights[i]
 #define SAMPLE(i) sample_offsets[i]
 #define PREFETCH_NODE(i)
+#define K_NATIVE_SQRT(x) sqrt(x)
 
 #include "kernel/render_pixel.glsl"
 

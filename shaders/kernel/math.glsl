@@ -10,6 +10,18 @@
 #ifndef SMOOTHRT_KERNEL_MATH_GLSL
 #define SMOOTHRT_KERNEL_MATH_GLSL
 
+// The kernel's only division and square root: Vulkan lets OpFDiv be off by
+// 2.5 ulp and sqrt be as loose as inversesqrt, so these two are the places
+// a device could differ from the CPU (a test checks that no other kernel
+// line divides or takes a root). K_NATIVE_SQRT is sqrt in GLSL and std::sqrt
+// in C++ (cpu_ref/kernel_prelude.h), which imports no sqrt of its own.
+float k_div(float a, float b) {
+  precise float q = a / b;
+  return q;
+}
+float k_sqrt(float a) { return K_NATIVE_SQRT(a); }
+vec3 k_div3(IN(vec3) v, float b) { return vec3(k_div(v.x, b), k_div(v.y, b), k_div(v.z, b)); }
+
 float k_min(float a, float b) { return a < b ? a : b; }
 float k_max(float a, float b) { return a > b ? a : b; }
 
@@ -27,13 +39,13 @@ vec3 k_cross(IN(vec3) a, IN(vec3) b) {
   return vec3(x, y, z);
 }
 
-float k_length(IN(vec3) v) { return sqrt(k_dot(v, v)); }
+float k_length(IN(vec3) v) { return k_sqrt(k_dot(v, v)); }
 
 // v / |v|, or v itself when it has no length (never NaN from 0/0).
 vec3 k_normalize(IN(vec3) v) {
   float len = k_length(v);
   if (len > 0.0f) {
-    return vec3(v.x / len, v.y / len, v.z / len);
+    return k_div3(v, len);
   }
   return v;
 }

@@ -30,7 +30,7 @@ struct Hit {
 float k_safe_reciprocal(float d) {
   float tiny = 1.0e-20f;
   float safe = (d >= 0.0f) ? k_max(d, tiny) : k_min(d, -tiny);
-  return 1.0f / safe;
+  return k_div(1.0f, safe);
 }
 
 Ray make_ray(IN(vec3) origin, IN(vec3) dir) {
@@ -47,7 +47,7 @@ Ray make_ray(IN(vec3) origin, IN(vec3) dir) {
   r.kx = r.kz == 2 ? 0 : r.kz + 1;
   r.ky = r.kx == 2 ? 0 : r.kx + 1;
   float dz = dir[r.kz];
-  r.shear = vec3(dir[r.kx] / dz, dir[r.ky] / dz, 1.0f / dz);
+  r.shear = vec3(k_div(dir[r.kx], dz), k_div(dir[r.ky], dz), k_div(1.0f, dz));
   return r;
 }
 
@@ -62,8 +62,8 @@ Hit no_hit(float t_max) {
 
 // Pinhole camera: (sx, sy) is a position inside the image in pixels, y = 0 the top row.
 Ray camera_ray(IN(FrameParams) frame, float sx, float sy) {
-  precise float a = (2.0f * sx / float(frame.width) - 1.0f) * frame.tan_half_vfov * frame.aspect;
-  precise float b = (1.0f - 2.0f * sy / float(frame.height)) * frame.tan_half_vfov;
+  precise float a = (k_div(2.0f * sx, float(frame.width)) - 1.0f) * frame.tan_half_vfov * frame.aspect;
+  precise float b = (1.0f - k_div(2.0f * sy, float(frame.height))) * frame.tan_half_vfov;
   precise vec3 d = frame.cam_forward + frame.cam_right * a + frame.cam_up * b;
   return make_ray(frame.cam_eye, k_normalize(d));
 }

@@ -82,7 +82,7 @@ void finish_sample(KCTX_DECL INOUT(PixelState) st) {
     st.phase = kPhaseCamera;
     return;
   }
-  float inv = 1.0f / float(samples);
+  float inv = k_div(1.0f, float(samples));
   st.result.color = FRAME_MODE == kModeColor ? st.sample_sum * inv : vec3(0.0f);
   st.phase = kPhaseDone;
 }

@@ -10,8 +10,8 @@ const float kFar = 3.0e38f;
 // The checkerboard of a material with checker_scale > 0: 3D cells of that size.
 vec3 albedo_at(IN(Material) m, IN(vec3) p) {
   if (m.checker_scale > 0.0f) {
-    float cells = floor(p.x / m.checker_scale) + floor(p.y / m.checker_scale) +
-                  floor(p.z / m.checker_scale);
+    vec3 cell = k_div3(p, m.checker_scale);
+    float cells = floor(cell.x) + floor(cell.y) + floor(cell.z);
     float parity = cells - 2.0f * floor(cells * 0.5f);
     return parity > 0.5f ? m.checker_color : m.diffuse;
   }
@@ -39,10 +39,10 @@ LightSample sample_light(IN(Light) light, IN(SurfacePoint) sp) {
   } else {
     precise vec3 d = light.position - sp.position;
     float d2 = k_dot(d, d);
-    float dist = sqrt(d2);
+    float dist = k_sqrt(d2);
     ls.distance = dist;
-    ls.to_light = vec3(d.x / dist, d.y / dist, d.z / dist);
-    ls.radiance = vec3(light.radiance.x / d2, light.radiance.y / d2, light.radiance.z / d2);
+    ls.to_light = k_div3(d, dist);
+    ls.radiance = k_div3(light.radiance, d2);
   }
   ls.n_dot_l = k_dot(sp.shading_normal, ls.to_light);
   return ls;

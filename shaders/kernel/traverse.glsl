@@ -66,14 +66,14 @@ bool intersect_triangle(IN(Ray) r, IN(TriGeom) g, uint tri, INOUT(Hit) hit) {
   if (!in_front) {
     return false;
   }
-  float t = t_scaled / det;
+  float t = k_div(t_scaled, det);
   if (t <= 0.0f || t >= hit.t) {
     return false;
   }
   hit.t = t;
   hit.tri = tri;
-  hit.u = w1 / det;
-  hit.v = w2 / det;
+  hit.u = k_div(w1, det);
+  hit.v = k_div(w2, det);
   return true;
 }
 
