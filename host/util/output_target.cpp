@@ -1,0 +1,34 @@
+#include "util/output_target.h"
+
+#include "util/errors.h"
+
+namespace smoothrt {
+
+OutputTarget resolve_output_target(const std::string& path) {
+  namespace fs = std::filesystem;
+  // Linux's own limit on the links followed in one lookup (MAXSYMLINKS).
+  constexpr int kMaxLinks = 40;
+  fs::path at = path;
+  for (int links = 0;; ++links) {
+    std::error_code ec;
+    const fs::file_status status = fs::symlink_status(at, ec);
+    if (ec || !fs::exists(status)) return {at, false};
+    if (!fs::is_symlink(status)) return {at, !fs::is_regular_file(status)};
+    if (links == kMaxLinks)
+      throw InputError(path, 0, "cannot write here: too many levels of symbolic links");
+    const fs::path link = fs::read_symlink(at, ec);
+    if (ec) throw InputError(path, 0, "cannot write here: unreadable symbolic link");
+    at = link.is_absolute() ? link : at.parent_path() / link;
+  }
+}
+
+std::filesystem::path canonical_output_path(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path target = fs::absolute(resolve_output_target(path).path, ec);
+  // weakly_canonical resolves the folders that exist and normalises the rest.
+  const fs::path canonical = fs::weakly_canonical(target, ec);
+  return ec ? target.lexically_normal() : canonical;
+}
+
+}  // namespace smoothrt
