@@ -3,24 +3,41 @@
 #include <limits>
 
 #include "image/image_io.h"
+#include "render/output_format.h"
 
 namespace smoothrt {
 
+namespace {
+
+struct AovName {
+  Aov aov;
+  const char* name;
+};
+
+// The one list of AOVs: names for --aov, parse_aov and to_string.
+constexpr AovName kAovNames[] = {
+    {Aov::Color, "color"}, {Aov::Depth, "depth"}, {Aov::Normal, "normal"}, {Aov::Primid, "primid"}};
+
+}  // namespace
+
+const std::vector<std::string>& aov_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const AovName& a : kAovNames) out.emplace_back(a.name);
+    return out;
+  }();
+  return names;
+}
+
 std::optional<Aov> parse_aov(const std::string& name) {
-  if (name == "color") return Aov::Color;
-  if (name == "depth") return Aov::Depth;
-  if (name == "normal") return Aov::Normal;
-  if (name == "primid") return Aov::Primid;
+  for (const AovName& a : kAovNames)
+    if (name == a.name) return a.aov;
   return std::nullopt;
 }
 
 const char* to_string(Aov aov) {
-  switch (aov) {
-    case Aov::Color: return "color";
-    case Aov::Depth: return "depth";
-    case Aov::Normal: return "normal";
-    case Aov::Primid: return "primid";
-  }
+  for (const AovName& a : kAovNames)
+    if (aov == a.aov) return a.name;
   return "color";
 }
 
@@ -30,21 +47,13 @@ std::vector<glm::vec3> color_buffer(const TraceResult& result) {
   return rgb;
 }
 
-namespace {
-
-bool ends_with_pfm(const std::string& path) {
-  return path.size() >= 4 && (path.compare(path.size() - 4, 4, ".pfm") == 0 ||
-                              path.compare(path.size() - 4, 4, ".PFM") == 0);
-}
-
-}  // namespace
-
 std::string encode_aov(const TraceResult& r, Aov aov, const std::string& path) {
   const std::size_t n = r.pixels.size();
+  const ImageFormat format = output_format(path, aov);  // refuses a name that cannot hold it
   std::vector<float> values;
   switch (aov) {
     case Aov::Color:
-      if (!ends_with_pfm(path)) return encode_png(r.width, r.height, color_buffer(r));
+      if (format == ImageFormat::Png) return encode_png(r.width, r.height, color_buffer(r));
       values.reserve(n * 3);
       for (const auto& p : r.pixels) values.insert(values.end(), {p.color.x, p.color.y, p.color.z});
       return encode_pfm(r.width, r.height, 3, values);

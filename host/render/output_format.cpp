@@ -1,0 +1,75 @@
+#include "render/output_format.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <optional>
+
+#include "util/errors.h"
+#include "util/output_target.h"
+
+namespace smoothrt {
+namespace {
+
+struct FormatRow {
+  const char* extension;  // lower case, with the dot
+  ImageFormat format;
+  bool color;             // the colour image
+  bool float_aovs;        // depth, normal, primid (and any later float AOV)
+};
+
+// One row per output format. SPEC section 8's OpenEXR will be one more row.
+constexpr FormatRow kFormats[] = {
+    {".png", ImageFormat::Png, true, false},
+    {".pfm", ImageFormat::Pfm, true, true},
+};
+
+bool holds(const FormatRow& row, Aov aov) { return aov == Aov::Color ? row.color : row.float_aovs; }
+
+// "a, b or c": the extensions of the formats that can hold `aov` (all of
+// them when there is none).
+std::string extensions_holding(std::optional<Aov> aov) {
+  std::string list;
+  std::size_t left = 0;
+  for (const FormatRow& row : kFormats) left += !aov || holds(row, *aov);
+  for (const FormatRow& row : kFormats) {
+    if (aov && !holds(row, *aov)) continue;
+    list += row.extension;
+    --left;
+    list += left > 1 ? ", " : left == 1 ? " or " : "";
+  }
+  return list;
+}
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace
+
+ImageFormat output_format(const std::string& path, Aov aov) {
+  // A device or FIFO has no name to go by: the first format that holds it.
+  if (resolve_output_target(path).special)
+    for (const FormatRow& r : kFormats)
+      if (holds(r, aov)) return r.format;
+  const std::string ext = lower_extension(path);
+  const FormatRow* row = nullptr;
+  for (const FormatRow& r : kFormats)
+    if (ext == r.extension) row = &r;
+  if (!row)
+    throw InputError(path, 0,
+                     (ext.empty() ? std::string("the output name has no extension")
+                                  : "unsupported output format '" + ext + "'") +
+                         ": name the image " + extensions_holding(std::nullopt));
+  if (!holds(*row, aov))
+    throw InputError(path, 0,
+                     std::string("a ") + row->extension + " file cannot hold the " +
+                         to_string(aov) + " AOV (float values); name the output " +
+                         extensions_holding(aov));
+  return row->format;
+}
+
+}  // namespace smoothrt

@@ -1,0 +1,21 @@
+// Which image format an output name asks for, and whether it can hold what
+// is rendered: `--aov depth -o out.png` or `-o out.jpg` is refused rather
+// than written as bytes of another format.
+#pragma once
+
+#include <string>
+
+#include "render/aov.h"
+
+namespace smoothrt {
+
+enum class ImageFormat { Png, Pfm };
+
+// The format of `path` (by its extension, any case) for writing `aov`.
+// Throws InputError (exit 2) naming the path for an extension no format has,
+// or one whose format cannot hold `aov` (a float AOV in an 8-bit PNG). A
+// device or FIFO (-o /dev/stdout) gets the first format of the table that
+// holds `aov`: PNG for colour, PFM for the AOVs.
+ImageFormat output_format(const std::string& path, Aov aov);
+
+}  // namespace smoothrt
