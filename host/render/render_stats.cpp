@@ -2,12 +2,30 @@
 
 #include <sys/resource.h>
 
+#include <fstream>
+#include <sstream>
+
 namespace smoothrt {
 
 double peak_rss_mb() {
+  // VmHWM follows clear_refs' reset; ru_maxrss does not.
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("VmHWM:", 0) != 0) continue;
+    std::istringstream fields(line.substr(6));
+    double kib = 0.0;
+    if (fields >> kib) return kib / 1024.0;
+  }
   rusage usage{};
   ::getrusage(RUSAGE_SELF, &usage);
   return double(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+bool reset_peak_rss() {
+  std::ofstream clear_refs("/proc/self/clear_refs");
+  clear_refs << "5";  // 5: reset the peak resident set size (proc(5))
+  clear_refs.flush();
+  return bool(clear_refs);
 }
 
 nlohmann::json make_stats_json(const std::string& backend, const std::string& device,

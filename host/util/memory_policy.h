@@ -13,4 +13,9 @@ namespace smoothrt {
 // allocator ignores it).
 void keep_freed_memory();
 
+// Hands the freed blocks that keep_freed_memory() holds back to the kernel
+// (malloc_trim), so that one job's peak does not become the next one's
+// starting point (bench, between inputs). A no-op outside glibc.
+void return_freed_memory();
+
 }  // namespace smoothrt
