@@ -217,12 +217,14 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
     options.smooth.weighting = overrides.weighting;
     options.weld = object.weld && !overrides.no_weld;
     options.keep_surface = overrides.overlay != OverlayKind::None;
+    options.stage = overrides.stage;
     SurfaceResult surface;
     try {
       surface = object.mesh_text.empty()
                     ? build_surface_from_file(object.mesh_path, options)
                     : build_surface_from_text(object.mesh_text, object.mesh_path, options);
     } catch (const InputError& e) {
+      if (desc.source == object.mesh_path) throw;  // a bare mesh: no scene to point into
       throw InputError(desc.source + ": /objects/" + std::to_string(i) + ": " + e.what());
     }
     predicted += surface.mesh.triangles.size();
@@ -242,6 +244,8 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
   check_traceable_size(world.object_bounds, desc.source);
   if (desc.floor) add_floor(world, *desc.floor, static_cast<std::uint32_t>(desc.objects.size()));
 
+  report_stage(overrides.stage,
+               "building the BVH over " + std::to_string(world.geom.size()) + " triangles");
   pack_geometry(scene, std::move(world.geom), std::move(world.shade), stats,
                 overrides.ordered_bvh);
 

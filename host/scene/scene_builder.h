@@ -13,6 +13,7 @@
 #include "render/packed_scene.h"
 #include "scene/scene_desc.h"
 #include "smooth/smoothing_options.h"
+#include "util/stage_callback.h"
 
 namespace smoothrt {
 
@@ -27,6 +28,7 @@ struct SceneOverrides {
   // ordered unless the copies would pass kMaxOrderedBvhNodes.
   std::optional<bool> ordered_bvh;
   OverlayKind overlay = OverlayKind::None;  // which SceneStats::overlay_lines to collect
+  StageCallback stage;  // told as each object's stages and the BVH build begin
 };
 
 struct SceneStats {

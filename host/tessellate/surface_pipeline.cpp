@@ -41,11 +41,12 @@ void check_memory_budget(std::uint64_t triangles, const std::string& what) {
   const std::uint64_t need = triangles * kBytesPerTriangleEstimate;
   const std::uint64_t have = physical_memory_bytes();
   // Leave a quarter of the machine to everything else.
-  if (have > 0 && need > have / 4 * 3) {
+  const std::uint64_t limit = have / 4 * 3;
+  if (have > 0 && need > limit) {
     std::ostringstream msg;
     msg << "would produce " << triangles << " triangles, needing about " << (need >> 20)
-        << " MiB, more than this machine's " << (have >> 20)
-        << " MiB allow; lower --level";
+        << " MiB, more than the " << (limit >> 20) << " MiB allowed (3/4 of this machine's "
+        << (have >> 20) << " MiB); lower --level";
     throw InputError(what, 0, msg.str());
   }
 }
@@ -61,6 +62,8 @@ TriMesh build_surface(const PolyMesh& mesh, const SurfaceOptions& options,
                       std::optional<SmoothSurface>* surface_out) {
   check_level(options.level);
   auto start = Clock::now();
+  report_stage(options.stage,
+               options.smooth.mode == SmoothingMode::Flat ? "triangulating" : "smoothing");
   HalfEdgeMesh topology = analyse_input_topology(mesh, diagnostics);
   TriMesh out;
   if (options.smooth.mode == SmoothingMode::Flat) {
@@ -70,6 +73,7 @@ TriMesh build_surface(const PolyMesh& mesh, const SurfaceOptions& options,
   } else {
     SmoothSurface surface = build_smooth_surface(mesh, std::move(topology), options.smooth);
     if (timings) timings->smooth_ms = ms_since(start);
+    report_stage(options.stage, "tessellating at level " + std::to_string(options.level));
     start = Clock::now();
     out = tessellate(surface, options.level);
     if (surface_out) *surface_out = std::move(surface);
@@ -85,8 +89,13 @@ template <typename Load>
 SurfaceResult build_surface_with(const std::string& path, const SurfaceOptions& options,
                                  Load&& load) {
   check_level(options.level);
+  // The stages of this mesh, named by its file.
+  SurfaceOptions named = options;
+  if (options.stage)
+    named.stage = [&](const std::string& label) { options.stage(path + ": " + label); };
   SurfaceResult result;
   auto start = Clock::now();
+  report_stage(named.stage, "loading");
   LoadedMesh loaded = load();
   result.timings.load_ms = ms_since(start);
   result.diagnostics = loaded.diagnostics;
@@ -94,7 +103,7 @@ SurfaceResult build_surface_with(const std::string& path, const SurfaceOptions& 
   check_memory_budget(predicted_triangle_count(loaded.mesh, options.smooth.mode, options.level),
                       path);
   try {
-    result.mesh = build_surface(loaded.mesh, options, result.diagnostics, &result.timings,
+    result.mesh = build_surface(loaded.mesh, named, result.diagnostics, &result.timings,
                                 options.keep_surface ? &result.surface : nullptr);
   } catch (const InputError& e) {
     throw InputError(path, 0, e.what());  // name the file

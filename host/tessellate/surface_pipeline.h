@@ -11,6 +11,7 @@
 #include "smooth/smooth_surface.h"
 #include "smooth/smoothing_options.h"
 #include "tessellate/tri_mesh.h"
+#include "util/stage_callback.h"
 
 namespace smoothrt {
 
@@ -19,6 +20,7 @@ struct SurfaceOptions {
   std::uint32_t level = kDefaultLevel;
   bool weld = true;
   bool keep_surface = false;  // also return the input mesh and the smooth surface (overlays)
+  StageCallback stage;        // told as loading, smoothing and tessellating begin
 };
 
 struct SurfaceTimings {
@@ -56,7 +58,8 @@ SurfaceResult build_surface_from_text(const std::string& text, const std::string
 void check_level(std::uint32_t level);
 
 // Throws InputError when `triangles` output triangles would need more memory
-// than this machine has; `what` names the input in the message.
+// than the limit applied (3/4 of this machine's); `what` names the input in
+// the message.
 void check_memory_budget(std::uint64_t triangles, const std::string& what);
 
 }  // namespace smoothrt
