@@ -1,8 +1,10 @@
 // smoothrt bench INPUT... [--backend cpu|vulkan|all] [--json FILE]
+#include <algorithm>
 #include <chrono>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <thread>
 
 #include "cli/backend_factory.h"
 #include "cli/commands.h"
@@ -10,6 +12,8 @@
 #include "render/render_stats.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/file_overlap.h"
+#include "util/memory_policy.h"
 #ifdef SMOOTHRT_HAVE_EMBREE
 #include "cli/embree_compare.h"
 #endif
@@ -33,6 +37,12 @@ TraceResult best_of(TraceBackend& backend, const PackedScene& scene, const Trace
   return best;
 }
 
+// What --threads 0 means to the CPU backend: every core.
+unsigned available_threads() {
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw > 0 ? hw : 1;
+}
+
 }  // namespace
 
 void add_bench_command(CLI::App& app) {
@@ -49,26 +59,49 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--backend", args->backend, "cpu | vulkan | all (default cpu)")
       ->check(CLI::IsMember({"cpu", "vulkan", "all", "auto"}));
   cmd->add_option("--device", args->device, "Vulkan device index");
-  cmd->add_option("--threads", args->threads, "CPU threads (default: all cores)");
+  cmd->add_option("--threads", args->threads, "CPU threads (default or 0: all cores)");
   cmd->add_option("--repeat", args->repeat, "traces per figure; the fastest counts (default 3)")
       ->check(CLI::Range(1u, 100u));
   cmd->add_option("--json", args->json, "write the figures (SPEC section 7 keys) as JSON");
   add_scene_options(*cmd, args->scene);
   cmd->callback([args] {
     if (!args->json.empty()) check_output_path(args->json);
-    std::vector<std::string> backends;
+    std::vector<NamedPath> inputs;
+    for (const std::string& input : args->inputs) inputs.push_back({"the input", input});
+    check_outputs_distinct(inputs, {{"--json", args->json}});
+    std::vector<std::string> names;
     if (args->backend == "all")
-      backends = vulkan_compiled_in() ? std::vector<std::string>{"cpu", "vulkan"}
-                                      : std::vector<std::string>{"cpu"};
+      names = vulkan_compiled_in() ? std::vector<std::string>{"cpu", "vulkan"}
+                                   : std::vector<std::string>{"cpu"};
     else
-      backends = {args->backend};
+      names = {args->backend};
+    // Every backend before the table: a bad --device fails before the header.
+    std::vector<std::unique_ptr<TraceBackend>> backends;
+    for (const std::string& name : names)
+      backends.push_back(create_backend(name, args->device, true));
+    // --threads 0 means all cores, as in render; the JSON records the count used.
+    const unsigned threads = args->threads > 0 ? args->threads : available_threads();
+    int device_width = 6;
+    for (const auto& backend : backends)
+      device_width = std::max(device_width, int(backend->device_name().size()));
 
     nlohmann::json runs = nlohmann::json::array();
-    std::printf("%-22s %-7s %-34s %10s %8s %7s %6s %8s %8s %8s %8s %8s %9s %9s %8s %8s\n",
-                "input", "backend", "device", "triangles", "nodes", "SAH", "B/tri", "load_ms",
-                "smooth", "tess_ms", "bvh_ms", "upload", "trace_ms", "prim_Mr/s", "Mrays/s",
-                "peak_MB");
-    for (const std::string& input : args->inputs) {
+    std::printf("%-22s %-7s %-*s %10s %8s %7s %6s %8s %8s %8s %8s %8s %9s %9s %8s %8s\n",
+                "input", "backend", device_width, "device", "triangles", "nodes", "SAH", "B/tri",
+                "load_ms", "smooth", "tess_ms", "bvh_ms", "upload", "trace_ms", "prim_Mr/s",
+                "Mrays/s", "peak_MB");
+    for (std::size_t k = 0; k < args->inputs.size(); ++k) {
+      const std::string& input = args->inputs[k];
+      // Each input's peak from where this one starts, not the previous one's:
+      // fresh backends (a Vulkan backend keeps the last scene's buffers), the
+      // freed heap handed back, then the peak reset to the resident size.
+      if (k > 0)
+        for (std::size_t b = 0; b < backends.size(); ++b) {
+          backends[b].reset();
+          backends[b] = create_backend(names[b], args->device, true);
+        }
+      return_freed_memory();
+      const bool peak_per_input = reset_peak_rss();
       const auto start = std::chrono::steady_clock::now();
       const SceneDesc desc = load_scene_input(input);
       SceneStats stats;
@@ -76,10 +109,9 @@ void add_bench_command(CLI::App& app) {
       const double prep_ms = ms_since(start);
       PackedScene primary = scene;
       primary.frame.mode = gpu::kModePrimary;
-      for (const std::string& name : backends) {
-        std::unique_ptr<TraceBackend> backend = create_backend(name, args->device, true);
+      for (const auto& backend : backends) {
         TraceOptions options;
-        options.threads = args->threads;
+        options.threads = threads;
         backend->trace(primary, options);  // warm-up: first dispatch compiles on lavapipe
         const TraceResult prim = best_of(*backend, primary, options, args->repeat);
         const TraceResult full = best_of(*backend, scene, options, args->repeat);
@@ -89,11 +121,12 @@ void add_bench_command(CLI::App& app) {
         j["primary_trace_ms"] = prim.trace_ms;
         j["primary_mrays_per_s"] =
             prim.trace_ms > 0 ? double(prim.primary_rays) / prim.trace_ms / 1000.0 : 0.0;
-        j["threads"] = args->threads;
-        std::printf("%-22s %-7s %-34.34s %10zu %8zu %7.2f %6.1f %8.1f %8.1f %8.1f %8.1f %8.1f %9.1f %9.2f %8.2f %8.0f\n",
+        if (backend->name() == "cpu") j["threads"] = threads;
+        j["peak_rss_scope"] = peak_per_input ? "input" : "process";
+        std::printf("%-22s %-7s %-*s %10zu %8zu %7.2f %6.1f %8.1f %8.1f %8.1f %8.1f %8.1f %9.1f %9.2f %8.2f %8.0f\n",
                     std::filesystem::path(input).filename().string().c_str(),
-                    backend->name().c_str(), backend->device_name().c_str(), stats.triangles,
-                    stats.bvh_nodes, stats.sah_cost,
+                    backend->name().c_str(), device_width, backend->device_name().c_str(),
+                    stats.triangles, stats.bvh_nodes, stats.sah_cost,
                     j["device_bytes_per_triangle"].get<double>(), stats.load_ms, stats.smooth_ms,
                     stats.tessellate_ms, stats.bvh_build_ms, full.upload_ms, full.trace_ms,
                     j["primary_mrays_per_s"].get<double>(), j["mrays_per_s"].get<double>(),
@@ -101,7 +134,7 @@ void add_bench_command(CLI::App& app) {
         std::fflush(stdout);
 #ifdef SMOOTHRT_HAVE_EMBREE
         if (backend->name() == "cpu") {
-          const EmbreeFigures e = run_embree_comparison(primary, args->threads, args->repeat);
+          const EmbreeFigures e = run_embree_comparison(primary, threads, args->repeat);
           report_embree_figures(e, stats.bvh_build_ms, j["primary_mrays_per_s"].get<double>(), j);
         }
 #endif
@@ -109,7 +142,14 @@ void add_bench_command(CLI::App& app) {
       }
     }
     if (!args->json.empty()) {
-      nlohmann::json out = runs.empty() ? nlohmann::json::object() : runs[0];
+      // One run: its figures at the top (SPEC section 7) as well as in `runs`;
+      // several: only the run metadata beside `runs`, one object per input
+      // and backend, each with the SPEC keys.
+      nlohmann::json out = runs.size() == 1 ? runs[0] : nlohmann::json::object();
+      out["smoothrt_version"] = SMOOTHRT_VERSION;
+      out["inputs"] = args->inputs;
+      out["backends"] = names;
+      out["repeat"] = args->repeat;
       out["runs"] = runs;
       write_file_atomically(args->json, out.dump(2) + "\n");
     }

@@ -12,6 +12,7 @@
 #include "render/conformance.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/output_names.h"
 #ifdef SMOOTHRT_HAVE_VULKAN
 #include "vulkan/vulkan_backend.h"
 #endif
@@ -34,7 +35,7 @@ void add_conform_command(CLI::App& app) {
   cmd->add_option("--out-dir", args->out_dir, "where NAME.gpu.png, NAME.cpu.png, NAME.diff.png go");
   cmd->add_option("--device", args->device, "Vulkan device index");
   cmd->add_option("--aov", args->aovs, "AOVs compared: color depth normal primid (default all)")
-      ->check(CLI::IsMember({"color", "depth", "normal", "primid"}));
+      ->check(CLI::IsMember(aov_names()));
   add_scene_options(*cmd, args->scene);
   cmd->add_flag("--quiet", args->quiet, "print only the table");
   cmd->callback([args] {
@@ -56,7 +57,10 @@ void add_conform_command(CLI::App& app) {
     std::printf("%-28s %9s %8s %6s %7s %8s %11s %10s  %s\n", "scene", "pixels", "primid", "max",
                 "p99.9", "over_tol", "depth_rel", "normal", "result");
     bool all_passed = true;
-    for (const std::string& input : args->inputs) {
+    // Inputs sharing a file name (ca/x.json, cb/x.json) get distinct outputs.
+    const std::vector<std::string> names = distinct_output_names(args->inputs);
+    for (std::size_t k = 0; k < args->inputs.size(); ++k) {
+      const std::string& input = args->inputs[k];
       const SceneDesc desc = load_scene_input(input);
       SceneStats stats;
       const PackedScene scene = build_scene(desc, args->scene.overrides(false), stats);
@@ -65,7 +69,7 @@ void add_conform_command(CLI::App& app) {
       const ConformanceReport r = compare_traces(on_gpu, on_cpu);
       const bool passed = conforms(r, criteria);
       all_passed = all_passed && passed;
-      const std::string name = std::filesystem::path(input).stem().string();
+      const std::string& name = names[k];
       const std::string base = (std::filesystem::path(args->out_dir) / name).string();
       write_file_atomically(base + ".gpu.png", encode_aov(on_gpu, Aov::Color, base + ".gpu.png"));
       write_file_atomically(base + ".cpu.png", encode_aov(on_cpu, Aov::Color, base + ".cpu.png"));

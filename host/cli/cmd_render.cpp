@@ -8,16 +8,18 @@
 #include "cli/progress.h"
 #include "cli/scene_input.h"
 #include "render/aov.h"
+#include "render/output_format.h"
 #include "render/overlay.h"
 #include "render/render_stats.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/file_overlap.h"
 
 namespace smoothrt::cli {
 
 void add_render_command(CLI::App& app) {
   struct Args {
-    std::string input, output = "out.png", backend = "auto", aov = "color", stats;
+    std::string input, output, backend = "auto", aov = "color", stats;
     std::string overlay = "none";
     std::optional<std::uint32_t> device;
     unsigned threads = 0;
@@ -28,12 +30,14 @@ void add_render_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "render", "ray trace a scene (.json) or a bare mesh (.obj); no INPUT renders the demo");
   cmd->add_option("INPUT", args->input, "scene file (.json) or mesh (.obj)");
-  cmd->add_option("-o,--output", args->output, "output image (default out.png)");
+  cmd->add_option("-o,--output", args->output,
+                  "output image: .png or .pfm for colour, .pfm for an AOV (default out.png, "
+                  "out.pfm with an AOV)");
   cmd->add_option("--backend", args->backend, "auto | vulkan | cpu (default auto)")
       ->check(CLI::IsMember({"auto", "vulkan", "cpu"}));
   cmd->add_option("--device", args->device, "Vulkan device index (see `smoothrt devices`)");
   cmd->add_option("--aov", args->aov, "color | depth | normal | primid (default color)")
-      ->check(CLI::IsMember({"color", "depth", "normal", "primid"}));
+      ->check(CLI::IsMember(aov_names()));
   cmd->add_option("--overlay", args->overlay,
                   "none | edges | control: draw the input polygon edges or the control nets "
                   "over the colour image, hidden lines hidden (default none)")
@@ -49,30 +53,41 @@ void add_render_command(CLI::App& app) {
     if (overlay != OverlayKind::None && aov != Aov::Color)
       throw InputError("--overlay draws over the colour image; it cannot go with --aov " +
                        args->aov);
-    check_output_path(args->output);
+    const std::string output =
+        !args->output.empty() ? args->output : aov == Aov::Color ? "out.png" : "out.pfm";
+    check_output_path(output);
     if (!args->stats.empty()) check_output_path(args->stats);
+
+    ProgressBar bar("render", args->quiet);
+    if (!args->input.empty()) bar.stage("reading " + args->input);
+    const SceneDesc desc = load_scene_input(args->input);
+    check_outputs_distinct(scene_input_files(args->input, desc),
+                           {{"-o", output}, {"--stats", args->stats}});
+    output_format(output, aov);
+    bar.clear();  // the backend's notice, if any, on a line of its own
     std::unique_ptr<TraceBackend> backend =
         create_backend(args->backend, args->device, args->quiet);
 
-    const SceneDesc desc = load_scene_input(args->input);
     SceneStats stats;
     SceneOverrides overrides = args->scene.overrides(aov != Aov::Color);
     overrides.overlay = overlay;
+    if (bar.enabled()) overrides.stage = [&bar](const std::string& label) { bar.stage(label); };
     const PackedScene scene = build_scene(desc, overrides, stats);
+    bar.clear();
     if (!args->quiet)
       for (const std::string& w : stats.warnings) std::cerr << "smoothrt: warning: " << w << "\n";
 
-    ProgressBar bar("render", args->quiet);
     TraceOptions options;
     options.threads = args->threads;
     if (bar.enabled()) options.progress = [&bar](double f) { bar.update(f); };
     TraceResult result = backend->trace(scene, options);
+    bar.clear();
     if (overlay != OverlayKind::None) {
       const std::vector<glm::vec3> shown = draw_overlay(result, scene.frame, stats.overlay_lines,
                                                         default_overlay_style(overlay));
       for (std::size_t i = 0; i < shown.size(); ++i) result.pixels[i].color = shown[i];
     }
-    write_file_atomically(args->output, encode_aov(result, aov, args->output));
+    write_file_atomically(output, encode_aov(result, aov, output));
 
     const double total_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -80,7 +95,7 @@ void add_render_command(CLI::App& app) {
                                              stats, result, total_ms);
     if (!args->stats.empty()) write_file_atomically(args->stats, j.dump(2) + "\n");
     if (!args->quiet)
-      std::cerr << "smoothrt: " << args->output << ": " << result.width << "x" << result.height
+      std::cerr << "smoothrt: " << output << ": " << result.width << "x" << result.height
                 << " " << to_string(aov) << ", " << stats.triangles << " triangles, "
                 << result.rays << " rays in " << result.trace_ms << " ms ("
                 << j["mrays_per_s"].get<double>() << " Mrays/s) on " << backend->name() << " ("

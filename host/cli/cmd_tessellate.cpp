@@ -3,9 +3,11 @@
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
+#include "cli/progress.h"
 #include "tessellate/obj_writer.h"
 #include "tessellate/surface_pipeline.h"
 #include "util/atomic_file.h"
+#include "util/file_overlap.h"
 
 namespace smoothrt::cli {
 
@@ -24,12 +26,17 @@ void add_tessellate_command(CLI::App& app) {
   cmd->add_flag("--quiet", args->quiet, "print nothing but errors");
   cmd->callback([args] {
     check_output_path(args->output);
-    const SurfaceOptions options = args->surface.resolve(std::nullopt, std::nullopt);
+    check_outputs_distinct({{"the input", args->input}}, {{"-o", args->output}});
+    SurfaceOptions options = args->surface.resolve(std::nullopt, std::nullopt);
+    ProgressBar bar("tessellate", args->quiet);
+    if (bar.enabled()) options.stage = [&bar](const std::string& label) { bar.stage(label); };
     SurfaceResult result = build_surface_from_file(args->input, options);
+    bar.stage("writing " + args->output);
     const std::string comment = "smoothrt " SMOOTHRT_VERSION " tessellate " + args->input +
                                 " --smoothing " + to_string(options.smooth.mode) +
                                 " --level " + std::to_string(options.level);
     write_file_atomically(args->output, format_obj(result.mesh, comment));
+    bar.clear();
     if (!args->quiet) {
       print_warnings(args->input, result.diagnostics);
       const auto& d = result.diagnostics;

@@ -8,12 +8,18 @@
 
 #include "scene/scene_builder.h"
 #include "scene/scene_desc.h"
+#include "util/file_overlap.h"
 
 namespace smoothrt::cli {
 
 // A .json scene file, a bare .obj mesh (the default scene), or nothing: the
 // embedded demo scene.
 SceneDesc load_scene_input(const std::string& input);
+
+// The files a render of `desc` reads: INPUT itself and every mesh its
+// objects name (the demo's embedded mesh is no file), for
+// check_outputs_distinct.
+std::vector<NamedPath> scene_input_files(const std::string& input, const SceneDesc& desc);
 
 // --width --height --spp --level --smoothing --normal-weighting --no-weld
 struct SceneCliOptions {
