@@ -174,6 +174,9 @@ TEST(OutputFiles, AnOutputThatIsTheSceneOrAMeshItUsesIsRefused) {
     EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.output;
     EXPECT_TRUE(contains(r.output, c.names)) << r.output;
   }
+  auto bench = test::run_smoothrt("bench " + scene + " --backend cpu --json " + mesh);
+  EXPECT_EQ(bench.exit_code, 2) << bench.output;
+  EXPECT_TRUE(contains(bench.output, "the mesh of /objects/0")) << bench.output;
   EXPECT_EQ(test::read_file(scene), scene_text);
   EXPECT_EQ(test::read_file(mesh), test::read_file(cube()));
   EXPECT_FALSE(fs::exists(dir.file("o.png")));

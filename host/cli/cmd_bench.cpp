@@ -104,6 +104,7 @@ void add_bench_command(CLI::App& app) {
       const bool peak_per_input = reset_peak_rss();
       const auto start = std::chrono::steady_clock::now();
       const SceneDesc desc = load_scene_input(input);
+      check_outputs_distinct(scene_input_files(input, desc), {{"--json", args->json}});
       SceneStats stats;
       const PackedScene scene = build_scene(desc, args->scene.overrides(false), stats);
       const double prep_ms = ms_since(start);
