@@ -125,6 +125,18 @@ TEST(OutputFiles, AFifoIsWrittenThroughByEveryCommandAndStaysAFifo) {
   EXPECT_TRUE(contains(bench, "\"runs\"")) << bench;
 }
 
+TEST(OutputFiles, DevStdoutIntoAPipeGetsTheImage) {
+  // /dev/stdout -> /proc/self/fd/1 -> "pipe:[N]": not a path, but writable.
+  test::TempDir dir("out_stdout");
+  const bool was_link = fs::is_symlink("/dev/stdout");
+  const std::string command = std::string("timeout 60 ") + SMOOTHRT_BINARY + " render " + cube() +
+                              " -o /dev/stdout --quiet" + kSmall + " | cat > " +
+                              dir.file("capture");
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  EXPECT_TRUE(is_png(test::read_file(dir.file("capture"))));
+  EXPECT_EQ(fs::is_symlink("/dev/stdout"), was_link);
+}
+
 TEST(OutputFiles, RenderWritesThroughASymlinkAndKeepsIt) {
   test::TempDir dir("out_render_link");
   dir.write("real.png", "old");

@@ -8,9 +8,15 @@ OutputTarget resolve_output_target(const std::string& path) {
   namespace fs = std::filesystem;
   // Linux's own limit on the links followed in one lookup (MAXSYMLINKS).
   constexpr int kMaxLinks = 40;
+  // Whatever the kernel's own lookup reaches that is neither a regular file
+  // nor a folder is written through the path as given: /dev/stdout leads via
+  // /proc/self/fd/1 to "pipe:[N]", a link no path lookup of ours can follow.
+  std::error_code ec;
+  const fs::file_status followed = fs::status(path, ec);
+  if (fs::exists(followed) && !fs::is_regular_file(followed) && !fs::is_directory(followed))
+    return {path, true};
   fs::path at = path;
   for (int links = 0;; ++links) {
-    std::error_code ec;
     const fs::file_status status = fs::symlink_status(at, ec);
     if (ec || !fs::exists(status)) return {at, false};
     if (!fs::is_symlink(status)) return {at, !fs::is_regular_file(status)};
