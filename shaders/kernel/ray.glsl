@@ -10,12 +10,15 @@ struct Ray {
   vec3 inv_dir;      // 1 / dir, with zero components replaced by a tiny signed value
   vec3 origin_term;  // origin * inv_dir, so a slab distance is one multiply and one subtract
   // The ray-aligned frame of the watertight triangle test (Woop, Benthin &
-  // Wald 2013): kz the axis where dir is largest, kx and ky the other two;
-  // shear = (dir[kx] / dir[kz], dir[ky] / dir[kz], 1 / dir[kz]).
-  int kx;
-  int ky;
-  int kz;
-  vec3 shear;
+  // Wald 2013): with kz the axis where dir is largest and kx, ky the other
+  // two, a point a (relative to the origin) maps to
+  //   (a[kx] - a[kz] dir[kx]/dir[kz], a[ky] - a[kz] dir[ky]/dir[kz], a[kz]/dir[kz]).
+  // Written as dot products with these rows (one 1, one shear factor and a
+  // zero in the first two): the same roundings as indexing a[kx], without
+  // the per-lane variable index llvmpipe would scalarise.
+  vec3 shear_x;
+  vec3 shear_y;
+  vec3 shear_z;
 };
 
 struct Hit {
@@ -43,11 +46,26 @@ Ray make_ray(IN(vec3) origin, IN(vec3) dir) {
   float ax = k_abs(dir.x);
   float ay = k_abs(dir.y);
   float az = k_abs(dir.z);
-  r.kz = (ax >= ay && ax >= az) ? 0 : ((ay >= az) ? 1 : 2);
-  r.kx = r.kz == 2 ? 0 : r.kz + 1;
-  r.ky = r.kx == 2 ? 0 : r.kx + 1;
-  float dz = dir[r.kz];
-  r.shear = vec3(k_div(dir[r.kx], dz), k_div(dir[r.ky], dz), k_div(1.0f, dz));
+  // (x, y, z) -> (y, z, x) for kz = x, (z, x, y) for kz = y, (x, y, z) for kz = z.
+  if (ax >= ay && ax >= az) {
+    float sx = k_div(dir.y, dir.x);
+    float sy = k_div(dir.z, dir.x);
+    r.shear_x = vec3(-sx, 1.0f, 0.0f);
+    r.shear_y = vec3(-sy, 0.0f, 1.0f);
+    r.shear_z = vec3(k_div(1.0f, dir.x), 0.0f, 0.0f);
+  } else if (ay >= az) {
+    float sx = k_div(dir.z, dir.y);
+    float sy = k_div(dir.x, dir.y);
+    r.shear_x = vec3(0.0f, -sx, 1.0f);
+    r.shear_y = vec3(1.0f, -sy, 0.0f);
+    r.shear_z = vec3(0.0f, k_div(1.0f, dir.y), 0.0f);
+  } else {
+    float sx = k_div(dir.x, dir.z);
+    float sy = k_div(dir.y, dir.z);
+    r.shear_x = vec3(1.0f, 0.0f, -sx);
+    r.shear_y = vec3(0.0f, 1.0f, -sy);
+    r.shear_z = vec3(0.0f, 0.0f, k_div(1.0f, dir.z));
+  }
   return r;
 }
 

@@ -21,10 +21,7 @@ bool slab_hit(IN(Ray) r, IN(vec3) bmin, IN(vec3) bmax, float t_max) {
 // vertex sees the same three floats.
 vec3 sheared_vertex(IN(Ray) r, IN(vec3) p) {
   precise vec3 a = p - r.origin;
-  precise float x = a[r.kx] - r.shear.x * a[r.kz];
-  precise float y = a[r.ky] - r.shear.y * a[r.kz];
-  precise float z = r.shear.z * a[r.kz];
-  return vec3(x, y, z);
+  return vec3(k_dot(a, r.shear_x), k_dot(a, r.shear_y), k_dot(a, r.shear_z));
 }
 
 // Twice the signed area of (0, 0), a, b in the sheared xy plane: which side
