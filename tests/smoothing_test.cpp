@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <map>
 
 #include "mesh/obj_loader.h"
 #include "smooth/smooth_surface.h"
@@ -168,20 +167,6 @@ TEST(Smoothing, QuadAndTriangleOnOneEdgeShareItsCurve) {
   EXPECT_EQ(checked, 4u * 9u);
 }
 
-// Every undirected edge of the output used by exactly two triangles, and each
-// direction once: a closed, consistently wound, crack-free surface.
-void expect_watertight(const TriMesh& mesh, const std::string& name) {
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
-  for (const glm::uvec3& t : mesh.triangles)
-    for (int c = 0; c < 3; ++c) directed[{t[c], t[(c + 1) % 3]}]++;
-  std::size_t bad = 0;
-  for (const auto& [edge, count] : directed) {
-    const auto back = directed.find({edge.second, edge.first});
-    if (count != 1 || back == directed.end() || back->second != 1) ++bad;
-  }
-  EXPECT_EQ(bad, 0u) << name << ": edges not shared by exactly two triangles";
-}
-
 TEST(Tessellation, ClosedInputsGiveWatertightOutputInEveryMode) {
   for (const char* name : {"bunny_hybrid.obj", "bunny_1k_quad.obj", "catmark_pyramid.obj",
                            "bunny_1k_tri.obj", "catmark_torus.obj"}) {
@@ -192,7 +177,7 @@ TEST(Tessellation, ClosedInputsGiveWatertightOutputInEveryMode) {
       options.smooth.mode = mode;
       options.level = 5;
       MeshDiagnostics diag;
-      expect_watertight(build_surface(m.mesh, options, diag),
+      test::expect_watertight(build_surface(m.mesh, options, diag),
                         std::string(name) + " " + to_string(mode));
     }
   }

@@ -4,10 +4,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "mesh/obj_loader.h"
+#include "tessellate/tri_mesh.h"
 #include "util/errors.h"
 
 namespace smoothrt::test {
@@ -80,6 +84,20 @@ inline std::string read_file(const std::string& path) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+// Every undirected edge of `mesh` used by exactly two triangles, once in each
+// direction: a closed, consistently wound, crack-free surface.
+inline void expect_watertight(const TriMesh& mesh, const std::string& name) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+  for (const glm::uvec3& t : mesh.triangles)
+    for (int c = 0; c < 3; ++c) directed[{t[c], t[(c + 1) % 3]}]++;
+  std::size_t bad = 0;
+  for (const auto& [edge, count] : directed) {
+    const auto back = directed.find({edge.second, edge.first});
+    if (count != 1 || back == directed.end() || back->second != 1) ++bad;
+  }
+  EXPECT_EQ(bad, 0u) << name << ": edges not shared by exactly two triangles";
 }
 
 }  // namespace smoothrt::test

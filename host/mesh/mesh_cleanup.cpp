@@ -4,6 +4,8 @@
 #include <cstring>
 #include <unordered_map>
 
+#include "mesh/polygon_triangulation.h"
+
 namespace smoothrt {
 namespace {
 
@@ -96,6 +98,9 @@ void clean_mesh(PolyMesh& mesh, bool weld, MeshDiagnostics& diag) {
     }
     std::size_t n = corners.size();
     (n == 3 ? diag.triangles : n == 4 ? diag.quads : diag.ngons)++;
+    if (n > 4 && triangulate_polygon(cleaned, cleaned.face_count() - 1).method ==
+                     PolygonTriangulation::Method::FallbackFan)
+      ++diag.self_intersecting_ngons;
   }
 
   std::vector<bool> referenced(cleaned.positions.size(), false);
@@ -112,6 +117,9 @@ std::vector<std::string> MeshDiagnostics::warnings() const {
     if (n) out.push_back(std::to_string(n) + " " + what);
   };
   add(degenerate_faces_dropped, "degenerate face(s) dropped (zero area or repeated vertices)");
+  add(self_intersecting_ngons,
+      "self-intersecting n-gon(s): fanned around the centroid of their corners, which may "
+      "cover more than their outline");
   add(repeated_indices_removed, "repeated vertex index(es) removed from faces");
   add(unreferenced_vertices, "unreferenced vertex(es) ignored");
   add(nonmanifold_edges, "non-manifold edge(s) (more than two faces): extra faces split off there");

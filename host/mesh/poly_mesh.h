@@ -32,6 +32,7 @@ struct PolyMesh {
 struct MeshDiagnostics {
   std::size_t triangles = 0, quads = 0, ngons = 0;
   std::size_t degenerate_faces_dropped = 0;
+  std::size_t self_intersecting_ngons = 0;  // fanned around their centroid as a fallback
   std::size_t repeated_indices_removed = 0;
   std::size_t unreferenced_vertices = 0;
   std::size_t welded_vertices = 0;

@@ -1,6 +1,7 @@
 #include "smooth/patch_mesh.h"
 
 #include "mesh/mesh_cleanup.h"
+#include "mesh/polygon_triangulation.h"
 
 namespace smoothrt {
 
@@ -25,13 +26,18 @@ PatchMesh build_patch_mesh(const PolyMesh& mesh, const std::vector<glm::dvec3>& 
       add({c[0], c[1], c[2]}, f);
       add({c[0], c[2], c[3]}, f);
     } else {
-      glm::dvec3 centroid(0.0);
-      for (std::uint32_t v : c) centroid += pm.positions[v];
-      centroid /= double(c.size());
-      const auto center = static_cast<std::uint32_t>(pm.positions.size());
-      pm.positions.push_back(centroid);
-      pm.normals.push_back(polygon_normal(mesh, f) * double(face_orientation[f]));
-      for (std::size_t i = 0; i < c.size(); ++i) add({center, c[i], c[(i + 1) % c.size()]}, f);
+      // A fan's hub is a vertex of its own, with the n-gon's normal. Ear
+      // diagonals become edges between two PN triangles with curves of their
+      // own; the outline keeps the curves shared with the neighbours.
+      const PolygonTriangulation split = triangulate_polygon(mesh, f);
+      const auto hub = static_cast<std::uint32_t>(pm.positions.size());
+      if (split.is_fan()) {
+        pm.positions.push_back(split.hub);
+        pm.normals.push_back(polygon_normal(mesh, f) * double(face_orientation[f]));
+      }
+      split.for_each_triangle(c, hub, [&](std::uint32_t a, std::uint32_t b, std::uint32_t d) {
+        add({a, b, d}, f);
+      });
     }
   }
   return pm;

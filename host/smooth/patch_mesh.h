@@ -13,7 +13,7 @@
 namespace smoothrt {
 
 struct PatchMesh {
-  // Input vertices first (same indices), then one centroid per n-gon.
+  // Input vertices first (same indices), then the hub of each fanned n-gon.
   std::vector<glm::dvec3> positions;
   std::vector<glm::dvec3> normals;  // blended vertex normals
   std::vector<std::uint32_t> face_offsets{0};
@@ -29,8 +29,9 @@ struct PatchMesh {
 //  - triangles stay triangles;
 //  - quads stay quads, except in `pn` mode, where they are split along the
 //    diagonal from corner 0 to corner 2;
-//  - an n-gon (n > 4) becomes a fan of n triangles around its centroid, whose
-//    normal is the n-gon's own. Its boundary edges are untouched, so it meets
+//  - an n-gon (n > 4) becomes triangles inside its outline (triangulate_polygon):
+//    a fan of n around a hub whose normal is the n-gon's own, or n - 2 ears
+//    between its own corners. Its boundary edges are untouched, so it meets
 //    its neighbours on their edge curves and stays crack-free.
 // `normals` are the blended normals of the input vertices.
 PatchMesh build_patch_mesh(const PolyMesh& mesh, const std::vector<glm::dvec3>& normals,

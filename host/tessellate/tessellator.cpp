@@ -1,6 +1,7 @@
 #include "tessellate/tessellator.h"
 
 #include "mesh/mesh_cleanup.h"
+#include "mesh/polygon_triangulation.h"
 #include "smooth/vertex_normals.h"
 
 namespace smoothrt {
@@ -176,11 +177,10 @@ TriMesh tessellate_flat(const PolyMesh& mesh, const HalfEdgeMesh& topo) {
       add(c[0], c[1], c[2]);
       add(c[0], c[2], c[3]);
     } else {
-      glm::dvec3 centroid(0.0);
-      for (std::uint32_t v : c) centroid += glm::dvec3(mesh.positions[v]);
-      const auto center = static_cast<std::uint32_t>(out.positions.size());
-      out.positions.emplace_back(centroid / double(c.size()));
-      for (std::size_t i = 0; i < c.size(); ++i) add(center, c[i], c[(i + 1) % c.size()]);
+      const PolygonTriangulation split = triangulate_polygon(mesh, f);
+      const auto hub = static_cast<std::uint32_t>(out.positions.size());
+      if (split.is_fan()) out.positions.emplace_back(split.hub);
+      split.for_each_triangle(c, hub, add);
     }
   }
   return out;
@@ -192,7 +192,10 @@ std::uint64_t predicted_triangle_count(const PolyMesh& mesh, SmoothingMode mode,
   std::uint64_t total = 0;
   for (std::size_t f = 0; f < mesh.face_count(); ++f) {
     const std::uint32_t n = mesh.face_size(f);
-    total += (n == 3 ? 1 : n == 4 ? 2 : n) * L2;
+    total += (n == 3   ? 1
+              : n == 4 ? 2
+                       : triangulate_polygon(mesh, f).triangle_count(n)) *
+             L2;
   }
   return total;
 }

@@ -18,8 +18,8 @@ namespace smoothrt {
 TriMesh tessellate(const SmoothSurface& surface, std::uint32_t level);
 
 // The input polygons as they are, with face normals: triangles unchanged,
-// quads split along the corner 0 -> 2 diagonal, n-gons fanned around their
-// centroid. The level does not apply.
+// quads split along the corner 0 -> 2 diagonal, n-gons split inside their
+// outline as triangulate_polygon says. The level does not apply.
 TriMesh tessellate_flat(const PolyMesh& mesh, const HalfEdgeMesh& input_topology);
 
 // Number of triangles `tessellate` will produce, without producing them (for
