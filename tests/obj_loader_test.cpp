@@ -90,7 +90,8 @@ TEST(ObjLoader, DropsDegenerateFacesAndRepeatedIndices) {
   // Face 2 repeats a vertex consecutively (repaired), face 3 has zero area
   // (dropped), face 4 collapses to two vertices (dropped).
   LoadedMesh m = parse_obj(
-      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nf 1 2 3\nf 1 2 2 3\nf 1 2 4\nf 1 1 2\n", "x.obj");
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nv 1 1 0\nf 1 2 3\nf 2 5 5 3\nf 1 2 4\nf 1 1 2\n",
+      "x.obj");
   EXPECT_EQ(m.mesh.face_count(), 2u);
   EXPECT_EQ(m.diagnostics.repeated_indices_removed, 2u);
   EXPECT_EQ(m.diagnostics.degenerate_faces_dropped, 2u);

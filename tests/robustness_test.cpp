@@ -311,7 +311,7 @@ TEST(HostileObj, DegenerateMeshesExitWithTwoThroughTheCli) {
   for (const std::string& mesh : {coincident, collinear}) {
     auto t = test::run_smoothrt("tessellate " + mesh + " -o " + dir.file("o.obj"));
     EXPECT_EQ(t.exit_code, 2) << t.output;
-    EXPECT_TRUE(contains(t.output, mesh + ": every face is degenerate")) << t.output;
+    EXPECT_TRUE(contains(t.output, mesh + ":5: every face is degenerate")) << t.output;
     auto r = test::run_smoothrt("render " + mesh + " -o " + dir.file("o.png") + " --backend cpu");
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_TRUE(contains(r.output, "degenerate")) << r.output;

@@ -284,6 +284,8 @@ TEST(SceneParserErrors, EachProblemNamesTheFileThePointerAndTheFault) {
        "unknown material 'silver'"},
       {"weld not a boolean", one_object(mesh + R"("weld": "yes")"), "/objects/0/weld",
        "expected true or false"},
+      {"keep_duplicates not a boolean", one_object(mesh + R"("keep_duplicates": 1)"),
+       "/objects/0/keep_duplicates", "expected true or false"},
       {"unknown transform key", one_object(mesh + R"("transform": {"rotation": 1})"),
        "/objects/0/transform/rotation", "unknown key 'rotation'"},
       {"rotate axis zero",

@@ -14,6 +14,8 @@ void add_surface_options(CLI::App& cmd, SurfaceCliOptions& o) {
                  "blended vertex normal weights: uniform (the paper's) | area | angle")
       ->check(CLI::IsMember({"uniform", "area", "angle"}));
   cmd.add_flag("--no-weld", o.no_weld, "keep vertices at equal positions apart");
+  cmd.add_flag("--keep-duplicates", o.keep_duplicates,
+               "keep faces with the same corners as an earlier face (dropped by default)");
 }
 
 SurfaceOptions SurfaceCliOptions::resolve(std::optional<SmoothingMode> scene_mode,
@@ -25,6 +27,7 @@ SurfaceOptions SurfaceCliOptions::resolve(std::optional<SmoothingMode> scene_mod
   out.smooth.weighting =
       parse_normal_weighting(normal_weighting).value_or(NormalWeighting::Uniform);
   out.weld = !no_weld;
+  out.keep_duplicates = keep_duplicates;
   check_level(out.level);
   return out;
 }

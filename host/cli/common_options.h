@@ -16,6 +16,7 @@ struct SurfaceCliOptions {
   std::optional<std::string> smoothing;
   std::string normal_weighting = "uniform";
   bool no_weld = false;
+  bool keep_duplicates = false;
 
   // Command line first, then the scene's values, then the defaults.
   SurfaceOptions resolve(std::optional<SmoothingMode> scene_mode,

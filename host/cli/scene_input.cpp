@@ -35,6 +35,8 @@ void add_scene_options(CLI::App& cmd, SceneCliOptions& o) {
   cmd.add_option("--normal-weighting", o.normal_weighting, "uniform | area | angle")
       ->check(CLI::IsMember({"uniform", "area", "angle"}));
   cmd.add_flag("--no-weld", o.no_weld, "keep vertices at equal positions apart");
+  cmd.add_flag("--keep-duplicates", o.keep_duplicates,
+               "keep faces with the same corners as an earlier face (dropped by default)");
   cmd.add_option("--bvh", o.bvh,
                  "ordered (six near-first copies, faster) | plain (one copy, 1/6 the nodes); "
                  "default ordered unless too large")
@@ -50,6 +52,7 @@ SceneOverrides SceneCliOptions::overrides(bool primary_only) const {
   if (smoothing) out.smoothing = parse_smoothing_mode(*smoothing);
   out.weighting = parse_normal_weighting(normal_weighting).value_or(NormalWeighting::Uniform);
   out.no_weld = no_weld;
+  out.keep_duplicates = keep_duplicates;
   out.primary_only = primary_only;
   if (bvh) out.ordered_bvh = *bvh == "ordered";
   return out;

@@ -16,12 +16,14 @@ namespace smoothrt::cli {
 SceneDesc load_scene_input(const std::string& input);
 
 // --width --height --spp --level --smoothing --normal-weighting --no-weld
+// --keep-duplicates --bvh
 struct SceneCliOptions {
   std::optional<std::uint32_t> width, height, spp, level;
   std::optional<std::string> smoothing;
   std::string normal_weighting = "uniform";
   std::optional<std::string> bvh;
   bool no_weld = false;
+  bool keep_duplicates = false;
   SceneOverrides overrides(bool primary_only) const;
 };
 void add_scene_options(CLI::App& cmd, SceneCliOptions& options);

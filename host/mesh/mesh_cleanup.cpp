@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <string>
 #include <unordered_map>
 
 #include "mesh/polygon_triangulation.h"
@@ -37,6 +38,90 @@ std::vector<std::uint32_t> weld_map(const std::vector<glm::vec3>& positions,
   return map;
 }
 
+// The faces kept so far, keyed by their cycle of vertex indices wherever it
+// starts and whichever way it runs: open addressing with linear probing (a
+// node-based std::unordered_set cost as much as all the rest of cleanup at a
+// million faces).
+class FaceCycleSet {
+ public:
+  FaceCycleSet(const PolyMesh& mesh, std::size_t capacity) : mesh_(mesh) {
+    std::size_t size = 16;
+    while (size < 2 * capacity) size <<= 1;
+    slots_.assign(size, Slot{kEmpty, 0u});
+    mask_ = size - 1;
+  }
+
+  // Adds face f; false when an equal face is already there.
+  bool insert(std::uint32_t f) {
+    const std::uint64_t wide = hash(f);
+    const auto h = static_cast<std::uint32_t>(wide >> 32);
+    for (std::size_t i = wide & mask_;; i = (i + 1) & mask_) {
+      Slot& slot = slots_[i];
+      if (slot.face == kEmpty) {
+        slot = {f, h};
+        return true;
+      }
+      if (slot.hash == h && same_cycle(slot.face, f)) return false;
+    }
+  }
+
+ private:
+  static constexpr std::uint32_t kEmpty = ~0u;
+  struct Slot {  // 8 bytes: fresh pages are slow to fault in, so the table is kept small
+    std::uint32_t face;
+    std::uint32_t hash;  // the upper half of hash(face): most unequal faces stop here
+  };
+
+  // A sum of mixed indices (splitmix64's finaliser) is the same in any order.
+  std::uint64_t hash(std::uint32_t f) const {
+    std::uint64_t sum = mesh_.face_size(f);
+    for (std::uint32_t v : mesh_.face(f)) {
+      std::uint64_t x = v + 0x9E3779B97F4A7C15ull;
+      x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+      x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+      sum += x ^ (x >> 31);
+    }
+    return sum;
+  }
+
+  // One cycle of indices, from any corner, either way round. The corners of
+  // a face are distinct (pinched faces never get here), so the first corner
+  // of one fixes the rotation of the other.
+  bool same_cycle(std::uint32_t a, std::uint32_t b) const {
+    const auto fa = mesh_.face(a), fb = mesh_.face(b);
+    const std::size_t n = fa.size();
+    if (fb.size() != n) return false;
+    const auto at = std::find(fb.begin(), fb.end(), fa[0]);
+    if (at == fb.end()) return false;
+    const std::size_t k = std::size_t(at - fb.begin());
+    bool forward = true, backward = true;
+    for (std::size_t i = 1; i < n && (forward || backward); ++i) {
+      forward = forward && fa[i] == fb[(k + i) % n];
+      backward = backward && fa[i] == fb[(k + n - i) % n];
+    }
+    return forward || backward;
+  }
+
+  const PolyMesh& mesh_;
+  std::vector<Slot> slots_;
+  std::size_t mask_ = 0;
+};
+
+// Why a face with a zero polygon normal has no area.
+std::string zero_area_reason(const PolyMesh& mesh, std::size_t face) {
+  const auto f = mesh.face(face);
+  const glm::dvec3 p0(mesh.positions[f[0]]);
+  bool spans_area = false;
+  for (std::size_t i = 1; i + 1 < f.size() && !spans_area; ++i) {
+    const glm::dvec3 e1 = glm::dvec3(mesh.positions[f[i]]) - p0;
+    const glm::dvec3 e2 = glm::dvec3(mesh.positions[f[i + 1]]) - p0;
+    spans_area = glm::length(glm::cross(e1, e2)) > 0.0;
+  }
+  if (!spans_area) return "has zero area: its corners are collinear or coincide";
+  if (f.size() == 4) return "is a self-intersecting quad (a bow-tie: its diagonals are parallel)";
+  return "is self-intersecting: the loops of its outline cancel to zero area (a figure eight)";
+}
+
 }  // namespace
 
 glm::dvec3 polygon_normal(const PolyMesh& mesh, std::size_t face, glm::dvec3* raw) {
@@ -55,13 +140,26 @@ glm::dvec3 polygon_normal(const PolyMesh& mesh, std::size_t face, glm::dvec3* ra
   return len > 0.0 ? n / len : glm::dvec3(0.0);
 }
 
-void clean_mesh(PolyMesh& mesh, bool weld, MeshDiagnostics& diag) {
+void clean_mesh(PolyMesh& mesh, const CleanupOptions& options, MeshDiagnostics& diag) {
+  const bool weld = options.weld;
   std::vector<std::uint32_t> remap;
   if (weld) remap = weld_map(mesh.positions, diag.welded_vertices);
 
   PolyMesh cleaned;
   cleaned.positions = mesh.positions;
-  std::vector<std::uint32_t> corners;
+  FaceCycleSet seen(cleaned, options.keep_duplicates ? 0 : mesh.face_count());
+  auto drop = [&](std::size_t f, const std::string& reason) {
+    if (diag.degenerate_faces_dropped++ == 0) {
+      diag.first_degenerate_line = mesh.face_lines[f];
+      diag.first_degenerate_reason = reason;
+    }
+  };
+  auto take_back_last = [&] {
+    cleaned.face_vertices.resize(cleaned.face_offsets[cleaned.face_count() - 1]);
+    cleaned.face_offsets.pop_back();
+    cleaned.face_lines.pop_back();
+  };
+  std::vector<std::uint32_t> corners, sorted;
   for (std::size_t f = 0; f < mesh.face_count(); ++f) {
     corners.clear();
     for (std::uint32_t v : mesh.face(f)) {
@@ -76,29 +174,35 @@ void clean_mesh(PolyMesh& mesh, bool weld, MeshDiagnostics& diag) {
       corners.pop_back();
       ++diag.repeated_indices_removed;
     }
+    if (corners.size() < 3) {
+      drop(f, "has fewer than three distinct vertices");
+      continue;
+    }
     // A vertex repeated non-consecutively pinches the face into two loops;
     // no patch can be made of it, so it counts as degenerate.
-    std::vector<std::uint32_t> sorted = corners;
+    sorted.assign(corners.begin(), corners.end());
     std::sort(sorted.begin(), sorted.end());
-    bool pinched = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
-    if (corners.size() < 3 || pinched) {
-      ++diag.degenerate_faces_dropped;
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
+      drop(f, "repeats a vertex, which pinches its outline into two loops");
       continue;
     }
     cleaned.add_face(corners, mesh.face_lines[f]);
+    const std::size_t last = cleaned.face_count() - 1;
     glm::dvec3 raw;
-    polygon_normal(cleaned, cleaned.face_count() - 1, &raw);
+    polygon_normal(cleaned, last, &raw);
     if (!(glm::length(raw) > 0.0)) {
-      // Zero area: drop it again.
-      cleaned.face_vertices.resize(cleaned.face_offsets[cleaned.face_count() - 1]);
-      cleaned.face_offsets.pop_back();
-      cleaned.face_lines.pop_back();
-      ++diag.degenerate_faces_dropped;
+      drop(f, zero_area_reason(cleaned, last));
+      take_back_last();
+      continue;
+    }
+    if (!options.keep_duplicates && !seen.insert(static_cast<std::uint32_t>(last))) {
+      ++diag.duplicate_faces_dropped;
+      take_back_last();
       continue;
     }
     std::size_t n = corners.size();
     (n == 3 ? diag.triangles : n == 4 ? diag.quads : diag.ngons)++;
-    if (n > 4 && triangulate_polygon(cleaned, cleaned.face_count() - 1).method ==
+    if (n > 4 && triangulate_polygon(cleaned, last).method ==
                      PolygonTriangulation::Method::FallbackFan)
       ++diag.self_intersecting_ngons;
   }
@@ -116,7 +220,16 @@ std::vector<std::string> MeshDiagnostics::warnings() const {
   auto add = [&](std::size_t n, const char* what) {
     if (n) out.push_back(std::to_string(n) + " " + what);
   };
-  add(degenerate_faces_dropped, "degenerate face(s) dropped (zero area or repeated vertices)");
+  if (degenerate_faces_dropped) {
+    const std::string where =
+        first_degenerate_line ? ", at line " + std::to_string(first_degenerate_line) + "," : "";
+    out.push_back(std::to_string(degenerate_faces_dropped) +
+                  " degenerate face(s) dropped; the first" + where + " " +
+                  first_degenerate_reason);
+  }
+  add(duplicate_faces_dropped,
+      "duplicate face(s) dropped (the same corners as an earlier face, in either direction; "
+      "--keep-duplicates keeps them)");
   add(self_intersecting_ngons,
       "self-intersecting n-gon(s): fanned around the centroid of their corners, which may "
       "cover more than their outline");

@@ -5,11 +5,20 @@
 
 namespace smoothrt {
 
+struct CleanupOptions {
+  bool weld = true;              // merge vertices at exactly the same position
+  bool keep_duplicates = false;  // keep faces with the same corners as an earlier face
+};
+
 // Welds vertices at exactly equal positions (when `weld`), removes repeated
 // consecutive indices inside a face, drops faces that are left with fewer than
-// three distinct vertices or with zero area, and counts unreferenced vertices
-// and the face kinds. Vertex indices stay those of the file unless welded.
-void clean_mesh(PolyMesh& mesh, bool weld, MeshDiagnostics& diagnostics);
+// three distinct vertices or with zero area (recording why the first one
+// went), drops exact duplicates (unless `keep_duplicates`: the same cycle of
+// vertex indices as an earlier face, from any starting corner, in either
+// direction), and counts unreferenced vertices, the face kinds and the
+// n-gons whose outline crosses itself. Vertex indices stay those of the file
+// unless welded; the first of a set of duplicates is the one kept.
+void clean_mesh(PolyMesh& mesh, const CleanupOptions& options, MeshDiagnostics& diagnostics);
 
 // Unit normal of a polygon: cross product of the diagonals for a quad (robust
 // for non-planar quads, METHOD.md), of two edges for a triangle, Newell's

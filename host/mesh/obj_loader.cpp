@@ -224,9 +224,11 @@ LoadedMesh parse_obj(const std::string& text, const std::string& name,
 
   LoadedMesh loaded;
   loaded.mesh = std::move(mesh);
-  clean_mesh(loaded.mesh, options.weld, loaded.diagnostics);
+  clean_mesh(loaded.mesh, options, loaded.diagnostics);
   if (loaded.mesh.face_count() == 0)
-    throw InputError(name, 0, "every face is degenerate (zero area or repeated vertices)");
+    throw InputError(name, loaded.diagnostics.first_degenerate_line,
+                     "every face is degenerate; the first, on this line, " +
+                         loaded.diagnostics.first_degenerate_reason);
   return loaded;
 }
 

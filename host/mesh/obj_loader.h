@@ -3,13 +3,13 @@
 
 #include <string>
 
+#include "mesh/mesh_cleanup.h"
 #include "mesh/poly_mesh.h"
 
 namespace smoothrt {
 
-struct ObjLoadOptions {
-  bool weld = true;  // merge vertices at exactly the same position
-};
+// What loading repairs: welding and duplicate faces (mesh_cleanup.h).
+using ObjLoadOptions = CleanupOptions;
 
 struct LoadedMesh {
   PolyMesh mesh;

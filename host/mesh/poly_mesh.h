@@ -32,6 +32,9 @@ struct PolyMesh {
 struct MeshDiagnostics {
   std::size_t triangles = 0, quads = 0, ngons = 0;
   std::size_t degenerate_faces_dropped = 0;
+  std::uint32_t first_degenerate_line = 0;  // source line of the first one dropped
+  std::string first_degenerate_reason;      // why, e.g. "has fewer than three distinct vertices"
+  std::size_t duplicate_faces_dropped = 0;  // the same corners as an earlier face
   std::size_t self_intersecting_ngons = 0;  // fanned around their centroid as a fallback
   std::size_t repeated_indices_removed = 0;
   std::size_t unreferenced_vertices = 0;

@@ -17,6 +17,7 @@ nlohmann::json make_stats_json(const std::string& backend, const std::string& de
   j["backend"] = backend;
   j["device"] = device;
   j["input_faces"] = stats.input_faces;
+  j["duplicate_faces_dropped"] = stats.duplicate_faces_dropped;
   j["triangles"] = stats.triangles;
   j["bvh_nodes"] = stats.bvh_nodes;
   j["sah_cost"] = stats.sah_cost;

@@ -216,6 +216,7 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
     options.smooth.mode = overrides.smoothing.value_or(object.smoothing.value_or(SmoothingMode::Auto));
     options.smooth.weighting = overrides.weighting;
     options.weld = object.weld && !overrides.no_weld;
+    options.keep_duplicates = object.keep_duplicates || overrides.keep_duplicates;
     options.keep_surface = overrides.overlay != OverlayKind::None;
     SurfaceResult surface;
     try {
@@ -230,6 +231,7 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
     for (const std::string& w : surface.diagnostics.warnings())
       stats.warnings.push_back(object.mesh_path + ": " + w);
     stats.input_faces += surface.input_faces;
+    stats.duplicate_faces_dropped += surface.diagnostics.duplicate_faces_dropped;
     stats.load_ms += surface.timings.load_ms;
     stats.smooth_ms += surface.timings.smooth_ms;
     stats.tessellate_ms += surface.timings.tessellate_ms;

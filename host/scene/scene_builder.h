@@ -22,6 +22,7 @@ struct SceneOverrides {
   std::optional<SmoothingMode> smoothing;
   NormalWeighting weighting = NormalWeighting::Uniform;
   bool no_weld = false;
+  bool keep_duplicates = false;  // for every object, whatever the scene says
   bool primary_only = false;  // AOV renders: primary rays only
   // BVH layout: six near-first copies (ordered) or one (plain); default
   // ordered unless the copies would pass kMaxOrderedBvhNodes.
@@ -31,6 +32,7 @@ struct SceneOverrides {
 
 struct SceneStats {
   std::size_t input_faces = 0;
+  std::size_t duplicate_faces_dropped = 0;  // over all objects
   std::size_t triangles = 0;
   std::size_t bvh_nodes = 0;
   double sah_cost = 0.0;

@@ -46,6 +46,7 @@ struct ObjectDesc {
   std::uint32_t material = 0;              // index into SceneDesc::materials
   glm::mat4 transform{1.0f};               // object to world
   bool weld = true;
+  bool keep_duplicates = false;  // keep faces with the same corners as an earlier one
 };
 
 struct LightDesc {

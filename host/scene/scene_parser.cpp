@@ -535,7 +535,8 @@ class SceneReader {
 
   ObjectDesc read_object(const Json& value, const std::string& p) {
     expect_object(value, p);
-    check_keys(value, p, {"mesh", "smoothing", "level", "material", "weld", "transform"});
+    check_keys(value, p, {"mesh", "smoothing", "level", "material", "weld", "keep_duplicates",
+                          "transform"});
     ObjectDesc object;
     object.mesh_path = mesh_path(require(value, p, "mesh"), p + "/mesh");
     if (const Json* v = find(value, "smoothing")) {
@@ -549,6 +550,8 @@ class SceneReader {
       object.level = integer(*v, p + "/level", 1, kMaxLevel);
     if (const Json* v = find(value, "material")) object.material = material(*v, p + "/material");
     if (const Json* v = find(value, "weld")) object.weld = boolean(*v, p + "/weld");
+    if (const Json* v = find(value, "keep_duplicates"))
+      object.keep_duplicates = boolean(*v, p + "/keep_duplicates");
     if (const Json* v = find(value, "transform"))
       object.transform = transform(*v, p + "/transform");
     return object;

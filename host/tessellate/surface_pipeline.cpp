@@ -81,6 +81,10 @@ TriMesh build_surface(const PolyMesh& mesh, const SurfaceOptions& options,
 
 namespace {
 
+ObjLoadOptions load_options(const SurfaceOptions& options) {
+  return ObjLoadOptions{options.weld, options.keep_duplicates};
+}
+
 template <typename Load>
 SurfaceResult build_surface_with(const std::string& path, const SurfaceOptions& options,
                                  Load&& load) {
@@ -106,14 +110,13 @@ SurfaceResult build_surface_with(const std::string& path, const SurfaceOptions& 
 }  // namespace
 
 SurfaceResult build_surface_from_file(const std::string& path, const SurfaceOptions& options) {
-  return build_surface_with(path, options,
-                            [&] { return load_obj(path, ObjLoadOptions{options.weld}); });
+  return build_surface_with(path, options, [&] { return load_obj(path, load_options(options)); });
 }
 
 SurfaceResult build_surface_from_text(const std::string& text, const std::string& name,
                                       const SurfaceOptions& options) {
   return build_surface_with(name, options,
-                            [&] { return parse_obj(text, name, ObjLoadOptions{options.weld}); });
+                            [&] { return parse_obj(text, name, load_options(options)); });
 }
 
 }  // namespace smoothrt

@@ -18,6 +18,7 @@ struct SurfaceOptions {
   SmoothOptions smooth;
   std::uint32_t level = kDefaultLevel;
   bool weld = true;
+  bool keep_duplicates = false;  // keep faces with the same corners as an earlier one
   bool keep_surface = false;  // also return the input mesh and the smooth surface (overlays)
 };
 
