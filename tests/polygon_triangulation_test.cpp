@@ -2,6 +2,7 @@
 // centroid fan where it fits, a kernel fan or ear clipping where it does not.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -186,6 +187,67 @@ TEST(ConcaveNgons, ASelfIntersectingNgonFallsBackToTheCentroidFanWithAWarning) {
   const TriMesh mesh = surface_of(text, SmoothingMode::Flat, 1);
   ASSERT_EQ(mesh.triangles.size(), 5u);
   EXPECT_NEAR(glm::length(mesh.positions[5]), 0.0f, 1e-6f);  // the hub: the centroid
+}
+
+// Signed area of every flat triangle in the outline's plane (z = 0 here):
+// all positive and summing to the outline's area means they tile it.
+void expect_tiles(const TriMesh& mesh, const Outline& outline, const std::string& what) {
+  double area = 0.0;
+  std::size_t inverted = 0;
+  for (const glm::uvec3& t : mesh.triangles) {
+    const glm::dvec3 a(mesh.positions[t[0]]), b(mesh.positions[t[1]]), c(mesh.positions[t[2]]);
+    const double twice = glm::cross(b - a, c - a).z;
+    if (!(twice > 0.0)) ++inverted;
+    area += 0.5 * twice;
+  }
+  EXPECT_EQ(inverted, 0u) << what;
+  EXPECT_NEAR(area, outline_area(outline), 1e-6 * outline_area(outline)) << what;
+}
+
+TEST(ConcaveNgons, RandomCombsAndStarsAreTiledWithoutOverlap) {
+  // Combs with teeth up and down (no point sees every tip: ear clipping) and
+  // stars with random radii round the origin (the origin is in the kernel).
+  std::uint32_t state = 12345;
+  auto random = [&] {  // a fixed LCG: the same polygons everywhere
+    state = state * 1664525u + 1013904223u;
+    return double(state >> 8) / double(1u << 24);
+  };
+  std::map<PolygonTriangulation::Method, int> methods;
+  for (int round = 0; round < 200; ++round) {
+    Outline outline;
+    const int teeth = 2 + round % 7;
+    if (round % 2 == 0) {
+      for (int i = 0; i <= teeth; ++i) outline.push_back({2.0 * i, -1.0 - 3.0 * random()});
+      for (int i = teeth; i >= 0; --i) outline.push_back({2.0 * i + 1.0, 1.0 + 3.0 * random()});
+      // Make the outline a comb: every tooth is a spike between two bases.
+      Outline comb;
+      for (int i = 0; i <= teeth; ++i) {
+        comb.push_back({2.0 * i, -0.5});
+        comb.push_back(outline[i]);
+        comb.push_back({2.0 * i + 1.0, -0.5});
+      }
+      for (int i = teeth; i >= 0; --i) {
+        comb.push_back({2.0 * i + 1.0, 0.5});
+        comb.push_back(outline[std::size_t(2 * teeth + 1 - i)]);
+        comb.push_back({2.0 * i, 0.5});
+      }
+      outline = comb;
+    } else {
+      const int n = 5 + 3 * teeth;
+      for (int i = 0; i < n; ++i) {
+        const double angle = 2.0 * 3.14159265358979 * (i + 0.8 * random()) / n;
+        const double radius = 0.2 + 3.0 * random();
+        outline.push_back({radius * std::cos(angle), radius * std::sin(angle)});
+      }
+    }
+    const std::string what = "round " + std::to_string(round);
+    expect_tiles(surface_of(polygon_obj(outline), SmoothingMode::Flat, 1), outline, what);
+    ++methods[triangulate_polygon(parse_obj(polygon_obj(outline), "r.obj").mesh, 0).method];
+  }
+  using Method = PolygonTriangulation::Method;
+  EXPECT_EQ(methods[Method::Ears], 100) << "every comb is ear-clipped";
+  EXPECT_GT(methods[Method::KernelFan], 30) << "stars whose centroid falls outside the kernel";
+  EXPECT_EQ(methods[Method::FallbackFan], 0);
 }
 
 // FNV-1a of an OBJ without its comment line.
