@@ -55,9 +55,9 @@ struct PolygonTriangulation {
 // like the face and go round once, else a fan from the centroid of the
 // kernel (the region that sees every corner: the intersection of the edges'
 // inner half-planes) where that is not empty, else ear clipping. A fan's hub
-// keeps the centroid's height above that plane, so non-planar faces get a hub
-// among their corners. Faces whose outline crosses itself in that plane fall
-// back to the centroid fan.
+// lies in that plane, so a non-planar face gets a hub among its corners.
+// Faces whose outline crosses itself in that plane (or concave ones past
+// kMaxEarClippedCorners) fall back to the centroid fan.
 PolygonTriangulation triangulate_polygon(const PolyMesh& mesh, std::size_t face);
 
 }  // namespace smoothrt
