@@ -57,7 +57,7 @@ void add_conform_command(CLI::App& app) {
                 "p99.9", "over_tol", "depth_rel", "normal", "result");
     bool all_passed = true;
     for (const std::string& input : args->inputs) {
-      const SceneDesc desc = load_scene_input(input);
+      const SceneDesc desc = load_scene_input(input, args->quiet);
       SceneStats stats;
       const PackedScene scene = build_scene(desc, args->scene.overrides(false), stats);
       const TraceResult on_gpu = gpu->trace(scene, {});

@@ -54,7 +54,7 @@ void add_render_command(CLI::App& app) {
     std::unique_ptr<TraceBackend> backend =
         create_backend(args->backend, args->device, args->quiet);
 
-    const SceneDesc desc = load_scene_input(args->input);
+    const SceneDesc desc = load_scene_input(args->input, args->quiet);
     SceneStats stats;
     SceneOverrides overrides = args->scene.overrides(aov != Aov::Color);
     overrides.overlay = overlay;

@@ -1,5 +1,8 @@
 #include "cli/scene_input.h"
 
+#include <chrono>
+
+#include "cli/progress.h"
 #include "scene/scene_parser.h"
 #include "util/errors.h"
 
@@ -13,11 +16,23 @@ bool has_extension(const std::string& path, const std::string& ext) {
   return tail == ext;
 }
 
+// Parsing is linear but a scene of a million lights still takes seconds: a
+// progress line then, and none for the usual file that parses at once.
+SceneDesc load_scene_file_showing_progress(const std::string& path, bool quiet) {
+  constexpr std::chrono::milliseconds kQuietFor(500);
+  ProgressBar bar("loading " + path, quiet);
+  if (!bar.enabled()) return load_scene_file(path);
+  const auto start = std::chrono::steady_clock::now();
+  return load_scene_file(path, [&](double fraction) {
+    if (std::chrono::steady_clock::now() - start >= kQuietFor) bar.update(fraction);
+  });
+}
+
 }  // namespace
 
-SceneDesc load_scene_input(const std::string& input) {
+SceneDesc load_scene_input(const std::string& input, bool quiet) {
   if (input.empty()) return embedded_demo_scene();
-  if (has_extension(input, ".json")) return load_scene_file(input);
+  if (has_extension(input, ".json")) return load_scene_file_showing_progress(input, quiet);
   if (has_extension(input, ".obj")) return default_scene_for_mesh(input);
   throw InputError(input, 0, "unknown input type: expected a scene (.json) or a mesh (.obj)");
 }

@@ -12,8 +12,9 @@
 namespace smoothrt::cli {
 
 // A .json scene file, a bare .obj mesh (the default scene), or nothing: the
-// embedded demo scene.
-SceneDesc load_scene_input(const std::string& input);
+// embedded demo scene. A scene file that takes long to parse shows a progress
+// line on stderr when it is a terminal, unless `quiet`.
+SceneDesc load_scene_input(const std::string& input, bool quiet = false);
 
 // --width --height --spp --level --smoothing --normal-weighting --no-weld
 struct SceneCliOptions {

@@ -1,259 +1,28 @@
-// JSON syntax is nlohmann-json's; this file adds what it does not do: a line
-// number for every error (not only syntax errors), a nesting limit, rejection
-// of duplicate keys, and the schema of scenes/README-scene-format.md.
+// The schema of scenes/README-scene-format.md, read from the tree that
+// json_document.h parses; json_locations.h finds the line of a failing value.
 #include "scene/scene_parser.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <sstream>
 #include <string_view>
 #include <unordered_map>
-#include <unordered_set>
 #include <utility>
-#include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
-#include <nlohmann/json.hpp>
 
+#include "scene/json_document.h"
+#include "scene/json_locations.h"
 #include "util/errors.h"
 #include "util/input_file.h"
 
 namespace smoothrt {
 namespace {
 
-// ordered_json keeps members in file order, so user materials get indices in
-// the order they are written and the first bad key in the file is the one
-// reported.
-using Json = nlohmann::ordered_json;
-
-// ---------------------------------------------------------------------------
-// Pre-scan of the raw text
-//
-// nlohmann 3.11's parser and destructor are iterative (a 10^6-deep array parses
-// without trouble), but copying, dump() and comparison recurse, and a scene is
-// never more than 5 deep; so deep documents are refused before parsing. The
-// same pass records the line where each value starts, in document order, which
-// is the order the parse callback below sees them in: that is how errors found
-// after the parse get a line number.
-
-struct TextIndex {
-  std::vector<std::uint32_t> value_lines;  // line of each value's first byte
-  std::uint32_t overflow_line = 0;         // first number too large for a double
-  std::string overflow_token;
-};
-
-bool is_literal_char(char c) {
-  return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '+' ||
-         c == '-' || c == '.';
-}
-
-TextIndex scan_text(const std::string& text, const std::string& path) {
-  struct Container {
-    bool is_object;
-    bool expect_key;
-  };
-  TextIndex index;
-  std::vector<Container> open;
-  std::uint32_t line = 1;
-  const std::size_t n = text.size();
-  std::size_t i = 0;
-  while (i < n) {
-    const char c = text[i];
-    if (c == '\n') {
-      ++line;
-      ++i;
-    } else if (c == '"') {
-      // Skip the string; it is a value unless it is an object's key.
-      if (open.empty() || !open.back().is_object || !open.back().expect_key)
-        index.value_lines.push_back(line);
-      for (++i; i < n && text[i] != '"'; ++i) {
-        if (text[i] == '\\' && i + 1 < n) ++i;
-        if (text[i] == '\n') ++line;
-      }
-      ++i;
-    } else if (c == '{' || c == '[') {
-      index.value_lines.push_back(line);
-      if (open.size() >= static_cast<std::size_t>(kMaxSceneNesting))
-        throw InputError(path, line,
-                         "arrays and objects nested deeper than " +
-                             std::to_string(kMaxSceneNesting) + " levels");
-      open.push_back({c == '{', c == '{'});
-      ++i;
-    } else if (c == '}' || c == ']') {
-      if (!open.empty()) open.pop_back();
-      ++i;
-    } else if (c == ',' || c == ':') {
-      if (!open.empty() && open.back().is_object) open.back().expect_key = (c == ',');
-      ++i;
-    } else if (c == '-' || (c >= '0' && c <= '9') || c == 't' || c == 'f' || c == 'n') {
-      // A number or true/false/null.
-      index.value_lines.push_back(line);
-      std::size_t end = i;
-      while (end < n && is_literal_char(text[end])) ++end;
-      if (c != 't' && c != 'f' && c != 'n' && index.overflow_line == 0) {
-        std::string token = text.substr(i, end - i);
-        if (!std::isfinite(std::strtod(token.c_str(), nullptr))) {
-          index.overflow_line = line;
-          index.overflow_token = std::move(token);
-        }
-      }
-      i = end;
-    } else {
-      ++i;
-    }
-  }
-  return index;
-}
-
-// ---------------------------------------------------------------------------
-// Parse with a callback that names every value by its JSON pointer
-
-// RFC 6901: "~" is written "~0" and "/" is written "~1".
-std::string escape_key(const std::string& key) {
-  std::string out;
-  out.reserve(key.size());
-  for (char c : key) {
-    if (c == '~')
-      out += "~0";
-    else if (c == '/')
-      out += "~1";
-    else
-      out += c;
-  }
-  return out;
-}
-
-// Follows the parse event by event, maps each value's JSON pointer to the line
-// the pre-scan found for it, and rejects duplicate keys (nlohmann keeps the
-// last one silently).
-class PointerTracker {
- public:
-  PointerTracker(const std::string& path, const std::vector<std::uint32_t>& value_lines)
-      : path_(path), value_lines_(value_lines) {}
-
-  bool on_event(Json::parse_event_t event, const Json& parsed) {
-    switch (event) {
-      case Json::parse_event_t::object_start:
-      case Json::parse_event_t::array_start: {
-        std::size_t parent_length = pointer_.size();
-        pointer_ = value_started();
-        frames_.push_back({event == Json::parse_event_t::array_start, 0, {}, {}, parent_length});
-        break;
-      }
-      case Json::parse_event_t::object_end:
-      case Json::parse_event_t::array_end:
-        pointer_.resize(frames_.back().parent_length);
-        frames_.pop_back();
-        break;
-      case Json::parse_event_t::key: {
-        Frame& frame = frames_.back();
-        frame.key = parsed.get<std::string>();
-        if (!frame.seen.insert(frame.key).second) {
-          std::uint32_t line = ordinal_ < value_lines_.size() ? value_lines_[ordinal_] : 0;
-          throw InputError(
-              path_, line,
-              pointer_ + "/" + escape_key(frame.key) + ": duplicate key '" + frame.key + "'");
-        }
-        break;
-      }
-      case Json::parse_event_t::value: value_started(); break;
-    }
-    return true;
-  }
-
-  // The line of every value, or nothing if the pre-scan and the parser did not
-  // count the same values (then no line is better than a wrong one).
-  std::unordered_map<std::string, std::uint32_t> take_lines() {
-    if (ordinal_ != value_lines_.size()) lines_.clear();
-    return std::move(lines_);
-  }
-
- private:
-  struct Frame {
-    bool is_array;
-    std::size_t next_index;
-    std::string key;
-    std::unordered_set<std::string> seen;
-    std::size_t parent_length;  // of pointer_, restored when the frame closes
-  };
-
-  // Names the value that starts now and records its line.
-  std::string value_started() {
-    std::string pointer;
-    if (!frames_.empty()) {
-      Frame& frame = frames_.back();
-      pointer = pointer_ + "/" +
-                (frame.is_array ? std::to_string(frame.next_index++) : escape_key(frame.key));
-    }
-    if (ordinal_ < value_lines_.size()) lines_.emplace(pointer, value_lines_[ordinal_]);
-    ++ordinal_;
-    return pointer;
-  }
-
-  const std::string& path_;
-  const std::vector<std::uint32_t>& value_lines_;
-  std::size_t ordinal_ = 0;
-  std::string pointer_;
-  std::vector<Frame> frames_;
-  std::unordered_map<std::string, std::uint32_t> lines_;
-};
-
-// nlohmann's message without its "[json.exception...] parse error at line L,
-// column C: " prefix, which we state our own way.
-std::string strip_nlohmann_prefix(const std::string& what) {
-  std::size_t column = what.find("column ");
-  if (column == std::string::npos) return what;
-  std::size_t colon = what.find(": ", column);
-  return colon == std::string::npos ? what : what.substr(colon + 2);
-}
-
-struct ParsedText {
-  Json root;
-  std::unordered_map<std::string, std::uint32_t> lines;
-};
-
-ParsedText parse_json(const std::string& text, const std::string& path) {
-  TextIndex index = scan_text(text, path);
-  PointerTracker tracker(path, index.value_lines);
-  Json::parser_callback_t callback = [&tracker](int, Json::parse_event_t event, Json& parsed) {
-    return tracker.on_event(event, parsed);
-  };
-  ParsedText parsed;
-  try {
-    parsed.root = Json::parse(text, callback);
-  } catch (const Json::parse_error& e) {
-    // e.byte counts the characters read, so the offending one is at byte - 1.
-    std::size_t at = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    auto line = static_cast<std::size_t>(
-        1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
-    std::size_t last_newline = at == 0 ? std::string::npos : text.rfind('\n', at - 1);
-    std::size_t line_start = last_newline == std::string::npos ? 0 : last_newline + 1;
-    throw InputError(path, line,
-                     "invalid JSON (column " + std::to_string(at - line_start + 1) +
-                         "): " + strip_nlohmann_prefix(e.what()));
-  } catch (const Json::out_of_range&) {
-    // The only out_of_range of a parse is 406, a number that overflows a double.
-    throw InputError(
-        path, index.overflow_line,
-        "the number " +
-            (index.overflow_token.empty() ? std::string("") : index.overflow_token + " ") +
-            "is too large");
-  } catch (const Json::exception& e) {
-    throw InputError(path, 0, std::string("invalid JSON: ") + e.what());
-  }
-  parsed.lines = tracker.take_lines();
-  return parsed;
-}
-
-// ---------------------------------------------------------------------------
-// Schema
+using Json = SceneJson;
 
 std::string describe(const Json& value) {
   switch (value.type()) {
@@ -293,44 +62,38 @@ MaterialDesc builtin_floor_material() {
 
 class SceneReader {
  public:
-  SceneReader(const std::string& path, std::unordered_map<std::string, std::uint32_t> lines)
-      : path_(path), lines_(std::move(lines)) {}
+  SceneReader(const std::string& path, std::string_view text, const Json& root)
+      : path_(path), text_(text), root_(root) {}
 
-  SceneDesc read(const Json& root) {
-    expect_object(root, "");
-    check_keys(root, "",
+  SceneDesc read() {
+    const Json& root = root_;
+    const JsonPointer top;
+    expect_object(root, top);
+    check_keys(root, top,
                {"camera", "image", "background", "ambient", "max_bounces", "materials", "objects",
                 "lights", "floor"});
     scene_.source = path_;
     material_index_.emplace(scene_.materials[0].name, 0);
-    if (const Json* v = find(root, "camera")) scene_.camera = read_camera(*v, "/camera");
-    if (const Json* v = find(root, "image")) scene_.image = read_image(*v, "/image");
-    if (const Json* v = find(root, "background")) scene_.background = color(*v, "/background");
-    if (const Json* v = find(root, "ambient")) scene_.ambient = color(*v, "/ambient");
+    if (const Json* v = find(root, "camera")) scene_.camera = read_camera(*v, top / "camera");
+    if (const Json* v = find(root, "image")) scene_.image = read_image(*v, top / "image");
+    if (const Json* v = find(root, "background")) scene_.background = color(*v, top / "background");
+    if (const Json* v = find(root, "ambient")) scene_.ambient = color(*v, top / "ambient");
     if (const Json* v = find(root, "max_bounces"))
-      scene_.max_bounces = integer(*v, "/max_bounces", 0, kMaxBounces);
-    if (const Json* v = find(root, "materials")) read_materials(*v, "/materials");
-    read_objects(require(root, "", "objects"), "/objects");
-    if (const Json* v = find(root, "lights")) read_lights(*v, "/lights");
-    if (const Json* v = find(root, "floor")) scene_.floor = read_floor(*v, "/floor");
+      scene_.max_bounces = integer(*v, top / "max_bounces", 0, kMaxBounces);
+    if (const Json* v = find(root, "materials")) read_materials(*v, top / "materials");
+    read_objects(require(root, top, "objects"), top / "objects");
+    if (const Json* v = find(root, "lights")) read_lights(*v, top / "lights");
+    if (const Json* v = find(root, "floor")) scene_.floor = read_floor(*v, top / "floor");
     return std::move(scene_);
   }
 
  private:
   // --- messages and generic checks ---
 
-  // A value that is not in the file (a default found wrong) takes the line of
-  // the nearest enclosing value that is.
-  [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
-    std::size_t line = 0;
-    for (std::string p = pointer;; p.resize(p.rfind('/'))) {
-      if (auto it = lines_.find(p); it != lines_.end()) {
-        line = it->second;
-        break;
-      }
-      if (p.empty()) break;
-    }
-    throw InputError(path_, line, (pointer.empty() ? "top level" : pointer) + ": " + what);
+  [[noreturn]] void fail(const JsonPointer& where, const std::string& what) const {
+    const std::string pointer = where.str();
+    throw InputError(path_, line_of_pointer(root_, text_, pointer),
+                     (pointer.empty() ? "top level" : pointer) + ": " + what);
   }
 
   static const Json* find(const Json& object, const char* key) {
@@ -338,43 +101,43 @@ class SceneReader {
     return it == object.end() ? nullptr : &*it;
   }
 
-  const Json& require(const Json& object, const std::string& pointer, const char* key) const {
+  const Json& require(const Json& object, const JsonPointer& pointer, const char* key) const {
     const Json* v = find(object, key);
     if (!v) fail(pointer, std::string("missing required key '") + key + "'");
     return *v;
   }
 
-  void expect_object(const Json& value, const std::string& pointer) const {
+  void expect_object(const Json& value, const JsonPointer& pointer) const {
     if (!value.is_object()) fail(pointer, "expected an object, got " + describe(value));
   }
 
-  void check_keys(const Json& object, const std::string& pointer,
+  void check_keys(const Json& object, const JsonPointer& pointer,
                   std::initializer_list<std::string_view> allowed) const {
     for (auto it = object.begin(); it != object.end(); ++it) {
       if (std::find(allowed.begin(), allowed.end(), it.key()) != allowed.end()) continue;
       std::string expected;
       for (std::string_view key : allowed)
         expected += (expected.empty() ? "" : ", ") + std::string(key);
-      fail(pointer + "/" + escape_key(it.key()),
+      fail(pointer / it.key(),
            "unknown key '" + it.key() + "' (expected one of: " + expected + ")");
     }
   }
 
   // --- scalars and vectors ---
 
-  std::string string(const Json& value, const std::string& pointer) const {
+  std::string string(const Json& value, const JsonPointer& pointer) const {
     if (!value.is_string()) fail(pointer, "expected a string, got " + describe(value));
     return value.get<std::string>();
   }
 
-  bool boolean(const Json& value, const std::string& pointer) const {
+  bool boolean(const Json& value, const JsonPointer& pointer) const {
     if (!value.is_boolean()) fail(pointer, "expected true or false, got " + describe(value));
     return value.get<bool>();
   }
 
   // A finite number that fits a float (JSON numbers are finite once parsed,
   // but 1e300 is not a float).
-  float real(const Json& value, const std::string& pointer) const {
+  float real(const Json& value, const JsonPointer& pointer) const {
     if (!value.is_number()) fail(pointer, "expected a number, got " + describe(value));
     double d = value.get<double>();
     if (!(std::fabs(d) <= static_cast<double>(std::numeric_limits<float>::max())))
@@ -383,9 +146,9 @@ class SceneReader {
   }
 
   // An integer in [lo, hi]; a number with a zero fraction (8.0) counts.
-  std::uint32_t integer(const Json& value, const std::string& pointer, std::uint32_t lo,
+  std::uint32_t integer(const Json& value, const JsonPointer& pointer, std::uint32_t lo,
                         std::uint32_t hi) const {
-    std::string range = " in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    auto range = [&] { return " in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]"; };
     if (!value.is_number()) fail(pointer, "expected an integer, got " + describe(value));
     bool in_range;
     if (value.is_number_unsigned()) {
@@ -397,31 +160,31 @@ class SceneReader {
     } else {
       double d = value.get<double>();
       if (d != std::floor(d))
-        fail(pointer, "expected an integer" + range + ", got " + value.dump());
+        fail(pointer, "expected an integer" + range() + ", got " + value.dump());
       in_range = d >= lo && d <= hi;
     }
-    if (!in_range) fail(pointer, "must be an integer" + range + ", got " + value.dump());
+    if (!in_range) fail(pointer, "must be an integer" + range() + ", got " + value.dump());
     return static_cast<std::uint32_t>(value.get<double>());
   }
 
-  glm::vec3 vec3(const Json& value, const std::string& pointer) const {
+  glm::vec3 vec3(const Json& value, const JsonPointer& pointer) const {
     if (!value.is_array()) fail(pointer, "expected an array of 3 numbers, got " + describe(value));
     if (value.size() != 3) fail(pointer, "expected 3 numbers, got " + std::to_string(value.size()));
     glm::vec3 v;
-    for (int i = 0; i < 3; ++i) v[i] = real(value[i], pointer + "/" + std::to_string(i));
+    for (int i = 0; i < 3; ++i) v[i] = real(value[i], pointer / i);
     return v;
   }
 
-  glm::vec3 color(const Json& value, const std::string& pointer) const {
+  glm::vec3 color(const Json& value, const JsonPointer& pointer) const {
     glm::vec3 c = vec3(value, pointer);
     for (int i = 0; i < 3; ++i)
       if (c[i] < 0.0f)
-        fail(pointer + "/" + std::to_string(i),
+        fail(pointer / i,
              "colour components must not be negative, got " + value[i].dump());
     return c;
   }
 
-  glm::vec3 direction(const Json& value, const std::string& pointer, const char* what) const {
+  glm::vec3 direction(const Json& value, const JsonPointer& pointer, const char* what) const {
     glm::vec3 unit;
     if (!normalise(vec3(value, pointer), unit))
       fail(pointer, std::string(what) + " must be a non-zero vector of reasonable length");
@@ -430,48 +193,48 @@ class SceneReader {
 
   // --- sections ---
 
-  CameraDesc read_camera(const Json& value, const std::string& p) const {
+  CameraDesc read_camera(const Json& value, const JsonPointer& p) const {
     expect_object(value, p);
     check_keys(value, p, {"eye", "target", "up", "vfov"});
     CameraDesc camera;
-    camera.eye = vec3(require(value, p, "eye"), p + "/eye");
-    camera.target = vec3(require(value, p, "target"), p + "/target");
-    if (const Json* v = find(value, "up")) camera.up = vec3(*v, p + "/up");
+    camera.eye = vec3(require(value, p, "eye"), p / "eye");
+    camera.target = vec3(require(value, p, "target"), p / "target");
+    if (const Json* v = find(value, "up")) camera.up = vec3(*v, p / "up");
     if (const Json* v = find(value, "vfov")) {
-      camera.vfov_degrees = real(*v, p + "/vfov");
+      camera.vfov_degrees = real(*v, p / "vfov");
       if (!(camera.vfov_degrees > 0.0f && camera.vfov_degrees < 180.0f))
-        fail(p + "/vfov", "must be between 0 and 180 degrees (both excluded), got " + v->dump());
+        fail(p / "vfov", "must be between 0 and 180 degrees (both excluded), got " + v->dump());
     }
     glm::vec3 forward;
     if (!normalise(camera.target - camera.eye, forward))
-      fail(p + "/target", "must be a different point from eye");
+      fail(p / "target", "must be a different point from eye");
     glm::vec3 up;
-    if (!normalise(camera.up, up)) fail(p + "/up", "must be a non-zero vector");
+    if (!normalise(camera.up, up)) fail(p / "up", "must be a non-zero vector");
     // sin of the angle between them: below this the camera's right vector,
     // normalize(cross(forward, up)), is mostly rounding error.
     if (glm::length(glm::cross(forward, up)) < 1e-4f)
-      fail(p + "/up", "up " + format(camera.up) +
+      fail(p / "up", "up " + format(camera.up) +
                           " is parallel to the view direction (target - eye); give another up");
     return camera;
   }
 
-  ImageDesc read_image(const Json& value, const std::string& p) const {
+  ImageDesc read_image(const Json& value, const JsonPointer& p) const {
     expect_object(value, p);
     check_keys(value, p, {"width", "height", "spp"});
     ImageDesc image;
     if (const Json* v = find(value, "width"))
-      image.width = integer(*v, p + "/width", 1, kMaxImageSide);
+      image.width = integer(*v, p / "width", 1, kMaxImageSide);
     if (const Json* v = find(value, "height"))
-      image.height = integer(*v, p + "/height", 1, kMaxImageSide);
-    if (const Json* v = find(value, "spp")) image.spp = integer(*v, p + "/spp", 1, kMaxSpp);
+      image.height = integer(*v, p / "height", 1, kMaxImageSide);
+    if (const Json* v = find(value, "spp")) image.spp = integer(*v, p / "spp", 1, kMaxSpp);
     return image;
   }
 
-  void read_materials(const Json& value, const std::string& p) {
+  void read_materials(const Json& value, const JsonPointer& p) {
     expect_object(value, p);
     for (auto it = value.begin(); it != value.end(); ++it) {
       const std::string& name = it.key();
-      std::string mp = p + "/" + escape_key(name);
+      const JsonPointer mp = p / name;
       if (name.empty()) fail(mp, "a material needs a non-empty name");
       MaterialDesc material = read_material(it.value(), mp, name);
       if (name == scene_.materials[0].name) {
@@ -483,37 +246,37 @@ class SceneReader {
     }
   }
 
-  MaterialDesc read_material(const Json& value, const std::string& p,
+  MaterialDesc read_material(const Json& value, const JsonPointer& p,
                              const std::string& name) const {
     expect_object(value, p);
     check_keys(value, p, {"diffuse", "specular", "exponent", "mirror", "checker"});
     MaterialDesc m;
     m.name = name;
-    if (const Json* v = find(value, "diffuse")) m.diffuse = color(*v, p + "/diffuse");
-    if (const Json* v = find(value, "specular")) m.specular = color(*v, p + "/specular");
+    if (const Json* v = find(value, "diffuse")) m.diffuse = color(*v, p / "diffuse");
+    if (const Json* v = find(value, "specular")) m.specular = color(*v, p / "specular");
     if (const Json* v = find(value, "exponent"))
-      m.exponent = integer(*v, p + "/exponent", 0, kMaxExponent);
+      m.exponent = integer(*v, p / "exponent", 0, kMaxExponent);
     if (const Json* v = find(value, "mirror")) {
-      m.mirror = real(*v, p + "/mirror");
+      m.mirror = real(*v, p / "mirror");
       if (!(m.mirror >= 0.0f && m.mirror <= 1.0f))
-        fail(p + "/mirror", "must be in [0, 1], got " + v->dump());
+        fail(p / "mirror", "must be in [0, 1], got " + v->dump());
     }
     if (const Json* v = find(value, "checker")) {
-      std::string cp = p + "/checker";
+      const JsonPointer cp = p / "checker";
       expect_object(*v, cp);
       check_keys(*v, cp, {"color", "scale"});
       m.checker_scale = 1.0f;
-      if (const Json* c = find(*v, "color")) m.checker_color = color(*c, cp + "/color");
+      if (const Json* c = find(*v, "color")) m.checker_color = color(*c, cp / "color");
       if (const Json* s = find(*v, "scale")) {
-        m.checker_scale = real(*s, cp + "/scale");
+        m.checker_scale = real(*s, cp / "scale");
         if (!(m.checker_scale > 0.0f))
-          fail(cp + "/scale", "must be greater than 0, got " + s->dump());
+          fail(cp / "scale", "must be greater than 0, got " + s->dump());
       }
     }
     return m;
   }
 
-  std::uint32_t material(const Json& value, const std::string& p) {
+  std::uint32_t material(const Json& value, const JsonPointer& p) {
     std::string name = string(value, p);
     if (auto it = material_index_.find(name); it != material_index_.end()) return it->second;
     if (name == kFloorMaterialName) {
@@ -527,36 +290,36 @@ class SceneReader {
     fail(p, "unknown material '" + name + "' (defined: " + known + ")");
   }
 
-  void read_objects(const Json& value, const std::string& p) {
+  void read_objects(const Json& value, const JsonPointer& p) {
     if (!value.is_array()) fail(p, "expected an array, got " + describe(value));
     for (std::size_t i = 0; i < value.size(); ++i)
-      scene_.objects.push_back(read_object(value[i], p + "/" + std::to_string(i)));
+      scene_.objects.push_back(read_object(value[i], p / i));
   }
 
-  ObjectDesc read_object(const Json& value, const std::string& p) {
+  ObjectDesc read_object(const Json& value, const JsonPointer& p) {
     expect_object(value, p);
     check_keys(value, p, {"mesh", "smoothing", "level", "material", "weld", "transform"});
     ObjectDesc object;
-    object.mesh_path = mesh_path(require(value, p, "mesh"), p + "/mesh");
+    object.mesh_path = mesh_path(require(value, p, "mesh"), p / "mesh");
     if (const Json* v = find(value, "smoothing")) {
-      std::string name = string(*v, p + "/smoothing");
+      std::string name = string(*v, p / "smoothing");
       object.smoothing = parse_smoothing_mode(name);
       if (!object.smoothing)
-        fail(p + "/smoothing",
+        fail(p / "smoothing",
              "unknown smoothing mode '" + name + "' (expected flat, bezier, pn or auto)");
     }
     if (const Json* v = find(value, "level"))
-      object.level = integer(*v, p + "/level", 1, kMaxLevel);
-    if (const Json* v = find(value, "material")) object.material = material(*v, p + "/material");
-    if (const Json* v = find(value, "weld")) object.weld = boolean(*v, p + "/weld");
+      object.level = integer(*v, p / "level", 1, kMaxLevel);
+    if (const Json* v = find(value, "material")) object.material = material(*v, p / "material");
+    if (const Json* v = find(value, "weld")) object.weld = boolean(*v, p / "weld");
     if (const Json* v = find(value, "transform"))
-      object.transform = transform(*v, p + "/transform");
+      object.transform = transform(*v, p / "transform");
     return object;
   }
 
   // Relative paths are relative to the scene file's folder. The file itself
   // is opened (and its absence reported) when the mesh is loaded.
-  std::string mesh_path(const Json& value, const std::string& p) const {
+  std::string mesh_path(const Json& value, const JsonPointer& p) const {
     std::string mesh = string(value, p);
     if (mesh.empty()) fail(p, "must be a non-empty path");
     if (mesh.find('\0') != std::string::npos) fail(p, "must not contain a NUL character");
@@ -566,23 +329,23 @@ class SceneReader {
   }
 
   // Object to world: scale, then rotate, then translate (M = T * R * S).
-  glm::mat4 transform(const Json& value, const std::string& p) const {
+  glm::mat4 transform(const Json& value, const JsonPointer& p) const {
     expect_object(value, p);
     check_keys(value, p, {"translate", "rotate", "scale"});
     glm::mat4 identity(1.0f);
     glm::mat4 t = identity, r = identity, s = identity;
     if (const Json* v = find(value, "translate"))
-      t = glm::translate(identity, vec3(*v, p + "/translate"));
+      t = glm::translate(identity, vec3(*v, p / "translate"));
     if (const Json* v = find(value, "rotate")) {
-      std::string rp = p + "/rotate";
+      const JsonPointer rp = p / "rotate";
       expect_object(*v, rp);
       check_keys(*v, rp, {"axis", "degrees"});
-      glm::vec3 axis = direction(require(*v, rp, "axis"), rp + "/axis", "axis");
-      float degrees = real(require(*v, rp, "degrees"), rp + "/degrees");
+      glm::vec3 axis = direction(require(*v, rp, "axis"), rp / "axis", "axis");
+      float degrees = real(require(*v, rp, "degrees"), rp / "degrees");
       r = glm::rotate(identity, glm::radians(degrees), axis);
     }
     if (const Json* v = find(value, "scale")) {
-      std::string sp = p + "/scale";
+      const JsonPointer sp = p / "scale";
       glm::vec3 factors;
       if (v->is_number()) {
         factors = glm::vec3(real(*v, sp));
@@ -592,73 +355,75 @@ class SceneReader {
           fail(sp, "expected a number or an array of 3 numbers, got " + describe(*v));
         factors = vec3(*v, sp);
         for (int i = 0; i < 3; ++i)
-          if (factors[i] == 0.0f) fail(sp + "/" + std::to_string(i), "must not be zero");
+          if (factors[i] == 0.0f) fail(sp / i, "must not be zero");
       }
       s = glm::scale(identity, factors);
     }
     return t * r * s;
   }
 
-  void read_lights(const Json& value, const std::string& p) {
+  void read_lights(const Json& value, const JsonPointer& p) {
     if (!value.is_array()) fail(p, "expected an array, got " + describe(value));
     for (std::size_t i = 0; i < value.size(); ++i)
-      scene_.lights.push_back(read_light(value[i], p + "/" + std::to_string(i)));
+      scene_.lights.push_back(read_light(value[i], p / i));
   }
 
-  LightDesc read_light(const Json& value, const std::string& p) const {
+  LightDesc read_light(const Json& value, const JsonPointer& p) const {
     expect_object(value, p);
-    std::string type = string(require(value, p, "type"), p + "/type");
+    std::string type = string(require(value, p, "type"), p / "type");
     LightDesc light;
     if (type == "point") {
       check_keys(value, p, {"type", "position", "color", "intensity"});
       light.type = LightDesc::Type::Point;
-      light.position = vec3(require(value, p, "position"), p + "/position");
+      light.position = vec3(require(value, p, "position"), p / "position");
     } else if (type == "directional") {
       check_keys(value, p, {"type", "direction", "color", "intensity"});
       light.type = LightDesc::Type::Directional;
-      light.direction = direction(require(value, p, "direction"), p + "/direction", "direction");
+      light.direction = direction(require(value, p, "direction"), p / "direction", "direction");
     } else {
-      fail(p + "/type", "unknown light type '" + type + "' (expected point or directional)");
+      fail(p / "type", "unknown light type '" + type + "' (expected point or directional)");
     }
-    if (const Json* v = find(value, "color")) light.color = color(*v, p + "/color");
+    if (const Json* v = find(value, "color")) light.color = color(*v, p / "color");
     if (const Json* v = find(value, "intensity")) {
-      light.intensity = real(*v, p + "/intensity");
-      if (light.intensity < 0.0f) fail(p + "/intensity", "must not be negative, got " + v->dump());
+      light.intensity = real(*v, p / "intensity");
+      if (light.intensity < 0.0f) fail(p / "intensity", "must not be negative, got " + v->dump());
     }
     return light;
   }
 
-  FloorDesc read_floor(const Json& value, const std::string& p) {
+  FloorDesc read_floor(const Json& value, const JsonPointer& p) {
     expect_object(value, p);
     check_keys(value, p, {"height", "size", "material"});
     FloorDesc floor;
-    if (const Json* v = find(value, "height")) floor.height = real(*v, p + "/height");
+    if (const Json* v = find(value, "height")) floor.height = real(*v, p / "height");
     if (const Json* v = find(value, "size")) {
-      floor.size = real(*v, p + "/size");
-      if (!(floor.size > 0.0f)) fail(p + "/size", "must be greater than 0, got " + v->dump());
+      floor.size = real(*v, p / "size");
+      if (!(floor.size > 0.0f)) fail(p / "size", "must be greater than 0, got " + v->dump());
     }
     if (const Json* v = find(value, "material"))
-      floor.material = material(*v, p + "/material");
+      floor.material = material(*v, p / "material");
     else
-      floor.material = material(Json(kFloorMaterialName), p + "/material");
+      floor.material = material(Json(kFloorMaterialName), p / "material");
     return floor;
   }
 
   const std::string& path_;
-  std::unordered_map<std::string, std::uint32_t> lines_;  // JSON pointer -> line
+  std::string_view text_;  // what root_ was parsed from
+  const Json& root_;
   SceneDesc scene_;
   std::unordered_map<std::string, std::uint32_t> material_index_;
 };
 
 }  // namespace
 
-SceneDesc parse_scene(const std::string& text, const std::string& path) {
-  ParsedText parsed = parse_json(text, path);
-  return SceneReader(path, std::move(parsed.lines)).read(parsed.root);
+SceneDesc parse_scene(const std::string& text, const std::string& path,
+                      const std::function<void(double)>& progress) {
+  const Json root = parse_json_document(text, path, kMaxSceneNesting, progress);
+  return SceneReader(path, text, root).read();
 }
 
-SceneDesc load_scene_file(const std::string& path) {
-  return parse_scene(read_input_file(path), path);
+SceneDesc load_scene_file(const std::string& path, const std::function<void(double)>& progress) {
+  return parse_scene(read_input_file(path), path, progress);
 }
 
 }  // namespace smoothrt

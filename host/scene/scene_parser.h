@@ -2,14 +2,15 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "scene/scene_desc.h"
 
 namespace smoothrt {
 
-// Documents nested deeper than this are rejected before parsing; a valid
-// scene is at most 5 deep.
+// Documents nested deeper than this are rejected as the parser meets the
+// first bracket too deep; a valid scene is at most 5 deep.
 inline constexpr int kMaxSceneNesting = 64;
 
 // The ranges a scene file may ask for (the command line uses the same).
@@ -26,14 +27,17 @@ inline constexpr const char* kFloorMaterialName = "floor_checker";
 // Reads and validates the scene file at `path`. Throws InputError (exit
 // code 2) for a missing, unreadable or non-regular file and for everything
 // parse_scene rejects. The meshes are not opened here.
-SceneDesc load_scene_file(const std::string& path);
+SceneDesc load_scene_file(const std::string& path,
+                          const std::function<void(double)>& progress = {});
 
 // The same, from text already in memory. `path` names the file in messages
 // and its folder is the one mesh paths are resolved against. Every error is an
 // InputError "PATH:LINE: /json/pointer: what is wrong" (the line is left out
 // where none is known): JSON syntax, nesting deeper than kMaxSceneNesting,
 // duplicate or unknown keys, missing required keys, wrong types, values out of
-// range, unknown material or smoothing names.
-SceneDesc parse_scene(const std::string& text, const std::string& path);
+// range, unknown material or smoothing names. Linear in the size of the text;
+// `progress`, when set, hears the fraction of the text parsed, about every MiB.
+SceneDesc parse_scene(const std::string& text, const std::string& path,
+                      const std::function<void(double)>& progress = {});
 
 }  // namespace smoothrt
