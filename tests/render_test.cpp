@@ -64,7 +64,7 @@ TEST(Render, TheFloorIsInShadowWhereTheObjectBlocksTheLight) {
   plain.name = "plain";
   plain.specular = glm::vec3(0.0f);
   desc.materials.push_back(plain);
-  desc.floor = FloorDesc{-2.0f, 40.0f, 1};
+  desc.floor = FloorDesc{-2.0f, 40.0f, 1, std::nullopt};
   LightDesc sun;
   sun.direction = glm::normalize(glm::vec3(1, -1, 0));
   desc.lights = {sun};
@@ -86,7 +86,7 @@ TEST(Render, TheFloorIsInShadowWhereTheObjectBlocksTheLight) {
 TEST(Render, TheSameBytesForEveryThreadCountAndTileSize) {
   SceneDesc desc = sphere_scene(37, 29);
   desc.image.spp = 3;
-  desc.floor = FloorDesc{-2.0f, 20.0f, 0};
+  desc.floor = FloorDesc{-2.0f, 20.0f, 0, std::nullopt};
   const TraceResult reference = render(desc, {}, TraceOptions{1, 32, {}});
   for (unsigned threads : {2u, 3u, 8u})
     for (std::uint32_t tile : {1u, 7u, 16u, 64u}) {

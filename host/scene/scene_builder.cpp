@@ -12,6 +12,7 @@
 #include "bvh/bvh_ordered.h"
 #include "util/huge_pages.h"
 #include "scene/camera_setup.h"
+#include "scene/floor_placement.h"
 #include "tessellate/surface_pipeline.h"
 #include "tessellate/tessellator.h"
 #include "scene/demo_mesh.h"
@@ -88,16 +89,14 @@ void add_overlay_lines(std::vector<Segment>& out, const SurfaceResult& surface, 
   out.insert(out.end(), lines.begin(), lines.end());
 }
 
-void add_floor(WorldTriangles& world, const FloorDesc& floor, std::uint32_t object) {
-  const Aabb& b = world.object_bounds;
-  const glm::vec3 center = b.empty() ? glm::vec3(0.0f) : b.centroid();
-  const float extent = b.empty() ? 1.0f : std::max({b.extent().x, b.extent().y, b.extent().z});
-  const float y = floor.height.value_or(b.empty() ? 0.0f : b.lo.y);
-  const float half = 0.5f * (floor.size > 0.0f ? floor.size : 10.0f * extent);
-  const glm::vec3 c[4] = {{center.x - half, y, center.z - half},
-                          {center.x - half, y, center.z + half},
-                          {center.x + half, y, center.z + half},
-                          {center.x + half, y, center.z - half}};
+void add_floor(WorldTriangles& world, const FloorDesc& floor, std::uint32_t object,
+               std::vector<std::string>& warnings, const std::string& source) {
+  const FloorSquare square = place_floor(floor, world.object_bounds);
+  if (auto problem = floor_coverage_problem(square, world.object_bounds))
+    warnings.push_back(source + ": /floor: " + *problem);
+  const glm::vec2 lo = square.center - square.half_size, hi = square.center + square.half_size;
+  const float y = square.y;
+  const glm::vec3 c[4] = {{lo.x, y, lo.y}, {lo.x, y, hi.y}, {hi.x, y, hi.y}, {hi.x, y, lo.y}};
   const glm::vec3 up[3] = {{0, 1, 0}, {0, 1, 0}, {0, 1, 0}};
   const glm::vec3 t0[3] = {c[0], c[1], c[2]}, t1[3] = {c[0], c[2], c[3]};
   world.add(t0, up, 0, floor.material, object);
@@ -240,7 +239,9 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
                         object.transform);
   }
   check_traceable_size(world.object_bounds, desc.source);
-  if (desc.floor) add_floor(world, *desc.floor, static_cast<std::uint32_t>(desc.objects.size()));
+  if (desc.floor)
+    add_floor(world, *desc.floor, static_cast<std::uint32_t>(desc.objects.size()),
+              stats.warnings, desc.source);
 
   pack_geometry(scene, std::move(world.geom), std::move(world.shade), stats,
                 overrides.ordered_bvh);
@@ -294,7 +295,7 @@ SceneDesc embedded_demo_scene() {
   object.mesh_text = kDemoMeshObj;
   object.material = 1;
   desc.objects.push_back(object);
-  desc.floor = FloorDesc{std::nullopt, 60.0f, 2};
+  desc.floor = FloorDesc{std::nullopt, 60.0f, 2, std::nullopt};
   CameraDesc camera;
   camera.eye = {9.0f, 9.5f, 20.0f};
   camera.target = {0.0f, 4.2f, 0.0f};

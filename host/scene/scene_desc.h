@@ -56,11 +56,13 @@ struct LightDesc {
   float intensity = 1.0f;
 };
 
-// A square ground plane under the objects with its own material.
+// A square ground plane under the objects with its own material; where it
+// goes: scene/floor_placement.h.
 struct FloorDesc {
   std::optional<float> height;  // y of the plane; default: the lowest point of the objects
-  float size = 0.0f;            // side length; 0: ten times the objects' extent
+  float size = 0.0f;            // side length; 0: wide enough to reach past every object
   std::uint32_t material = 0;
+  std::optional<glm::vec2> center;  // x and z; default: the centre of the objects' footprint
 };
 
 struct SceneDesc {

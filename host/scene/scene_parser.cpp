@@ -167,12 +167,20 @@ class SceneReader {
     return static_cast<std::uint32_t>(value.get<double>());
   }
 
-  glm::vec3 vec3(const Json& value, const JsonPointer& pointer) const {
-    if (!value.is_array()) fail(pointer, "expected an array of 3 numbers, got " + describe(value));
-    if (value.size() != 3) fail(pointer, "expected 3 numbers, got " + std::to_string(value.size()));
-    glm::vec3 v;
-    for (int i = 0; i < 3; ++i) v[i] = real(value[i], pointer / i);
+  template <int N>
+  glm::vec<N, float> numbers(const Json& value, const JsonPointer& pointer) const {
+    const std::string n = std::to_string(N);
+    if (!value.is_array())
+      fail(pointer, "expected an array of " + n + " numbers, got " + describe(value));
+    if (value.size() != N)
+      fail(pointer, "expected " + n + " numbers, got " + std::to_string(value.size()));
+    glm::vec<N, float> v;
+    for (int i = 0; i < N; ++i) v[i] = real(value[i], pointer / std::size_t(i));
     return v;
+  }
+
+  glm::vec3 vec3(const Json& value, const JsonPointer& pointer) const {
+    return numbers<3>(value, pointer);
   }
 
   glm::vec3 color(const Json& value, const JsonPointer& pointer) const {
@@ -393,9 +401,10 @@ class SceneReader {
 
   FloorDesc read_floor(const Json& value, const JsonPointer& p) {
     expect_object(value, p);
-    check_keys(value, p, {"height", "size", "material"});
+    check_keys(value, p, {"height", "size", "center", "material"});
     FloorDesc floor;
     if (const Json* v = find(value, "height")) floor.height = real(*v, p / "height");
+    if (const Json* v = find(value, "center")) floor.center = numbers<2>(*v, p / "center");
     if (const Json* v = find(value, "size")) {
       floor.size = real(*v, p / "size");
       if (!(floor.size > 0.0f)) fail(p / "size", "must be greater than 0, got " + v->dump());
