@@ -40,4 +40,25 @@ std::unique_ptr<TraceBackend> create_backend(const std::string& name,
 #endif
 }
 
+std::function<void(const SceneCounts&)> scene_size_check(std::unique_ptr<TraceBackend>& backend,
+                                                         bool fall_back_to_cpu, bool quiet) {
+  return [&backend, fall_back_to_cpu, quiet](const SceneCounts& counts) {
+    const std::optional<std::uint64_t> limit = backend->scene_bytes_limit();
+    const std::uint64_t bytes = estimate_scene_bytes(counts);
+    if (!limit || bytes <= *limit) return;
+    const std::string sizes = std::to_string(counts.triangles) + " triangles need about " +
+                              std::to_string(bytes >> 20) + " MiB of device memory, " +
+                              backend->name() + " device '" + backend->device_name() +
+                              "' holds " + std::to_string(*limit >> 20) + " MiB";
+    if (!fall_back_to_cpu)
+      throw RuntimeError("the scene does not fit on the device: " + sizes +
+                         " (its largest device-local heap, less the tracer's own buffers). "
+                         "Use a lower --level, or --backend cpu.");
+    if (!quiet)
+      std::cerr << "smoothrt: notice: the scene is too big for the device (" << sizes
+                << "); rendering on the CPU reference\n";
+    backend = std::make_unique<CpuBackend>();
+  };
+}
+
 }  // namespace smoothrt::cli

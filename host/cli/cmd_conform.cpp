@@ -59,7 +59,9 @@ void add_conform_command(CLI::App& app) {
     for (const std::string& input : args->inputs) {
       const SceneDesc desc = load_scene_input(input, args->quiet);
       SceneStats stats;
-      const PackedScene scene = build_scene(desc, args->scene.overrides(false), stats);
+      SceneOverrides overrides = args->scene.overrides(false);
+      overrides.check_size = scene_size_check(gpu, false, args->quiet);
+      const PackedScene scene = build_scene(desc, overrides, stats);
       const TraceResult on_gpu = gpu->trace(scene, {});
       const TraceResult on_cpu = cpu.trace(scene, {});
       const ConformanceReport r = compare_traces(on_gpu, on_cpu);

@@ -58,6 +58,7 @@ void add_render_command(CLI::App& app) {
     SceneStats stats;
     SceneOverrides overrides = args->scene.overrides(aov != Aov::Color);
     overrides.overlay = overlay;
+    overrides.check_size = scene_size_check(backend, args->backend == "auto", args->quiet);
     const PackedScene scene = build_scene(desc, overrides, stats);
     if (!args->quiet)
       for (const std::string& w : stats.warnings) std::cerr << "smoothrt: warning: " << w << "\n";

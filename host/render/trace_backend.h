@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,10 @@ class TraceBackend {
   virtual std::string name() const = 0;         // "cpu" or "vulkan"
   virtual std::string device_name() const = 0;  // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
   virtual TraceResult trace(const PackedScene& scene, const TraceOptions& options) = 0;
+  // The most bytes of scene buffers (estimate_scene_bytes) this backend can
+  // hold, or nothing where it sets no limit of its own (the CPU reference reads
+  // host memory, which build_scene checks).
+  virtual std::optional<std::uint64_t> scene_bytes_limit() const { return std::nullopt; }
 };
 
 }  // namespace smoothrt

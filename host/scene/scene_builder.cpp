@@ -216,6 +216,16 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
     options.smooth.weighting = overrides.weighting;
     options.weld = object.weld && !overrides.no_weld;
     options.keep_surface = overrides.overlay != OverlayKind::None;
+    if (overrides.check_size)
+      options.before_tessellating = [&](std::uint64_t triangles) {
+        SceneCounts counts;
+        counts.triangles = predicted + triangles + (desc.floor ? 2 : 0);
+        counts.materials = std::max<std::size_t>(desc.materials.size(), 1);
+        counts.lights = std::max<std::size_t>(desc.lights.size(), 1);
+        counts.samples = frame.spp;
+        counts.ordered_bvh = overrides.ordered_bvh;
+        overrides.check_size(counts);
+      };
     SurfaceResult surface;
     try {
       surface = object.mesh_text.empty()

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "render/overlay.h"
 #include "render/packed_scene.h"
 #include "scene/scene_desc.h"
+#include "scene/scene_size_estimate.h"
 #include "smooth/smoothing_options.h"
 
 namespace smoothrt {
@@ -27,6 +29,10 @@ struct SceneOverrides {
   // ordered unless the copies would pass kMaxOrderedBvhNodes.
   std::optional<bool> ordered_bvh;
   OverlayKind overlay = OverlayKind::None;  // which SceneStats::overlay_lines to collect
+  // Called before each object is smoothed and tessellated, with the counts of
+  // the scene up to and including it (and the floor); may throw to stop the
+  // build before the work (a scene too big for the device: estimate_scene_bytes).
+  std::function<void(const SceneCounts&)> check_size;
 };
 
 struct SceneStats {

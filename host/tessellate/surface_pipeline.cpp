@@ -91,8 +91,10 @@ SurfaceResult build_surface_with(const std::string& path, const SurfaceOptions& 
   result.timings.load_ms = ms_since(start);
   result.diagnostics = loaded.diagnostics;
   result.input_faces = loaded.mesh.face_count();
-  check_memory_budget(predicted_triangle_count(loaded.mesh, options.smooth.mode, options.level),
-                      path);
+  const std::uint64_t predicted =
+      predicted_triangle_count(loaded.mesh, options.smooth.mode, options.level);
+  check_memory_budget(predicted, path);
+  if (options.before_tessellating) options.before_tessellating(predicted);
   try {
     result.mesh = build_surface(loaded.mesh, options, result.diagnostics, &result.timings,
                                 options.keep_surface ? &result.surface : nullptr);

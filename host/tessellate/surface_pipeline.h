@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -19,6 +20,9 @@ struct SurfaceOptions {
   std::uint32_t level = kDefaultLevel;
   bool weld = true;
   bool keep_surface = false;  // also return the input mesh and the smooth surface (overlays)
+  // Called with the predicted output triangles once the mesh is loaded and
+  // before it is smoothed and tessellated; may throw to stop there.
+  std::function<void(std::uint64_t triangles)> before_tessellating;
 };
 
 struct SurfaceTimings {

@@ -28,7 +28,8 @@ std::size_t chunks_needed(std::size_t count, std::uint32_t chunk_shift) {
   return std::size_t((count + chunk_capacity(chunk_shift) - 1) >> chunk_shift);
 }
 
-// The largest device-local heap: where the scene buffers go.
+}  // namespace
+
 VkDeviceSize device_local_heap_size(const Device& device) {
   VkDeviceSize largest = 0;
   const VkPhysicalDeviceMemoryProperties& memory = device.memory();
@@ -37,8 +38,6 @@ VkDeviceSize device_local_heap_size(const Device& device) {
       largest = std::max(largest, memory.memoryHeaps[i].size);
   return largest;
 }
-
-}  // namespace
 
 VkDeviceSize scene_upload_bytes(const PackedScene& s) {
   auto bytes = [](const auto& v) { return VkDeviceSize(v.size() * sizeof(v[0])); };

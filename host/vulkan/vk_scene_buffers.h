@@ -23,6 +23,9 @@ inline std::uint32_t max_chunk_shift(const Device& device) {
   return max_chunk_shift(device.limits().maxTexelBufferElements, device.max_allocation_size());
 }
 
+// The largest device-local heap: where the scene buffers go.
+VkDeviceSize device_local_heap_size(const Device& device);
+
 // Bytes of all the scene's arrays and its FrameParams.
 VkDeviceSize scene_upload_bytes(const PackedScene& scene);
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <limits>
 
 #include "util/huge_pages.h"
 #include "vulkan/vk_buffers.h"
@@ -46,6 +47,18 @@ std::uint32_t resolve_chunk_shift(const VulkanBackendOptions& options, const vk:
   return shift.value_or(max_shift);
 }
 
+// options.heap_limit, else SMOOTHRT_VK_HEAP_LIMIT, else no limit of our own.
+VkDeviceSize resolve_heap_limit(const VulkanBackendOptions& options) {
+  if (options.heap_limit) return *options.heap_limit;
+  const char* env = std::getenv("SMOOTHRT_VK_HEAP_LIMIT");
+  if (env == nullptr || *env == '\0') return std::numeric_limits<VkDeviceSize>::max();
+  char* end = nullptr;
+  const unsigned long long value = std::strtoull(env, &end, 10);
+  if (*end != '\0' || *env == '-')
+    throw InputError("SMOOTHRT_VK_HEAP_LIMIT=" + std::string(env) + ": expected a number of bytes");
+  return value;
+}
+
 class VulkanBackend final : public TraceBackend {
  public:
   VulkanBackend(std::unique_ptr<vk::Instance> instance, VkPhysicalDevice physical,
@@ -53,6 +66,7 @@ class VulkanBackend final : public TraceBackend {
       : instance_(std::move(instance)),
         device_(*instance_, physical, info),
         chunk_shift_(resolve_chunk_shift(options, device_)),
+        heap_limit_(resolve_heap_limit(options)),
         pipeline_(device_, chunk_shift_),
         dispatcher_(device_, pipeline_, options.tile_size, options.max_tiles_per_batch),
         scene_(device_, chunk_shift_),
@@ -76,6 +90,14 @@ class VulkanBackend final : public TraceBackend {
 
   std::string name() const override { return "vulkan"; }
   std::string device_name() const override { return device_.name(); }
+
+  // What trace()'s footprint check allows, less the chunk limits (256 M
+  // elements per array on lavapipe, past any heap).
+  std::optional<std::uint64_t> scene_bytes_limit() const override {
+    const VkDeviceSize heap = std::min(vk::device_local_heap_size(device_), heap_limit_);
+    const VkDeviceSize own = dispatcher_.device_bytes();
+    return heap > own ? heap - own : 0;
+  }
 
   TraceResult trace(const PackedScene& scene, const TraceOptions& options) override {
     const gpu::FrameParams& frame = scene.frame;
@@ -120,6 +142,7 @@ class VulkanBackend final : public TraceBackend {
   std::unique_ptr<vk::Instance> instance_;
   vk::Device device_;
   std::uint32_t chunk_shift_;
+  VkDeviceSize heap_limit_;
   vk::TracePipeline pipeline_;
   vk::TileDispatcher dispatcher_;
   vk::SceneBuffers scene_;

@@ -45,6 +45,10 @@ struct VulkanBackendOptions {
   // Default: the largest that keeps a chunk within maxTexelBufferElements, or
   // the environment variable SMOOTHRT_VK_CHUNK_SHIFT when set.
   std::optional<std::uint32_t> chunk_shift;
+  // Tests only: the early size check (scene_bytes_limit) takes the device-local
+  // heap to hold at most this many bytes, so that a small scene stands for one
+  // too big. Default: the environment variable SMOOTHRT_VK_HEAP_LIMIT when set.
+  std::optional<std::uint64_t> heap_limit;
   std::uint32_t tile_size = 256;          // pixels per dispatch side
   std::uint32_t max_tiles_per_batch = 8;  // dispatches per submission (one fence each)
 };
