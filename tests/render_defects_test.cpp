@@ -83,7 +83,7 @@ SceneDesc cube_scene(const std::string& obj, glm::vec3 offset) {
   ObjectDesc cube = inline_object("cube.obj", obj);
   cube.transform = glm::translate(glm::mat4(1.0f), offset);
   desc.objects.push_back(cube);
-  desc.floor = FloorDesc{offset.y - 0.5f, 6.0f, 1};
+  desc.floor = FloorDesc{offset.y - 0.5f, 6.0f, 1, std::nullopt};
   MaterialDesc floor;
   floor.mirror = 0.3f;
   desc.materials.push_back(floor);

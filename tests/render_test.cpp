@@ -66,7 +66,7 @@ TEST(Render, TheFloorIsInShadowWhereTheObjectBlocksTheLight) {
   plain.name = "plain";
   plain.specular = glm::vec3(0.0f);
   desc.materials.push_back(plain);
-  desc.floor = FloorDesc{-2.0f, 40.0f, 1};
+  desc.floor = FloorDesc{-2.0f, 40.0f, 1, std::nullopt};
   LightDesc sun;
   sun.direction = glm::normalize(glm::vec3(1, -1, 0));
   desc.lights = {sun};
@@ -88,7 +88,7 @@ TEST(Render, TheFloorIsInShadowWhereTheObjectBlocksTheLight) {
 TEST(Render, TheSameBytesForEveryThreadCountAndTileSize) {
   SceneDesc desc = sphere_scene(37, 29);
   desc.image.spp = 3;
-  desc.floor = FloorDesc{-2.0f, 20.0f, 0};
+  desc.floor = FloorDesc{-2.0f, 20.0f, 0, std::nullopt};
   const TraceResult reference = render(desc, {}, TraceOptions{1, 32, {}, {}});
   for (unsigned threads : {2u, 3u, 8u})
     for (std::uint32_t tile : {1u, 7u, 16u, 64u}) {
@@ -109,7 +109,7 @@ TEST(Render, TheSameBytesForEveryLoopBudget) {
   SceneDesc desc = sphere_scene(23, 17);
   desc.image.spp = 3;
   desc.max_bounces = 2;
-  desc.floor = FloorDesc{-2.0f, 20.0f, 0};
+  desc.floor = FloorDesc{-2.0f, 20.0f, 0, std::nullopt};
   MaterialDesc shiny;
   shiny.mirror = 0.5f;
   desc.materials = {shiny};
@@ -211,7 +211,7 @@ TEST(Render, ObjidNamesTheObjectInSceneOrderAndTheFloorAfterThem) {
   for (int i = 0; i < 3; ++i)
     desc.objects[i].transform = glm::translate(glm::mat4(1.0f), glm::vec3(2.5f * (i - 1), 0, 0));
   desc.camera->eye = {0, 0, 9};
-  desc.floor = FloorDesc{-1.2f, 30.0f, 0};
+  desc.floor = FloorDesc{-1.2f, 30.0f, 0, std::nullopt};
   SceneOverrides o;
   o.primary_only = true;
   const TraceResult r = render(desc, o);

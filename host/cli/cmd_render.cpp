@@ -60,7 +60,7 @@ void add_render_command(CLI::App& app) {
 
     ProgressBar bar("render", args->quiet);
     if (!args->input.empty()) bar.stage("reading " + args->input);
-    const SceneDesc desc = load_scene_input(args->input);
+    const SceneDesc desc = load_scene_input(args->input, args->quiet);
     check_outputs_distinct(scene_input_files(args->input, desc),
                            {{"-o", output}, {"--stats", args->stats}});
     output_format(output, aov);
@@ -72,6 +72,7 @@ void add_render_command(CLI::App& app) {
     SceneOverrides overrides = args->scene.overrides(aov != Aov::Color);
     overrides.overlay = overlay;
     if (bar.enabled()) overrides.stage = [&bar](const std::string& label) { bar.stage(label); };
+    overrides.check_size = scene_size_check(backend, args->backend == "auto", args->quiet);
     const PackedScene scene = build_scene(desc, overrides, stats);
     bar.clear();
     if (!args->quiet)

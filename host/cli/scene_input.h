@@ -13,8 +13,9 @@
 namespace smoothrt::cli {
 
 // A .json scene file, a bare .obj mesh (the default scene), or nothing: the
-// embedded demo scene.
-SceneDesc load_scene_input(const std::string& input);
+// embedded demo scene. A scene file that takes long to parse shows a progress
+// line on stderr when it is a terminal, unless `quiet`.
+SceneDesc load_scene_input(const std::string& input, bool quiet = false);
 
 // The files a render of `desc` reads: INPUT itself and every mesh its
 // objects name (the demo's embedded mesh is no file), for

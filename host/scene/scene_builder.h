@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "render/overlay.h"
 #include "render/packed_scene.h"
 #include "scene/scene_desc.h"
+#include "scene/scene_size_estimate.h"
 #include "smooth/smoothing_options.h"
 #include "util/stage_callback.h"
 
@@ -30,6 +32,10 @@ struct SceneOverrides {
   std::optional<bool> ordered_bvh;
   OverlayKind overlay = OverlayKind::None;  // which SceneStats::overlay_lines to collect
   StageCallback stage;  // told as each object's stages and the BVH build begin
+  // Called before each object is smoothed and tessellated, with the counts of
+  // the scene up to and including it (and the floor); may throw to stop the
+  // build before the work (a scene too big for the device: estimate_scene_bytes).
+  std::function<void(const SceneCounts&)> check_size;
 };
 
 struct SceneStats {

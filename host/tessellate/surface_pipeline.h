@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -22,6 +23,9 @@ struct SurfaceOptions {
   bool keep_duplicates = false;  // keep faces with the same corners as an earlier one
   bool keep_surface = false;  // also return the input mesh and the smooth surface (overlays)
   StageCallback stage;        // told as loading, smoothing and tessellating begin
+  // Called with the predicted output triangles once the mesh is loaded and
+  // before it is smoothed and tessellated; may throw to stop there.
+  std::function<void(std::uint64_t triangles)> before_tessellating;
 };
 
 struct SurfaceTimings {
