@@ -190,12 +190,16 @@ void advance_pixel(KCTX_DECL INOUT(PixelState) st, int budget_in) {
         }
         break;
       }
+      // The shading phases behind FRAME_MODE (a specialization constant in
+      // GLSL): a primary-ray pipeline compiles them away instead of running
+      // them under an empty mask (llvmpipe runs every branch), which made
+      // primary rays a third slower.
       if (st.phase == kPhaseClosest) {
         end_closest_walk(KCTX st);
-      } else {
+      } else if (FRAME_MODE == kModeColor) {
         end_shadow_walk(KCTX st);
       }
-    } else if (st.phase == kPhaseLight) {
+    } else if (FRAME_MODE == kModeColor && st.phase == kPhaseLight) {
       next_light(KCTX st);
     }
     budget = budget - kStepCost;
