@@ -219,6 +219,20 @@ TEST(RenderDefects, APerfectMirrorShowsExactlyWhatItReflects) {
   EXPECT_EQ(centre.color, desc.background);
 }
 
+// Appends the OBJ vertices of n points on the unit circle in the plane y = 0
+// and returns them as the floats the file holds.
+std::vector<glm::vec3> add_unit_ring(std::string& obj, int n) {
+  std::vector<glm::vec3> ring(n);
+  char line[96];
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * M_PI * i / n;
+    ring[i] = glm::vec3(float(std::cos(a)), 0.0f, float(std::sin(a)));
+    std::snprintf(line, sizeof line, "v %.9g 0 %.9g\n", double(ring[i].x), double(ring[i].z));
+    obj += line;
+  }
+  return ring;
+}
+
 // A closed cone whose side is one fan of 30,000 slivers around the apex,
 // smoothed (auto, level 2) and framed as a bare mesh: no ray inside its
 // outline may miss. The cone is convex, so a pixel between two hit pixels
@@ -228,13 +242,8 @@ TEST(RenderDefects, APerfectMirrorShowsExactlyWhatItReflects) {
 TEST(RenderDefects, NoRaySlipsThroughAFanOfThirtyThousandSlivers) {
   constexpr int kRing = 30000;
   std::string obj = "v 0 1 0\nv 0 0 0\n";  // apex 1, base centre 2
-  obj.reserve(std::size_t(kRing) * 60);
+  add_unit_ring(obj, kRing);
   char line[96];
-  for (int i = 0; i < kRing; ++i) {
-    const double a = 2.0 * M_PI * i / kRing;
-    std::snprintf(line, sizeof line, "v %.9g 0 %.9g\n", std::cos(a), std::sin(a));
-    obj += line;
-  }
   for (int i = 0; i < kRing; ++i) {
     const int r0 = 3 + i, r1 = 3 + (i + 1) % kRing;
     std::snprintf(line, sizeof line, "f 1 %d %d\nf 2 %d %d\n", r1, r0, r0, r1);
@@ -265,21 +274,14 @@ TEST(RenderDefects, NoRaySlipsThroughAFanOfThirtyThousandSlivers) {
   EXPECT_EQ(holes, 0u);
 }
 
-
 // The same at the level of single rays: 20,000 rays from random points above
 // a flat fan of 30,000 slivers, each aimed at a random point of a spoke (the
 // edge two slivers share), where rounding alone decides. Every one must hit.
 TEST(RenderDefects, RaysAimedAtTheSpokesOfAHighValenceFanAllHit) {
   constexpr int kRing = 30000;
-  std::vector<glm::vec3> ring(kRing);
   std::string obj = "v 0 0 0\n";
+  const std::vector<glm::vec3> ring = add_unit_ring(obj, kRing);
   char line[96];
-  for (int i = 0; i < kRing; ++i) {
-    const double a = 2.0 * M_PI * i / kRing;
-    ring[i] = glm::vec3(float(std::cos(a)), 0.0f, float(std::sin(a)));
-    std::snprintf(line, sizeof line, "v %.9g 0 %.9g\n", double(ring[i].x), double(ring[i].z));
-    obj += line;
-  }
   for (int i = 0; i < kRing; ++i) {
     std::snprintf(line, sizeof line, "f 1 %d %d\n", 2 + (i + 1) % kRing, 2 + i);
     obj += line;
