@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <limits>
 #include <chrono>
+#include <limits>
 #include <thread>
 
 #include "cpu_ref/kernel_prelude.h"
@@ -11,13 +11,14 @@
 #include "util/huge_pages.h"
 
 namespace smoothrt {
-namespace {
 
-unsigned resolve_threads(unsigned requested) {
+unsigned cpu_threads(unsigned requested) {
   if (requested > 0) return requested;
   const unsigned hw = std::thread::hardware_concurrency();
   return hw > 0 ? hw : 1;
 }
+
+namespace {
 
 // The same state machine the Vulkan backend resumes across dispatches, run
 // here to the end in one go (or in `budget`-sized steps, which tests use to
@@ -35,7 +36,7 @@ gpu::PixelOut render_pixel(const kernel::KernelContext& ctx, std::uint32_t x, st
 }  // namespace
 
 std::string CpuBackend::device_name() const {
-  return "CPU reference (" + std::to_string(resolve_threads(0)) + " threads available)";
+  return "CPU reference (" + std::to_string(cpu_threads(0)) + " threads available)";
 }
 
 TraceResult CpuBackend::trace(const PackedScene& scene, const TraceOptions& options) {
@@ -77,7 +78,7 @@ TraceResult CpuBackend::trace(const PackedScene& scene, const TraceOptions& opti
   };
 
   const auto start = std::chrono::steady_clock::now();
-  const unsigned thread_count = std::min<unsigned>(resolve_threads(options.threads),
+  const unsigned thread_count = std::min<unsigned>(cpu_threads(options.threads),
                                                    std::max<std::uint32_t>(tile_count, 1));
   std::vector<std::thread> threads;
   for (unsigned i = 1; i < thread_count; ++i) threads.emplace_back(worker);

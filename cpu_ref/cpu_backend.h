@@ -5,6 +5,9 @@
 
 namespace smoothrt {
 
+// What --threads means to the CPU backend: `requested`, or every core for 0.
+unsigned cpu_threads(unsigned requested);
+
 class CpuBackend final : public TraceBackend {
  public:
   std::string name() const override { return "cpu"; }

@@ -36,8 +36,6 @@ struct KernelContext {
 #define precise
 #define KCTX_DECL const KernelContext &ctx,
 #define KCTX ctx,
-#define KCTX_DECL_ONLY const KernelContext &ctx
-#define KCTX_ONLY ctx
 #define FRAME ctx.frame
 #define FRAME_MODE ctx.frame.mode
 #define NODE(i) ctx.nodes[i]
@@ -64,8 +62,6 @@ namespace {
 #undef precise
 #undef KCTX_DECL
 #undef KCTX
-#undef KCTX_DECL_ONLY
-#undef KCTX_ONLY
 #undef FRAME
 #undef FRAME_MODE
 #undef NODE

@@ -98,8 +98,6 @@ TriShade read_tri_shade(uint i) {
 #define INOUT(T) inout T
 #define KCTX_DECL
 #define KCTX
-#define KCTX_DECL_ONLY
-#define KCTX_ONLY
 #define FRAME frame_params
 #define FRAME_MODE kFrameMode
 #define NODE(i) read_node(i)

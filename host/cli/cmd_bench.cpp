@@ -4,11 +4,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <thread>
 
 #include "cli/backend_factory.h"
 #include "cli/commands.h"
 #include "cli/scene_input.h"
+#include "cpu_ref/cpu_backend.h"
 #include "render/render_stats.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -35,12 +35,6 @@ TraceResult best_of(TraceBackend& backend, const PackedScene& scene, const Trace
     if (r.trace_ms < best.trace_ms) best = std::move(r);
   }
   return best;
-}
-
-// What --threads 0 means to the CPU backend: every core.
-unsigned available_threads() {
-  const unsigned hw = std::thread::hardware_concurrency();
-  return hw > 0 ? hw : 1;
 }
 
 }  // namespace
@@ -80,7 +74,7 @@ void add_bench_command(CLI::App& app) {
     for (const std::string& name : names)
       backends.push_back(create_backend(name, args->device, true));
     // --threads 0 means all cores, as in render; the JSON records the count used.
-    const unsigned threads = args->threads > 0 ? args->threads : available_threads();
+    const unsigned threads = cpu_threads(args->threads);
     int device_width = 6;
     for (const auto& backend : backends)
       device_width = std::max(device_width, int(backend->device_name().size()));

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "cpu_ref/cpu_backend.h"
 #include "cpu_ref/kernel_prelude.h"
 #include "util/errors.h"
 
@@ -19,11 +20,6 @@ using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-unsigned thread_count(unsigned requested) {
-  const unsigned hw = std::thread::hardware_concurrency();
-  return requested > 0 ? requested : (hw > 0 ? hw : 1);
 }
 
 // Calls trace(i) for every ray i in [0, count), in batches of 256 taken by
@@ -52,7 +48,7 @@ double best_parallel_ms(std::size_t count, unsigned threads, unsigned repeat, Tr
 }  // namespace
 
 EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, unsigned repeat) {
-  const unsigned n_threads = thread_count(threads);
+  const unsigned n_threads = cpu_threads(threads);
   const std::string config = "threads=" + std::to_string(n_threads);
   RTCDevice device = rtcNewDevice(config.c_str());
   if (!device) throw RuntimeError("Embree: rtcNewDevice failed");

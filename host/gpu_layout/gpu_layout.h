@@ -180,10 +180,8 @@ struct PixelState {
   uint light;              // offset 172: next light to shade
   vec3 sample_sum;         // offset 176: colour summed over the finished samples
   uint px;                 // offset 188
-  uint py;                 // offset 192
-  uint pad0;               // offset 196
-  uint pad1;               // offset 200
-  uint pad2;               // offset 204
+  vec3 light_radiance;     // offset 192: what light `light` brings if its shadow ray is clear
+  uint py;                 // offset 204
   PixelOut result;         // offset 208
 };                         // total 256 bytes
 
@@ -232,7 +230,8 @@ static_assert(sizeof(PixelState) == 256 && offsetof(PixelState, surface) == 48 &
               offsetof(PixelState, path_dir) == 112 && offsetof(PixelState, phase) == 124 &&
               offsetof(PixelState, throughput) == 128 && offsetof(PixelState, radiance) == 144 &&
               offsetof(PixelState, light_sum) == 160 && offsetof(PixelState, sample_sum) == 176 &&
-              offsetof(PixelState, px) == 188 && offsetof(PixelState, result) == 208);
+              offsetof(PixelState, px) == 188 && offsetof(PixelState, light_radiance) == 192 &&
+              offsetof(PixelState, py) == 204 && offsetof(PixelState, result) == 208);
 }  // namespace smoothrt::gpu
 #endif
 

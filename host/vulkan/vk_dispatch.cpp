@@ -55,12 +55,13 @@ TileDispatcher::TileDispatcher(const Device& device, const TracePipeline& pipeli
                      "' holds");
 
   const VkBufferUsageFlags out = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
-                                 VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
-                                 VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+                                 VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
   pixels_ = Buffer(device, pixel_stride_ * slots_, out, MemoryUse::kDeviceLocal, "pixel output");
   states_ = Buffer(device, state_stride_ * slots_, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                    MemoryUse::kDeviceLocal, "pixel states");
-  status_ = Buffer(device, kStatusBytes, out, MemoryUse::kDeviceLocal, "dispatch status");
+  // Cleared by vkCmdFillBuffer before each round, hence TRANSFER_DST too.
+  status_ = Buffer(device, kStatusBytes, out | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                   MemoryUse::kDeviceLocal, "dispatch status");
   pixels_readback_ = Buffer(device, pixels_.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                             MemoryUse::kReadback, "pixel readback");
   status_readback_ = Buffer(device, kStatusBytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,

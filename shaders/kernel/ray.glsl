@@ -78,12 +78,17 @@ Hit no_hit(float t_max) {
   return h;
 }
 
-// Pinhole camera: (sx, sy) is a position inside the image in pixels, y = 0 the top row.
-Ray camera_ray(IN(FrameParams) frame, float sx, float sy) {
+// Pinhole camera: the unit direction through (sx, sy), a position inside
+// the image in pixels, y = 0 the top row. From frame.cam_eye.
+vec3 camera_dir(IN(FrameParams) frame, float sx, float sy) {
   precise float a = (k_div(2.0f * sx, float(frame.width)) - 1.0f) * frame.tan_half_vfov * frame.aspect;
   precise float b = (1.0f - k_div(2.0f * sy, float(frame.height))) * frame.tan_half_vfov;
   precise vec3 d = frame.cam_forward + frame.cam_right * a + frame.cam_up * b;
-  return make_ray(frame.cam_eye, k_normalize(d));
+  return k_normalize(d);
+}
+
+Ray camera_ray(IN(FrameParams) frame, float sx, float sy) {
+  return make_ray(frame.cam_eye, camera_dir(frame, sx, sy));
 }
 
 #endif

@@ -23,8 +23,6 @@
 // one for each loop a SIMD vector enters with every lane masked off).
 const int kStepCost = 40;
 
-uint sample_count(KCTX_DECL_ONLY) { return FRAME_MODE == kModePrimary ? 1u : FRAME.spp; }
-
 SurfacePoint no_surface() {
   SurfacePoint sp;
   sp.position = vec3(0.0f);
@@ -53,10 +51,8 @@ PixelState begin_pixel(uint px, uint py) {
   st.light = 0u;
   st.sample_sum = vec3(0.0f);
   st.px = px;
+  st.light_radiance = vec3(0.0f);
   st.py = py;
-  st.pad0 = 0u;
-  st.pad1 = 0u;
-  st.pad2 = 0u;
   st.result.color = vec3(0.0f);
   st.result.primid = kNoPrim;
   st.result.normal = vec3(0.0f);
@@ -77,7 +73,7 @@ void start_walk(INOUT(PixelState) st, IN(vec3) origin, IN(vec3) dir, float t_max
 void finish_sample(KCTX_DECL INOUT(PixelState) st) {
   st.sample_sum = st.sample_sum + st.radiance;
   st.sample_index = st.sample_index + 1u;
-  uint samples = sample_count(KCTX_ONLY);
+  uint samples = FRAME_MODE == kModePrimary ? 1u : FRAME.spp;
   if (st.sample_index < samples) {
     st.phase = kPhaseCamera;
     return;
@@ -89,11 +85,12 @@ void finish_sample(KCTX_DECL INOUT(PixelState) st) {
 
 void start_sample(KCTX_DECL INOUT(PixelState) st) {
   vec2 offset = SAMPLE(st.sample_index);
-  Ray r = camera_ray(FRAME, float(st.px) + offset.x, float(st.py) + offset.y);
+  // The walk makes the Ray (reciprocals, shear) itself.
+  vec3 dir = camera_dir(FRAME, float(st.px) + offset.x, float(st.py) + offset.y);
   st.throughput = vec3(1.0f);
   st.radiance = vec3(0.0f);
   st.bounce = 0u;
-  start_walk(st, r.origin, r.dir, kFar, kPhaseClosest);
+  start_walk(st, FRAME.cam_eye, dir, kFar, kPhaseClosest);
 }
 
 // A camera or mirror ray's walk is over: record the AOVs of the first one,
@@ -124,10 +121,15 @@ void end_closest_walk(KCTX_DECL INOUT(PixelState) st) {
   st.phase = kPhaseLight;
 }
 
-// The shadow ray of light `light` is over: add the light if nothing blocked it.
+// The shadow ray of light `light` is over: add the light if nothing blocked
+// it. The ray is the light's direction and distance; its radiance was kept.
 void end_shadow_walk(KCTX_DECL INOUT(PixelState) st) {
   if (st.walk.hit_prim == kNoPrim) {
-    LightSample ls = sample_light(LIGHT(st.light), st.surface);
+    LightSample ls;
+    ls.to_light = st.walk.dir;
+    ls.distance = st.walk.t_max;
+    ls.radiance = st.light_radiance;
+    ls.n_dot_l = k_dot(st.surface.shading_normal, ls.to_light);
     Material m = MATERIAL(st.surface.material);
     vec3 albedo = albedo_at(m, st.surface.position);
     st.light_sum = st.light_sum + light_contribution(ls, st.surface, st.path_dir, m, albedo);
@@ -168,6 +170,7 @@ void next_light(KCTX_DECL INOUT(PixelState) st) {
     st.light = st.light + 1u;
     return;
   }
+  st.light_radiance = ls.radiance;
   start_walk(st, st.surface.shadow_origin, ls.to_light, ls.distance, kPhaseShadow);
 }
 
