@@ -172,12 +172,12 @@ if(SMOOTHRT_VULKAN)
   add_test(NAME conformance.split_buffers
     COMMAND smoothrt conform ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/quad_auto.json
             ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/spp4_shadows_two_bounces.json --quiet
-            --bvh plain --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-split)
+            --bvh binary --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-split)
   set_tests_properties(conformance.split_buffers PROPERTIES ENVIRONMENT "SMOOTHRT_VK_CHUNK_SHIFT=13")
-  add_test(NAME conformance.split_ordered_bvh
+  add_test(NAME conformance.split_wide_bvh
     COMMAND smoothrt conform ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/quad_auto.json --quiet
-            --bvh ordered --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-split-ordered)
-  set_tests_properties(conformance.split_ordered_bvh PROPERTIES ENVIRONMENT "SMOOTHRT_VK_CHUNK_SHIFT=16")
+            --bvh wide --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-split-wide)
+  set_tests_properties(conformance.split_wide_bvh PROPERTIES ENVIRONMENT "SMOOTHRT_VK_CHUNK_SHIFT=12")
   add_test(NAME vulkan_tests.validation_layer
     COMMAND smoothrt_tests --gtest_filter=Vulkan*)
   set_tests_properties(vulkan_tests.validation_layer PROPERTIES

@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include <glm/glm.hpp>
+#include <immintrin.h>
 
 #include "gpu_layout/gpu_layout.h"
 
@@ -18,10 +19,34 @@ using glm::floatBitsToUint;
 using glm::uintBitsToFloat;
 using std::floor;
 
+// The kernel's four-lane operations (K_*4 below; trace.comp has the GLSL
+// forms). Each is the lane-wise scalar operation exactly: SSE's mul/sub
+// round like the scalar ones, minps(a, b) is a < b ? a : b and maxps(a, b)
+// a > b ? a : b, NaNs included, and cmpleps is false on a NaN as <= is. GCC
+// does not vectorise GLM's vec4 on its own (each lane stays a scalar op).
+inline __m128 load4(const glm::vec4& v) { return _mm_loadu_ps(&v.x); }
+inline glm::vec4 store4(__m128 m) {
+  glm::vec4 v;
+  _mm_storeu_ps(&v.x, m);
+  return v;
+}
+inline glm::vec4 mul_sub4(const glm::vec4& a, float s, float t) {
+  return store4(_mm_sub_ps(_mm_mul_ps(load4(a), _mm_set1_ps(s)), _mm_set1_ps(t)));
+}
+inline glm::vec4 min4(const glm::vec4& a, const glm::vec4& b) {
+  return store4(_mm_min_ps(load4(a), load4(b)));
+}
+inline glm::vec4 max4(const glm::vec4& a, const glm::vec4& b) {
+  return store4(_mm_max_ps(load4(a), load4(b)));
+}
+inline std::uint32_t le_mask4(const glm::vec4& a, const glm::vec4& b) {
+  return static_cast<std::uint32_t>(_mm_movemask_ps(_mm_cmple_ps(load4(a), load4(b))));
+}
+
 // The buffers one kernel invocation reads; the GLSL build reads the same
 // arrays as texel and storage buffers.
 struct KernelContext {
-  const BvhNode* nodes;
+  const WideNode* nodes;
   const TriGeom* tri_geom;
   const TriShade* tri_shade;
   const Material* materials;
@@ -29,6 +54,27 @@ struct KernelContext {
   const vec2* samples;
   FrameParams frame;
 };
+
+// Asks for the nodes and leaf triangles of the children in `todo` (positions
+// of `order`, as in traverse.glsl) to be read into the cache: a hint, with
+// no effect on any value.
+inline void prefetch_children(const KernelContext& ctx, const WideNode& node, std::uint32_t todo,
+                              std::uint32_t order) {
+  for (std::uint32_t p = 0; p < 4; ++p) {
+    if ((todo >> p & 1u) == 0) continue;
+    const std::uint32_t child = node.child[(order >> (2 * p)) & 3u];
+    const char* at;
+    std::uint32_t bytes;
+    if (child & kChildLeaf) {
+      at = reinterpret_cast<const char*>(ctx.tri_geom + (child & kLeafFirstMask));
+      bytes = (((child >> kLeafCountShift) & 3u) + 1u) * sizeof(TriGeom);
+    } else {
+      at = reinterpret_cast<const char*>(ctx.nodes + child);
+      bytes = sizeof(WideNode);
+    }
+    for (std::uint32_t b = 0; b < bytes; b += 64) __builtin_prefetch(at + b);
+  }
+}
 
 #define IN(T) const T&
 #define OUT(T) T&
@@ -44,8 +90,12 @@ struct KernelContext {
 #define MATERIAL(i) ctx.materials[i]
 #define LIGHT(i) ctx.lights[i]
 #define SAMPLE(i) ctx.samples[i]
-#define PREFETCH_NODE(i) __builtin_prefetch(ctx.nodes + (i))
 #define K_NATIVE_SQRT(x) std::sqrt(x)
+#define PREFETCH_CHILDREN(node, todo, order) prefetch_children(ctx, node, todo, order)
+#define K_MUL_SUB4(a, s, t) mul_sub4(a, s, t)
+#define K_MIN4(a, b) min4(a, b)
+#define K_MAX4(a, b) max4(a, b)
+#define K_LE_MASK4(a, b) le_mask4(a, b)
 
 // Each translation unit that includes the kernel gets its own copy (GLSL has
 // no `inline`); which of them a unit does not call is no one's concern.
@@ -70,7 +120,11 @@ namespace {
 #undef MATERIAL
 #undef LIGHT
 #undef SAMPLE
-#undef PREFETCH_NODE
 #undef K_NATIVE_SQRT
+#undef PREFETCH_CHILDREN
+#undef K_MUL_SUB4
+#undef K_MIN4
+#undef K_MAX4
+#undef K_LE_MASK4
 
 }  // namespace smoothrt::kernel

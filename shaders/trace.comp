@@ -71,10 +71,21 @@ SMOOTHRT_CHUNKED_FETCH(fetch_tri_shade, tri_shade_texels, kTriShadeTexels)
 #undef SMOOTHRT_CHUNKED_FETCH
 
 // The structs of gpu_layout.h rebuilt from their texels, bit for bit.
-BvhNode read_node(uint i) {
-  uvec4 a = fetch_node(i, 0u);
-  uvec4 b = fetch_node(i, 1u);
-  return BvhNode(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b.xyz), b.w);
+WideNode read_node(uint i) {
+  WideNode n;
+  n.lo_x = uintBitsToFloat(fetch_node(i, 0u));
+  n.hi_x = uintBitsToFloat(fetch_node(i, 1u));
+  n.lo_y = uintBitsToFloat(fetch_node(i, 2u));
+  n.hi_y = uintBitsToFloat(fetch_node(i, 3u));
+  n.lo_z = uintBitsToFloat(fetch_node(i, 4u));
+  n.hi_z = uintBitsToFloat(fetch_node(i, 5u));
+  n.child = fetch_node(i, 6u);
+  uvec4 tail = fetch_node(i, 7u);
+  n.up = tail.x;
+  n.child_count = tail.y;
+  n.order_lo = tail.z;
+  n.order_hi = tail.w;
+  return n;
 }
 TriGeom read_tri_geom(uint i) {
   uvec4 a = fetch_tri_geom(i, 0u);
@@ -106,8 +117,23 @@ TriShade read_tri_shade(uint i) {
 #define MATERIAL(i) materials[i]
 #define LIGHT(i) lights[i]
 #define SAMPLE(i) sample_offsets[i]
-#define PREFETCH_NODE(i)
 #define K_NATIVE_SQRT(x) sqrt(x)
+#define PREFETCH_CHILDREN(node, todo, order)
+// Four lanes at once, each lane exactly its scalar form: a * s - t unfused,
+// a < b ? a : b, a > b ? a : b (mix with a bvec selects, it does not blend),
+// and a mask of a <= b.
+#define K_MUL_SUB4(a, s, t) k_mul_sub4(a, s, t)
+#define K_MIN4(a, b) mix(b, a, lessThan(a, b))
+#define K_MAX4(a, b) mix(b, a, greaterThan(a, b))
+#define K_LE_MASK4(a, b) k_le_mask4(a, b)
+vec4 k_mul_sub4(vec4 a, float s, float t) {
+  precise vec4 r = a * s - t;
+  return r;
+}
+uint k_le_mask4(vec4 a, vec4 b) {
+  bvec4 le = lessThanEqual(a, b);
+  return (le.x ? 1u : 0u) | (le.y ? 2u : 0u) | (le.z ? 4u : 0u) | (le.w ? 8u : 0u);
+}
 
 #include "kernel/render_pixel.glsl"
 

@@ -11,7 +11,9 @@
 
 #include "bvh/aabb.h"
 #include "bvh/bvh_builder.h"
+#include "bvh/bvh_collapse.h"
 #include "bvh/bvh_flatten.h"
+#include "bvh/bvh_sah.h"
 #include "gpu_layout/gpu_layout.h"
 #include "util/errors.h"
 
@@ -106,37 +108,64 @@ void expect_valid_tree(const BvhTree& tree, const std::vector<Aabb>& boxes,
   }
 }
 
-Aabb box_of(const gpu::BvhNode& node) { return Aabb(node.bmin, node.bmax); }
+Aabb child_box(const gpu::WideNode& n, std::uint32_t slot) {
+  return Aabb(glm::vec3(n.lo_x[slot], n.lo_y[slot], n.lo_z[slot]),
+              glm::vec3(n.hi_x[slot], n.hi_y[slot], n.hi_z[slot]));
+}
 
-// The skip array's structure: children of interior node i are i + 1 and
-// nodes[i + 1].skip, both inside i's box; the right child's subtree ends where
-// i's does; a leaf skips to the next node; leaf ranges tile prim_order.
-void expect_valid_flat(const FlatBvh& flat) {
+bool is_leaf(std::uint32_t child) { return (child & gpu::kChildLeaf) != 0; }
+std::uint32_t leaf_first(std::uint32_t child) { return child & gpu::kLeafFirstMask; }
+std::uint32_t leaf_count(std::uint32_t child) {
+  return ((child >> gpu::kLeafCountShift) & 3u) + 1u;
+}
+
+FlatBvh flatten(const BvhTree& tree, std::uint32_t width = gpu::kBvhWidth) {
+  return flatten_wide(collapse_bvh(tree, width));
+}
+
+// The wide array's structure: the root first with no parent; every other
+// node is the child of exactly one earlier node, which its `up` names; an
+// interior child's box holds its own children's boxes; leaves, met in array
+// and slot order, tile prim_order with at most kMaxLeafSize each; every
+// octant's order is a permutation of the slots, the used ones first.
+void expect_valid_flat(const FlatBvh& flat, std::uint32_t width = gpu::kBvhWidth) {
   const auto size = static_cast<std::uint32_t>(flat.nodes.size());
   ASSERT_GT(size, 0u);
-  EXPECT_EQ(flat.nodes[0].skip, size);
+  EXPECT_EQ(flat.nodes[0].up, gpu::kNoParent);
+  std::vector<int> parents(size, 0);
   std::uint32_t next_prim = 0;
   for (std::uint32_t i = 0; i < size; ++i) {
-    const gpu::BvhNode& node = flat.nodes[i];
-    ASSERT_GT(node.skip, i) << "node " << i;
-    ASSERT_LE(node.skip, size) << "node " << i;
-    const std::uint32_t count = node.prim_first_and_count & gpu::kLeafCountMask;
-    if (count > 0) {
-      EXPECT_EQ(node.skip, i + 1) << "leaf " << i;
-      EXPECT_EQ(node.prim_first_and_count >> gpu::kLeafCountBits, next_prim)
-          << "leaf " << i;
-      next_prim += count;
-      continue;
+    const gpu::WideNode& node = flat.nodes[i];
+    ASSERT_GE(node.child_count, 1u) << "node " << i;
+    ASSERT_LE(node.child_count, width) << "node " << i;
+    const std::uint64_t orders = std::uint64_t(node.order_hi) << 32 | node.order_lo;
+    for (std::uint32_t octant = 0; octant < 8; ++octant) {
+      std::uint32_t seen = 0;
+      for (std::uint32_t p = 0; p < 4; ++p) {
+        const std::uint32_t slot = (orders >> (8 * octant + 2 * p)) & 3u;
+        seen |= 1u << slot;
+        EXPECT_EQ(slot < node.child_count, p < node.child_count) << "node " << i;
+      }
+      EXPECT_EQ(seen, 15u) << "node " << i << " octant " << octant;
     }
-    ASSERT_EQ(node.prim_first_and_count, 0u) << "interior " << i;
-    const std::uint32_t left = i + 1;
-    ASSERT_LT(left, size) << "interior " << i;
-    const std::uint32_t right = flat.nodes[left].skip;
-    ASSERT_LT(right, size) << "interior " << i;
-    EXPECT_EQ(flat.nodes[right].skip, node.skip) << "interior " << i;
-    EXPECT_TRUE(box_of(node).contains(box_of(flat.nodes[left]))) << "interior " << i;
-    EXPECT_TRUE(box_of(node).contains(box_of(flat.nodes[right]))) << "interior " << i;
+    for (std::uint32_t s = 0; s < node.child_count; ++s) {
+      const std::uint32_t c = node.child[s];
+      if (is_leaf(c)) {
+        EXPECT_EQ(leaf_first(c), next_prim) << "node " << i << " slot " << s;
+        EXPECT_LE(leaf_count(c), gpu::kMaxLeafSize);
+        next_prim += leaf_count(c);
+        continue;
+      }
+      ASSERT_GT(c, i) << "node " << i << " slot " << s;
+      ASSERT_LT(c, size) << "node " << i << " slot " << s;
+      ++parents[c];
+      EXPECT_EQ(flat.nodes[c].up, i << gpu::kUpParentShift | s) << "node " << c;
+      for (std::uint32_t k = 0; k < flat.nodes[c].child_count; ++k)
+        EXPECT_TRUE(child_box(node, s).contains(child_box(flat.nodes[c], k)))
+            << "node " << c << " slot " << k;
+    }
   }
+  for (std::uint32_t i = 1; i < size; ++i) EXPECT_EQ(parents[i], 1) << "node " << i;
   EXPECT_EQ(next_prim, flat.prim_order.size());
 }
 
@@ -212,30 +241,27 @@ void trace_tree(const BvhTree& tree, std::uint32_t i, const std::vector<Tri>& tr
   trace_tree(tree, node.right, tris, r, hit);
 }
 
-// The loop of trace_closest in shaders/kernel/traverse.glsl, over triangles
-// in flat.prim_order; the hit is mapped back to the input index. A correct
-// array only ever moves forward, so a skip that does not is reported rather
-// than looped on forever.
+// A recursive walk of the wide array (every hit child, slot order: not the
+// kernel's walk, which kernel_test checks), over triangles in
+// flat.prim_order; the hit is mapped back to the input index.
+void trace_wide(const FlatBvh& flat, std::uint32_t i, const std::vector<Tri>& reordered,
+                const Ray& r, Hit& hit) {
+  const gpu::WideNode& node = flat.nodes[i];
+  for (std::uint32_t s = 0; s < node.child_count; ++s) {
+    if (!slab_hit(r, child_box(node, s), hit.t)) continue;
+    const std::uint32_t c = node.child[s];
+    if (!is_leaf(c)) {
+      trace_wide(flat, c, reordered, r, hit);
+      continue;
+    }
+    for (std::uint32_t k = leaf_first(c); k < leaf_first(c) + leaf_count(c); ++k)
+      intersect(r, reordered[k], k, hit);
+  }
+}
+
 Hit trace_flat(const FlatBvh& flat, const std::vector<Tri>& reordered, const Ray& r) {
   Hit hit;
-  std::uint32_t i = 0;
-  const auto node_count = static_cast<std::uint32_t>(flat.nodes.size());
-  while (i < node_count) {
-    const gpu::BvhNode& node = flat.nodes[i];
-    if (slab_hit(r, box_of(node), hit.t)) {
-      const std::uint32_t count = node.prim_first_and_count & gpu::kLeafCountMask;
-      const std::uint32_t first = node.prim_first_and_count >> gpu::kLeafCountBits;
-      for (std::uint32_t k = first; k < first + count; ++k) {
-        intersect(r, reordered[k], k, hit);
-      }
-      i = i + 1;
-    } else if (node.skip > i) {
-      i = node.skip;
-    } else {
-      ADD_FAILURE() << "node " << i << " skips back to " << node.skip;
-      break;
-    }
-  }
+  trace_wide(flat, 0, reordered, r, hit);
   if (hit.prim != gpu::kNoPrim) {
     hit.prim = flat.prim_order[hit.prim];
   }
@@ -311,23 +337,24 @@ TEST(BvhBuild, EmptyInputGivesNoNodes) {
   const BvhTree tree = build_bvh({});
   EXPECT_TRUE(tree.nodes.empty());
   EXPECT_TRUE(tree.prim_order.empty());
-  const FlatBvh flat = flatten_depth_first(tree);
+  const FlatBvh flat = flatten(tree);
   EXPECT_TRUE(flat.nodes.empty());
   EXPECT_TRUE(flat.prim_order.empty());
   EXPECT_EQ(sah_cost(tree), 0.0);
 }
 
-TEST(BvhBuild, SingleTriangleGivesOneLeafThatSkipsToTheEnd) {
+TEST(BvhBuild, SingleTriangleGivesARootWithOneLeaf) {
   const std::vector<Tri> tris{
       {glm::vec3(0.0f), glm::vec3(1.0f, 0.0f, 0.0f), glm::vec3(0.0f, 1.0f, 0.0f)}};
   const BvhTree tree = build_bvh(bounds_of(tris));
   ASSERT_EQ(tree.nodes.size(), 1u);
   EXPECT_EQ(tree.nodes[0].count, 1u);
   EXPECT_EQ(tree.nodes[0].bounds, bounds_of(tris[0]));
-  const FlatBvh flat = flatten_depth_first(tree);
+  const FlatBvh flat = flatten(tree);
   ASSERT_EQ(flat.nodes.size(), 1u);
-  EXPECT_EQ(flat.nodes[0].skip, 1u);
-  EXPECT_EQ(flat.nodes[0].prim_first_and_count, 0u << gpu::kLeafCountBits | 1u);
+  EXPECT_EQ(flat.nodes[0].child_count, 1u);
+  EXPECT_EQ(flat.nodes[0].child[0], gpu::kChildLeaf | 0u);
+  EXPECT_EQ(child_box(flat.nodes[0], 0), bounds_of(tris[0]));
   EXPECT_EQ(flat.prim_order, std::vector<std::uint32_t>{0});
 }
 
@@ -359,7 +386,7 @@ TEST(BvhBuild, LeavesRespectTheRequestedMaximumSize) {
   }
 }
 
-TEST(BvhBuild, ThousandIdenticalTrianglesGiveLeavesOfAtMostFifteen) {
+TEST(BvhBuild, ThousandIdenticalTrianglesGiveLeavesOfAtMostFour) {
   const Tri t{glm::vec3(1.0f), glm::vec3(2.0f, 1.0f, 1.0f), glm::vec3(1.0f, 2.0f, 1.0f)};
   const std::vector<Aabb> boxes = bounds_of(std::vector<Tri>(1000, t));
   for (const std::uint32_t max_leaf : {4u, 15u, 64u, 1000u}) {
@@ -368,7 +395,7 @@ TEST(BvhBuild, ThousandIdenticalTrianglesGiveLeavesOfAtMostFifteen) {
     options.max_leaf_size = max_leaf;
     const BvhTree tree = build_bvh(boxes, options);
     expect_valid_tree(tree, boxes, std::min(max_leaf, gpu::kMaxLeafSize));
-    expect_valid_flat(flatten_depth_first(tree));
+    expect_valid_flat(flatten(tree));
   }
 }
 
@@ -380,7 +407,7 @@ TEST(BvhBuild, ZeroSizeBoxesAreBuiltLikeAnyOther) {
   ASSERT_EQ(boxes[0].surface_area(), 0.0f);
   const BvhTree tree = build_bvh(boxes);
   expect_valid_tree(tree, boxes, 4);
-  expect_valid_flat(flatten_depth_first(tree));
+  expect_valid_flat(flatten(tree));
 }
 
 TEST(BvhBuild, PrimitivesOnALineGiveAZeroAreaTree) {
@@ -451,49 +478,74 @@ TEST(BvhBuild, SeparatedBoxesAreSplitAndOverlappingOnesShareALeaf) {
   EXPECT_EQ(leaf.nodes[0].count, 2u);
 }
 
-// --- flatten_depth_first ----------------------------------------------------
+// --- collapse_bvh and flatten_wide -----------------------------------------
 
-TEST(BvhFlatten, ChildBoxesLieInsideTheirParentsAndSkipsCloseEverySubtree) {
+TEST(BvhFlatten, WideAndBinaryArraysAreWellFormed) {
   for (const std::size_t n : {2u, 5u, 100u, 20000u}) {
     SCOPED_TRACE("n = " + std::to_string(n));
     const BvhTree tree = build_bvh(bounds_of(random_soup(n, 0.3f, 19)));
-    const FlatBvh flat = flatten_depth_first(tree);
-    EXPECT_EQ(flat.nodes.size(), tree.nodes.size());
-    expect_valid_flat(flat);
+    std::size_t interior = 0;
+    for (const BvhTreeNode& node : tree.nodes) interior += node.count == 0;
+    const FlatBvh binary = flatten(tree, 2);
+    EXPECT_EQ(binary.nodes.size(), interior);  // the binary tree itself
+    expect_valid_flat(binary, 2);
+    const FlatBvh wide = flatten(tree);
+    if (n >= 100) {
+      EXPECT_LT(wide.nodes.size(), interior);
+    }
+    expect_valid_flat(wide);
+    EXPECT_EQ(wide.prim_order.size(), n);
   }
 }
 
-TEST(BvhFlatten, HandBuiltTreeGetsKnownSkipsAndLeafCodes) {
-  // Root 0 with leaves 2 (left, primitives 1..2 of prim_order) and 1 (right, 0).
+TEST(BvhFlatten, HandBuiltTreeGetsKnownChildrenAndLeafCodes) {
+  // Root 0: left leaf 3 (primitives 1..2 of prim_order), right interior 1
+  // with leaves 2 (primitive 0) and 4 (primitive 3). Collapsed 4-wide, the
+  // root opens node 1: children leaf 3, leaf 2, leaf 4 in that order.
   BvhTree tree;
-  tree.nodes.resize(3);
-  tree.nodes[0].bounds = Aabb(glm::vec3(0.0f), glm::vec3(3.0f));
-  tree.nodes[0].left = 2;
+  tree.nodes.resize(5);
+  tree.nodes[0].bounds = Aabb(glm::vec3(0.0f), glm::vec3(5.0f));
+  tree.nodes[0].left = 3;
   tree.nodes[0].right = 1;
-  tree.nodes[1].bounds = Aabb(glm::vec3(2.0f), glm::vec3(3.0f));
-  tree.nodes[1].first = 0;
-  tree.nodes[1].count = 1;
-  tree.nodes[2].bounds = Aabb(glm::vec3(0.0f), glm::vec3(1.0f));
-  tree.nodes[2].first = 1;
-  tree.nodes[2].count = 2;
-  tree.prim_order = {7, 8, 9};
-  const FlatBvh flat = flatten_depth_first(tree);
-  ASSERT_EQ(flat.nodes.size(), 3u);
-  EXPECT_EQ(flat.nodes[0].skip, 3u);
-  EXPECT_EQ(flat.nodes[0].prim_first_and_count, 0u);
-  EXPECT_EQ(flat.nodes[1].skip, 2u);
-  EXPECT_EQ(flat.nodes[1].bmax, glm::vec3(1.0f));
-  EXPECT_EQ(flat.nodes[1].prim_first_and_count, 0u << gpu::kLeafCountBits | 2u);
-  EXPECT_EQ(flat.nodes[2].skip, 3u);
-  EXPECT_EQ(flat.nodes[2].prim_first_and_count, 2u << gpu::kLeafCountBits | 1u);
-  // Primitives follow the leaves in traversal order.
-  EXPECT_EQ(flat.prim_order, (std::vector<std::uint32_t>{8, 9, 7}));
+  tree.nodes[1].bounds = Aabb(glm::vec3(2.0f), glm::vec3(5.0f));
+  tree.nodes[1].left = 2;
+  tree.nodes[1].right = 4;
+  tree.nodes[2].bounds = Aabb(glm::vec3(2.0f), glm::vec3(3.0f));
+  tree.nodes[2].first = 0;
+  tree.nodes[2].count = 1;
+  tree.nodes[3].bounds = Aabb(glm::vec3(0.0f), glm::vec3(1.0f));
+  tree.nodes[3].first = 1;
+  tree.nodes[3].count = 2;
+  tree.nodes[4].bounds = Aabb(glm::vec3(4.0f), glm::vec3(5.0f));
+  tree.nodes[4].first = 3;
+  tree.nodes[4].count = 1;
+  tree.prim_order = {7, 8, 9, 6};
+  const FlatBvh wide = flatten(tree);
+  ASSERT_EQ(wide.nodes.size(), 1u);
+  const gpu::WideNode& root = wide.nodes[0];
+  EXPECT_EQ(root.child_count, 3u);
+  EXPECT_EQ(root.child[0], gpu::kChildLeaf | 1u << gpu::kLeafCountShift | 0u);
+  EXPECT_EQ(root.child[1], gpu::kChildLeaf | 0u << gpu::kLeafCountShift | 2u);
+  EXPECT_EQ(root.child[2], gpu::kChildLeaf | 0u << gpu::kLeafCountShift | 3u);
+  EXPECT_EQ(child_box(root, 1), Aabb(glm::vec3(2.0f), glm::vec3(3.0f)));
+  EXPECT_EQ(wide.prim_order, (std::vector<std::uint32_t>{8, 9, 7, 6}));
+  // Octant 0 (+x +y +z) meets the boxes in centre order: slots 0, 1, 2; the
+  // opposite octant 7 the other way round; the unused slot 3 stays last.
+  EXPECT_EQ(root.order_lo & 255u, 0u | 1u << 2 | 2u << 4 | 3u << 6);
+  EXPECT_EQ(root.order_hi >> 24, 2u | 1u << 2 | 0u << 4 | 3u << 6);
+
+  const FlatBvh binary = flatten(tree, 2);
+  ASSERT_EQ(binary.nodes.size(), 2u);
+  EXPECT_EQ(binary.nodes[0].child_count, 2u);
+  EXPECT_EQ(binary.nodes[0].child[1], 1u);
+  EXPECT_EQ(binary.nodes[1].up, 0u << gpu::kUpParentShift | 1u);
+  EXPECT_EQ(binary.prim_order, (std::vector<std::uint32_t>{8, 9, 7, 6}));
 }
 
-TEST(BvhFlatten, SkipLoopFindsTheSameClosestHitAsRecursiveTraversal) {
+TEST(BvhFlatten, WideArrayFindsTheSameClosestHitAsTheBinaryTree) {
   const std::vector<Tri> tris = random_soup(3000, 0.4f, 23);
   const BvhTree tree = build_bvh(bounds_of(tris));
-  const FlatBvh flat = flatten_depth_first(tree);
+  const FlatBvh flat = flatten(tree);
   const std::vector<Tri> reordered = reorder(tris, flat.prim_order);
   int hits = 0;
   int mismatches = 0;
@@ -503,8 +555,8 @@ TEST(BvhFlatten, SkipLoopFindsTheSameClosestHitAsRecursiveTraversal) {
     trace_tree(tree, 0, tris, rays[k], expected);
     const Hit got = trace_flat(flat, reordered, rays[k]);
     if (got.prim != expected.prim || got.t != expected.t) {
-      ADD_FAILURE() << "ray " << k << ": skip loop hit " << got.prim << " at " << got.t
-                    << ", recursion hit " << expected.prim << " at " << expected.t;
+      ADD_FAILURE() << "ray " << k << ": wide array hit " << got.prim << " at " << got.t
+                    << ", binary tree hit " << expected.prim << " at " << expected.t;
       ++mismatches;
     }
     hits += expected.prim != gpu::kNoPrim;
@@ -513,9 +565,9 @@ TEST(BvhFlatten, SkipLoopFindsTheSameClosestHitAsRecursiveTraversal) {
   EXPECT_GT(hits, 4000);
 }
 
-TEST(BvhFlatten, SkipLoopFindsTheSameClosestHitAsBruteForce) {
+TEST(BvhFlatten, WideArrayFindsTheSameClosestHitAsBruteForce) {
   const std::vector<Tri> tris = random_soup(1500, 0.6f, 31);
-  const FlatBvh flat = flatten_depth_first(build_bvh(bounds_of(tris)));
+  const FlatBvh flat = flatten(build_bvh(bounds_of(tris)));
   const std::vector<Tri> reordered = reorder(tris, flat.prim_order);
   int mismatches = 0;
   const std::vector<Ray> rays = random_rays(3000, tris, 37);
@@ -527,20 +579,26 @@ TEST(BvhFlatten, SkipLoopFindsTheSameClosestHitAsBruteForce) {
     const Hit got = trace_flat(flat, reordered, rays[k]);
     // Only t: of two triangles at the very same distance either may win.
     if (got.t != expected.t) {
-      ADD_FAILURE() << "ray " << k << ": skip loop hit " << got.prim << " at " << got.t
+      ADD_FAILURE() << "ray " << k << ": wide array hit " << got.prim << " at " << got.t
                     << ", brute force hit " << expected.prim << " at " << expected.t;
       ++mismatches;
     }
   }
 }
 
-TEST(BvhFlatten, RejectsALeafLargerThanTheGpuNodeHolds) {
+TEST(BvhFlatten, RejectsALeafLargerThanTheGpuLeafHolds) {
   BvhTree tree;
   tree.nodes.resize(1);
   tree.nodes[0].bounds = Aabb(glm::vec3(0.0f), glm::vec3(1.0f));
   tree.nodes[0].count = gpu::kMaxLeafSize + 1;
   tree.prim_order.resize(gpu::kMaxLeafSize + 1);
-  EXPECT_THROW(flatten_depth_first(tree), InputError);
+  EXPECT_THROW(flatten(tree), InputError);
+}
+
+TEST(BvhFlatten, RejectsWidthsTheNodeCannotHold) {
+  const BvhTree tree = build_bvh(bounds_of(random_soup(10, 0.3f, 3)));
+  EXPECT_THROW(collapse_bvh(tree, 1), std::invalid_argument);
+  EXPECT_THROW(collapse_bvh(tree, 5), std::invalid_argument);
 }
 
 TEST(BvhFlatten, RejectsATreeWhoseChildLinksFormACycle) {
@@ -552,7 +610,7 @@ TEST(BvhFlatten, RejectsATreeWhoseChildLinksFormACycle) {
   tree.nodes[1].right = 2;
   tree.nodes[2].count = 1;
   tree.prim_order = {0};
-  EXPECT_THROW(flatten_depth_first(tree), std::invalid_argument);
+  EXPECT_THROW(flatten(tree), std::invalid_argument);
 }
 
 // --- sah_cost ---------------------------------------------------------------

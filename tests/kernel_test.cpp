@@ -4,7 +4,7 @@
 #include <random>
 
 #include "cpu_ref/kernel_prelude.h"
-#include "bvh/bvh_ordered.h"
+#include "bvh/bvh_flatten.h"
 #include "scene/scene_builder.h"
 
 namespace smoothrt {
@@ -173,19 +173,22 @@ TEST(Kernel, CameraFollowsTheSpecFormula) {
   EXPECT_NEAR(r.dir.z, expected.z, 1e-7f);
 }
 
-TEST(Kernel, PicksTheBvhCopyTheHostOrderedForTheRaysDirection) {
-  PackedScene s = scene_of({Tri{glm::vec3(0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)}});
-  s.frame.bvh_orders = kBvhOrders;
-  s.frame.node_count = 10;
-  const auto ctx = context_of(s);
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-  for (int k = 0; k < 1000; ++k) {
-    const glm::vec3 d(u(rng), u(rng), u(rng));
-    EXPECT_EQ(kernel::bvh_base(ctx, d), 10u * bvh_order_of(d));
-  }
-  s.frame.bvh_orders = 1;
-  EXPECT_EQ(kernel::bvh_base(context_of(s), glm::vec3(0, 0, -1)), 0u);
+TEST(Kernel, OctantIsTheSignsOfTheDirectionZerosCountingAsPositive) {
+  EXPECT_EQ(kernel::ray_octant(kernel::make_ray(glm::vec3(0), glm::vec3(1, 1, 1))), 0u);
+  EXPECT_EQ(kernel::ray_octant(kernel::make_ray(glm::vec3(0), glm::vec3(-1, 1, 1))), 1u);
+  EXPECT_EQ(kernel::ray_octant(kernel::make_ray(glm::vec3(0), glm::vec3(1, -1, 1))), 2u);
+  EXPECT_EQ(kernel::ray_octant(kernel::make_ray(glm::vec3(0), glm::vec3(1, 1, -1))), 4u);
+  EXPECT_EQ(kernel::ray_octant(kernel::make_ray(glm::vec3(0), glm::vec3(-0.0f, 0, -1))), 4u);
+}
+
+TEST(Kernel, PositionsAfterASlotFollowTheOrder) {
+  const std::uint32_t order = 2u | 0u << 2 | 3u << 4 | 1u << 6;  // slots 2, 0, 3, 1
+  EXPECT_EQ(kernel::positions_after(order, 2u), 0b1110u);
+  EXPECT_EQ(kernel::positions_after(order, 0u), 0b1100u);
+  EXPECT_EQ(kernel::positions_after(order, 3u), 0b1000u);
+  EXPECT_EQ(kernel::positions_after(order, 1u), 0u);
+  // Slot hits 0 and 1 are positions 1 and 3 of that order.
+  EXPECT_EQ(kernel::ordered_hits(0b0011u, order), 0b1010u);
 }
 
 TEST(Kernel, IntegerPowerIsExactForSmallCases) {

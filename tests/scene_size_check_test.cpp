@@ -47,10 +47,10 @@ std::uint64_t packed_bytes(const PackedScene& s) {
 }
 
 TEST(SceneSizeEstimate, ErrsHighButNotByMuchOnARealScene) {
-  for (bool ordered : {false, true}) {
-    SCOPED_TRACE(ordered ? "ordered BVH" : "plain BVH");
+  for (const std::uint32_t width : {2u, 4u}) {
+    SCOPED_TRACE("BVH width " + std::to_string(width));
     SceneOverrides overrides;
-    overrides.ordered_bvh = ordered;
+    overrides.bvh_width = width;
     SceneCounts seen;
     overrides.check_size = [&](const SceneCounts& counts) { seen = counts; };
     SceneStats stats;
@@ -62,14 +62,14 @@ TEST(SceneSizeEstimate, ErrsHighButNotByMuchOnARealScene) {
   }
 }
 
-TEST(SceneSizeEstimate, EighteenMillionTrianglesOverflowLavapipesHeapAndSixteenMillionFit) {
-  // The 1000 x 1000 grid at level 3, with a plain BVH (the only one
-  // at that size), against lavapipe's 2048 MiB heap less the tracer's 18 MiB.
+TEST(SceneSizeEstimate, EighteenMillionTrianglesOverflowLavapipesHeapAndFifteenMillionFit) {
+  // The 1000 x 1000 grid at level 3, with the 4-wide BVH, against
+  // lavapipe's 2048 MiB heap less the tracer's 18 MiB.
   const std::uint64_t limit = std::uint64_t(2030) << 20;
   SceneCounts counts;
   counts.triangles = 18000002;
   EXPECT_GT(estimate_scene_bytes(counts), limit);
-  counts.triangles = 16000000;
+  counts.triangles = 15000000;
   EXPECT_LT(estimate_scene_bytes(counts), limit);
 }
 

@@ -12,23 +12,24 @@
 namespace smoothrt::vk {
 namespace {
 
-// Texels of the largest chunked element (TriGeom and TriShade: 48 bytes).
-constexpr std::uint64_t kLargestTexels = sizeof(gpu::TriGeom) / 16;
+// Texels of the largest chunked element (the BVH's WideNode: 128 bytes).
+constexpr std::uint64_t kLargestTexels = sizeof(gpu::WideNode) / 16;
 
-TEST(VulkanChunkLimits, LavapipeLimitsGiveTwoToThe25Elements) {
-  // lavapipe (Mesa 22.3): 2^27 texels per view, 2 GiB per allocation.
-  EXPECT_EQ(max_chunk_shift(1u << 27, VkDeviceSize(1) << 31), 25u);
+TEST(VulkanChunkLimits, LavapipeLimitsGiveTwoToThe24Elements) {
+  // lavapipe (Mesa 22.3): 2^27 texels per view, 2 GiB per allocation: 2^24
+  // nodes of 8 texels, and 8 chunks of 2^24 triangles, far past its memory.
+  EXPECT_EQ(max_chunk_shift(1u << 27, VkDeviceSize(1) << 31), 24u);
 }
 
 TEST(VulkanChunkLimits, TheSpecMinimumStillGivesChunks) {
-  // Vulkan's required minimum of 65536 texels: 2^14 three-texel elements.
-  EXPECT_EQ(max_chunk_shift(65536u, 0), 14u);
+  // Vulkan's required minimum of 65536 texels: 2^13 eight-texel elements.
+  EXPECT_EQ(max_chunk_shift(65536u, 0), 13u);
 }
 
 TEST(VulkanChunkLimits, TheAllocationLimitBindsWhenSmaller) {
-  // 2^27 texels allowed, but allocations of at most 256 MiB: 48-byte
-  // elements fit 2^22 (192 MiB), not 2^23 (384 MiB).
-  EXPECT_EQ(max_chunk_shift(1u << 27, VkDeviceSize(256) << 20), 22u);
+  // 2^27 texels allowed, but allocations of at most 256 MiB: 128-byte
+  // elements fit 2^21 (256 MiB), not 2^22 (512 MiB).
+  EXPECT_EQ(max_chunk_shift(1u << 27, VkDeviceSize(256) << 20), 21u);
 }
 
 TEST(VulkanChunkLimits, UnlimitedTexelsStillFitTexelFetchsInt) {

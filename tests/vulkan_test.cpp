@@ -11,6 +11,8 @@
 #include <optional>
 #include <string>
 
+#include "bvh/bvh_collapse.h"
+#include "bvh/bvh_flatten.h"
 #include "cpu_ref/cpu_backend.h"
 #include "scene/scene_builder.h"
 #include "test_support.h"
@@ -50,6 +52,7 @@ class ScopedEnv {
 struct SceneSpec {
   std::vector<Triangle> triangles;
   std::uint32_t leaf_size = 2;
+  std::uint32_t bvh_width = gpu::kBvhWidth;
   std::uint32_t width = 64, height = 48, spp = 1;
   vec3 eye{0.3f, 1.6f, 4.0f}, target{0.0f, 0.4f, 0.0f}, up{0.0f, 1.0f, 0.0f};
   float vfov_degrees = 45.0f;
@@ -75,38 +78,56 @@ std::vector<Triangle> twelve_triangles() {
   return triangles;
 }
 
-// A PackedScene by hand: the triangles in order, a two-level BVH (a root and
-// leaves of `leaf_size` consecutive triangles with their skip indices), one
+// A real BVH over the scene's triangles as they are ordered: split at the
+// middle of the index range down to leaves of `leaf_size`, collapsed to
+// `width` children per node and flattened by the product's own code, the
+// triangle arrays put in its leaf order.
+void attach_middle_split_bvh(PackedScene& scene, std::uint32_t leaf_size, std::uint32_t width) {
+  BvhTree tree;
+  tree.prim_order.resize(scene.tri_geom.size());
+  for (std::uint32_t k = 0; k < tree.prim_order.size(); ++k) tree.prim_order[k] = k;
+  auto build = [&](auto&& self, std::uint32_t first, std::uint32_t count) -> std::uint32_t {
+    const auto index = std::uint32_t(tree.nodes.size());
+    tree.nodes.emplace_back();
+    Aabb box;
+    for (std::uint32_t k = first; k < first + count; ++k) {
+      box.grow(scene.tri_geom[k].v0);
+      box.grow(scene.tri_geom[k].v1);
+      box.grow(scene.tri_geom[k].v2);
+    }
+    tree.nodes[index].bounds = box;
+    if (count <= leaf_size) {
+      tree.nodes[index].first = first;
+      tree.nodes[index].count = count;
+    } else {
+      const std::uint32_t left = self(self, first, count / 2);
+      const std::uint32_t right = self(self, first + count / 2, count - count / 2);
+      tree.nodes[index].left = left;
+      tree.nodes[index].right = right;
+    }
+    return index;
+  };
+  if (!scene.tri_geom.empty()) build(build, 0, std::uint32_t(scene.tri_geom.size()));
+  FlatBvh flat = flatten_wide(collapse_bvh(tree, width));
+  const std::vector<gpu::TriGeom> geom = scene.tri_geom;
+  const std::vector<gpu::TriShade> shade = scene.tri_shade;
+  for (std::size_t k = 0; k < flat.prim_order.size(); ++k) {
+    scene.tri_geom[k] = geom[flat.prim_order[k]];
+    scene.tri_shade[k] = shade[flat.prim_order[k]];
+  }
+  scene.nodes = std::move(flat.nodes);
+  scene.frame.node_count = std::uint32_t(scene.nodes.size());
+  scene.frame.bvh_width = width;
+  scene.frame.tri_count = std::uint32_t(scene.tri_geom.size());
+}
+
+// A PackedScene by hand: the triangles, a BVH with leaves of `leaf_size`
+// consecutive triangles and nodes of up to `bvh_width` children, one
 // checkered, slightly mirroring material, a directional light (and a point
 // light on request), and the SPEC section 4 camera.
 PackedScene make_scene(const SceneSpec& spec) {
   PackedScene scene;
   const std::size_t count = spec.triangles.size();
-  const std::uint32_t leaves = std::uint32_t((count + spec.leaf_size - 1) / spec.leaf_size);
-
-  gpu::BvhNode root{};
-  root.bmin = vec3(1e30f);
-  root.bmax = vec3(-1e30f);
-  root.skip = 1 + leaves;
-  root.prim_first_and_count = 0;
-  scene.nodes.push_back(root);
-  for (std::uint32_t leaf = 0; leaf < leaves; ++leaf) {
-    const std::uint32_t first = leaf * spec.leaf_size;
-    const std::uint32_t in_leaf = std::min<std::uint32_t>(spec.leaf_size, std::uint32_t(count) - first);
-    gpu::BvhNode node{};
-    node.bmin = vec3(1e30f);
-    node.bmax = vec3(-1e30f);
-    for (std::uint32_t k = first; k < first + in_leaf; ++k)
-      for (const vec3& p : {spec.triangles[k].a, spec.triangles[k].b, spec.triangles[k].c}) {
-        node.bmin = glm::min(node.bmin, p);
-        node.bmax = glm::max(node.bmax, p);
-      }
-    node.skip = leaf + 2;
-    node.prim_first_and_count = first << gpu::kLeafCountBits | in_leaf;
-    scene.nodes[0].bmin = glm::min(scene.nodes[0].bmin, node.bmin);
-    scene.nodes[0].bmax = glm::max(scene.nodes[0].bmax, node.bmax);
-    scene.nodes.push_back(node);
-  }
 
   for (std::size_t i = 0; i < count; ++i) {
     const Triangle& t = spec.triangles[i];
@@ -128,6 +149,7 @@ PackedScene make_scene(const SceneSpec& spec) {
     s.n2 = glm::normalize(n + 0.3f * (t.c - centre));
     scene.tri_shade.push_back(s);
   }
+  attach_middle_split_bvh(scene, spec.leaf_size, spec.bvh_width);
 
   gpu::Material m{};
   m.diffuse = vec3(0.7f, 0.5f, 0.3f);
@@ -175,7 +197,6 @@ PackedScene make_scene(const SceneSpec& spec) {
   f.mode = spec.mode;
   f.tan_half_vfov = std::tan(glm::radians(spec.vfov_degrees) * 0.5f);
   f.aspect = float(spec.width) / float(spec.height);
-  f.node_count = std::uint32_t(scene.nodes.size());
   f.tri_count = std::uint32_t(scene.tri_geom.size());
   return scene;
 }
@@ -222,32 +243,7 @@ PackedScene make_heightfield_scene(std::uint32_t side) {
     }
   }
 
-  // Depth-first, middle split; a node's skip is the array length after its subtree.
-  auto build = [&](auto&& self, std::uint32_t first, std::uint32_t count) -> void {
-    const std::size_t index = scene.nodes.size();
-    scene.nodes.push_back({});
-    gpu::BvhNode node{};
-    node.bmin = vec3(1e30f);
-    node.bmax = vec3(-1e30f);
-    for (std::uint32_t k = first; k < first + count; ++k) {
-      const gpu::TriGeom& g = scene.tri_geom[k];
-      for (const vec3& p : {g.v0, g.v1, g.v2}) {
-        node.bmin = glm::min(node.bmin, p);
-        node.bmax = glm::max(node.bmax, p);
-      }
-    }
-    if (count <= 4) {
-      node.prim_first_and_count = first << gpu::kLeafCountBits | count;
-    } else {
-      self(self, first, count / 2);
-      self(self, first + count / 2, count - count / 2);
-    }
-    node.skip = std::uint32_t(scene.nodes.size());
-    scene.nodes[index] = node;
-  };
-  build(build, 0, std::uint32_t(scene.tri_geom.size()));
-  scene.frame.node_count = std::uint32_t(scene.nodes.size());
-  scene.frame.tri_count = std::uint32_t(scene.tri_geom.size());
+  attach_middle_split_bvh(scene, 4, gpu::kBvhWidth);
   return scene;
 }
 
@@ -375,9 +371,10 @@ TEST_F(VulkanBackendTest, MatchesCpuWithChunksOfTwoElements) {
   options.chunk_shift = 1;
   const auto backend = make(options);
   SceneSpec spec;
-  spec.triangles = three_triangles();  // 3 nodes and 3 triangles: 2 chunks each
+  spec.bvh_width = 2;
+  spec.triangles = three_triangles();  // 1 binary node and 3 triangles: 2 chunks of triangles
   expect_matches_cpu(*backend, make_scene(spec));
-  spec.triangles = twelve_triangles();  // 7 nodes: 4 chunks; 12 triangles: 6 chunks
+  spec.triangles = twelve_triangles();  // 5 binary nodes: 3 chunks; 12 triangles: 6 chunks
   spec.point_light = true;
   expect_matches_cpu(*backend, make_scene(spec));
 }
@@ -389,7 +386,8 @@ TEST_F(VulkanBackendTest, MatchesCpuWithChunksOfOneElement) {
   const auto backend = make(options);
   SceneSpec spec;
   spec.triangles = three_triangles();  // every node and triangle in its own buffer
-  spec.leaf_size = 1;                  // 4 nodes
+  spec.leaf_size = 1;                  // 2 binary nodes
+  spec.bvh_width = 2;
   expect_matches_cpu(*backend, make_scene(spec));
 }
 

@@ -1,139 +1,159 @@
-// Depth-first flattening with skip indices (Smits 1998, "Efficiency issues
-// for ray tracing"): the stackless loop of traverse.glsl goes to i + 1 when
-// node i's box is hit and to nodes[i].skip when it is missed.
+// Depth-first layout of the wide tree: a node's first interior child follows
+// it, so the near-first path of a ray reads the array forward.
 #include "bvh/bvh_flatten.h"
 
+#include <algorithm>
+#include <array>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
-#include "util/huge_pages.h"
 #include "util/errors.h"
+#include "util/huge_pages.h"
 
 namespace smoothrt {
 namespace {
 
-constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+void set_child_box(gpu::WideNode& n, std::uint32_t slot, const Aabb& box) {
+  n.lo_x[slot] = box.lo.x;
+  n.hi_x[slot] = box.hi.x;
+  n.lo_y[slot] = box.lo.y;
+  n.hi_y[slot] = box.hi.y;
+  n.lo_z[slot] = box.lo.z;
+  n.hi_z[slot] = box.hi.z;
+}
 
-// Largest `first` the node's 28 high bits can hold.
-constexpr std::uint32_t kMaxLeafFirst = 0xFFFFFFFFu >> gpu::kLeafCountBits;
-
-// Visits the tree depth first, left child first, calling visit(tree_index,
-// left_sibling) where left_sibling is the position in visiting order of the
-// node's left sibling, or kNone for a root or a left child. Iterative, so a
-// degenerate tree of any depth cannot overflow the call stack; a node reached
-// twice (a cycle, or shared children) is reported rather than looped on.
-template <typename Visit>
-void depth_first(const BvhTree& tree, Visit&& visit) {
-  if (tree.nodes.empty()) {
-    return;
-  }
-  struct Entry {
-    std::uint32_t node;
-    std::uint32_t left_sibling;
-  };
-  std::vector<bool> seen(tree.nodes.size(), false);
-  std::vector<Entry> stack{{0, kNone}};
-  std::uint32_t position = 0;
-  while (!stack.empty()) {
-    const Entry e = stack.back();
-    stack.pop_back();
-    if (e.node >= tree.nodes.size() || seen[e.node]) {
-      throw std::invalid_argument("flatten_depth_first: tree node " +
-                                  std::to_string(e.node) +
-                                  " is out of range or reached twice");
-    }
-    seen[e.node] = true;
-    visit(e.node, e.left_sibling);
-    const BvhTreeNode& node = tree.nodes[e.node];
-    if (node.count == 0) {
-      stack.push_back({node.right, position + 1});
-      stack.push_back({node.left, kNone});
-    }
-    ++position;
-  }
+// An unused slot: an empty box at the origin (child_count masks it anyway).
+void clear_child(gpu::WideNode& n, std::uint32_t slot) {
+  set_child_box(n, slot, Aabb{glm::vec3(0.0f), glm::vec3(0.0f)});
+  n.child[slot] = 0;
 }
 
 }  // namespace
 
-FlatBvh flatten_depth_first(const BvhTree& tree) {
-  FlatBvh flat;
-  flat.nodes.reserve(tree.nodes.size());
-  advise_huge_pages(flat.nodes.data(), tree.nodes.size() * sizeof(gpu::BvhNode));
-  flat.prim_order.reserve(tree.prim_order.size());
-
-  // Emit the nodes in depth-first order. A left child's subtree ends where its
-  // right sibling starts, so that sibling's position is the left child's skip;
-  // leaves take their primitives in the order they are met, so the reordered
-  // triangles are read front to back during traversal.
-  depth_first(tree, [&](std::uint32_t index, std::uint32_t left_sibling) {
-    const auto k = static_cast<std::uint32_t>(flat.nodes.size());
-    if (left_sibling != kNone) {
-      flat.nodes[left_sibling].skip = k;
+std::uint64_t octant_orders(const gpu::WideNode& node) {
+  std::uint64_t orders = 0;
+  for (std::uint32_t octant = 0; octant < 8; ++octant) {
+    const double sx = (octant & 1u) ? -1.0 : 1.0;
+    const double sy = (octant & 2u) ? -1.0 : 1.0;
+    const double sz = (octant & 4u) ? -1.0 : 1.0;
+    std::array<double, 4> key{};
+    std::array<std::uint32_t, 4> slots{0, 1, 2, 3};
+    for (std::uint32_t s = 0; s < 4; ++s) {
+      if (s >= node.child_count) {
+        key[s] = std::numeric_limits<double>::infinity();  // unused slots last
+        continue;
+      }
+      // Twice the centre (lo + hi is exact in double), projected on the
+      // octant's diagonal: a ray going that way meets smaller keys first.
+      key[s] = sx * (double(node.lo_x[s]) + double(node.hi_x[s])) +
+               sy * (double(node.lo_y[s]) + double(node.hi_y[s])) +
+               sz * (double(node.lo_z[s]) + double(node.hi_z[s]));
     }
-    const BvhTreeNode& node = tree.nodes[index];
-    gpu::BvhNode& out = flat.nodes.emplace_back();
-    out.bmin = node.bounds.lo;
-    out.bmax = node.bounds.hi;
-    out.skip = kNone;
-    out.prim_first_and_count = 0;
-    if (node.count == 0) {
-      return;
+    std::stable_sort(slots.begin(), slots.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+    std::uint64_t byte = 0;
+    for (std::uint32_t p = 0; p < 4; ++p) {
+      byte |= std::uint64_t(slots[p]) << (2 * p);
     }
-    if (node.count > gpu::kMaxLeafSize) {
-      throw InputError("BVH leaf holds " + std::to_string(node.count) +
-                       " primitives; a GPU node holds at most " +
-                       std::to_string(gpu::kMaxLeafSize));
-    }
-    if (node.first > tree.prim_order.size() ||
-        node.count > tree.prim_order.size() - node.first) {
-      throw std::invalid_argument("flatten_depth_first: leaf range outside prim_order");
-    }
-    const auto first = static_cast<std::uint32_t>(flat.prim_order.size());
-    if (first > kMaxLeafFirst) {
-      throw InputError("scene has more than " + std::to_string(kMaxLeafFirst) +
-                       " triangles, more than a BVH node can address");
-    }
-    out.prim_first_and_count = first << gpu::kLeafCountBits | node.count;
-    flat.prim_order.insert(flat.prim_order.end(), tree.prim_order.begin() + node.first,
-                           tree.prim_order.begin() + node.first + node.count);
-  });
-
-  // A right child's subtree ends where its parent's does. Parents come first
-  // in the array, so one forward sweep hands every skip down; the root's
-  // subtree is the whole array.
-  const auto size = static_cast<std::uint32_t>(flat.nodes.size());
-  if (size > 0) {
-    flat.nodes[0].skip = size;
+    orders |= byte << (8 * octant);
   }
-  for (std::uint32_t i = 0; i < size; ++i) {
-    if (flat.nodes[i].prim_first_and_count == 0) {
-      flat.nodes[flat.nodes[i + 1].skip].skip = flat.nodes[i].skip;
-    }
-  }
-  return flat;
+  return orders;
 }
 
-double sah_cost(const BvhTree& tree, const BvhBuildOptions& options) {
-  if (tree.nodes.empty()) {
-    return 0.0;
+FlatBvh flatten_wide(const WideTree& tree) {
+  FlatBvh flat;
+  std::size_t interior = 0;
+  for (const WideTreeNode& n : tree.nodes) {
+    interior += n.count == 0 ? 1 : 0;
   }
-  const auto root_area = static_cast<double>(tree.nodes[0].bounds.surface_area());
-  double interior = 0.0;
-  double leaves = 0.0;
-  depth_first(tree, [&](std::uint32_t index, std::uint32_t) {
-    const BvhTreeNode& node = tree.nodes[index];
-    const double area =
-        root_area > 0.0 ? static_cast<double>(node.bounds.surface_area()) : 1.0;
-    if (node.count == 0) {
-      interior += area;
-    } else {
-      leaves += area * node.count;
+  if (interior > gpu::kWalkNodeMask) {
+    throw InputError("the BVH needs " + std::to_string(interior) + " nodes, more than the " +
+                     std::to_string(gpu::kWalkNodeMask) + " a walk can address");
+  }
+  flat.nodes.reserve(interior);
+  advise_huge_pages(flat.nodes.data(), interior * sizeof(gpu::WideNode));
+  flat.prim_order.reserve(tree.prim_order.size());
+  if (tree.nodes.empty()) {
+    return flat;
+  }
+
+  // Depth first with an explicit stack: a degenerate tree of any depth
+  // cannot overflow the call stack, and a node reached twice is reported.
+  struct Entry {
+    std::uint32_t tree_node;
+    std::uint32_t up;  // parent << 2 | slot, kNoParent for the root
+  };
+  std::vector<bool> seen(tree.nodes.size(), false);
+  std::vector<Entry> stack{{0, gpu::kNoParent}};
+  auto node_at = [&](std::uint32_t i) -> const WideTreeNode& {
+    if (i >= tree.nodes.size() || seen[i]) {
+      throw std::invalid_argument("flatten_wide: tree node " + std::to_string(i) +
+                                  " is out of range or reached twice");
     }
-  });
-  const double norm = root_area > 0.0 ? root_area : 1.0;
-  return (static_cast<double>(options.traversal_cost) * interior +
-          static_cast<double>(options.intersection_cost) * leaves) /
-         norm;
+    seen[i] = true;
+    return tree.nodes[i];
+  };
+  while (!stack.empty()) {
+    const Entry e = stack.back();
+    stack.pop_back();
+    const WideTreeNode& t = node_at(e.tree_node);
+    if (t.count > 0 || t.child_count == 0 || t.child_count > gpu::kBvhWidth) {
+      throw std::invalid_argument("flatten_wide: interior node " + std::to_string(e.tree_node) +
+                                  " has " + std::to_string(t.child_count) + " children");
+    }
+    const auto index = static_cast<std::uint32_t>(flat.nodes.size());
+    if (e.up != gpu::kNoParent) {
+      flat.nodes[e.up >> gpu::kUpParentShift].child[e.up & 3u] = index;
+    }
+    gpu::WideNode& out = flat.nodes.emplace_back();
+    out.up = e.up;
+    out.child_count = t.child_count;
+    for (std::uint32_t s = 0; s < 4; ++s) {
+      clear_child(out, s);
+    }
+    // Leaves take their triangles now; interior children are pushed in
+    // reverse so that slot 0's subtree comes next in the array.
+    for (std::uint32_t s = 0; s < t.child_count; ++s) {
+      const std::uint32_t c = t.child[s];
+      if (c >= tree.nodes.size()) {
+        throw std::invalid_argument("flatten_wide: child " + std::to_string(c) +
+                                    " is out of range");
+      }
+      const WideTreeNode& child = tree.nodes[c];
+      set_child_box(out, s, child.bounds);
+      if (child.count == 0) {
+        continue;
+      }
+      node_at(c);
+      if (child.count > gpu::kMaxLeafSize) {
+        throw InputError("BVH leaf holds " + std::to_string(child.count) +
+                         " primitives; a GPU leaf holds at most " +
+                         std::to_string(gpu::kMaxLeafSize));
+      }
+      if (child.first > tree.prim_order.size() ||
+          child.count > tree.prim_order.size() - child.first) {
+        throw std::invalid_argument("flatten_wide: leaf range outside prim_order");
+      }
+      const auto first = static_cast<std::uint32_t>(flat.prim_order.size());
+      if (first > gpu::kLeafFirstMask - gpu::kMaxLeafSize) {
+        throw InputError("scene has more than " + std::to_string(gpu::kLeafFirstMask) +
+                         " triangles, more than a BVH leaf can address");
+      }
+      out.child[s] = gpu::kChildLeaf | (child.count - 1) << gpu::kLeafCountShift | first;
+      flat.prim_order.insert(flat.prim_order.end(), tree.prim_order.begin() + child.first,
+                             tree.prim_order.begin() + child.first + child.count);
+    }
+    for (std::uint32_t s = t.child_count; s-- > 0;) {
+      if (tree.nodes[t.child[s]].count == 0) {
+        stack.push_back({t.child[s], index << gpu::kUpParentShift | s});
+      }
+    }
+    const std::uint64_t orders = octant_orders(out);
+    out.order_lo = static_cast<std::uint32_t>(orders);
+    out.order_hi = static_cast<std::uint32_t>(orders >> 32);
+  }
+  return flat;
 }
 
 }  // namespace smoothrt

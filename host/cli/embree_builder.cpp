@@ -26,7 +26,7 @@
 
 #include "bvh/aabb.h"
 #include "bvh/bvh_builder.h"
-#include "bvh/bvh_flatten.h"
+#include "bvh/bvh_sah.h"
 #include "cli/embree_compare.h"
 #include "util/errors.h"
 

@@ -64,9 +64,8 @@ void add_scene_options(CLI::App& cmd, SceneCliOptions& o) {
   cmd.add_flag("--keep-duplicates", o.keep_duplicates,
                "keep faces with the same corners as an earlier face (dropped by default)");
   cmd.add_option("--bvh", o.bvh,
-                 "ordered (six near-first copies, faster) | plain (one copy, 1/6 the nodes); "
-                 "default ordered unless too large")
-      ->check(CLI::IsMember({"ordered", "plain"}));
+                 "wide (4 children per node, the default) | binary (2, the reference)")
+      ->check(CLI::IsMember({"wide", "binary"}));
 }
 
 SceneOverrides SceneCliOptions::overrides(bool primary_only) const {
@@ -80,7 +79,7 @@ SceneOverrides SceneCliOptions::overrides(bool primary_only) const {
   out.no_weld = no_weld;
   out.keep_duplicates = keep_duplicates;
   out.primary_only = primary_only;
-  if (bvh) out.ordered_bvh = *bvh == "ordered";
+  if (bvh) out.bvh_width = *bvh == "binary" ? 2u : gpu::kBvhWidth;
   return out;
 }
 

@@ -14,6 +14,7 @@
 namespace smoothrt::gpu {
 using uint = std::uint32_t;
 using glm::uvec2;
+using glm::uvec4;
 using glm::vec2;
 using glm::vec3;
 using glm::vec4;
@@ -26,10 +27,23 @@ using glm::vec4;
 SMOOTHRT_CONST uint kWorkgroupSizeX = 8u;
 SMOOTHRT_CONST uint kWorkgroupSizeY = 8u;
 
-// Leaf encoding in BvhNode::prim_first_and_count: low bits count, high bits first.
-SMOOTHRT_CONST uint kLeafCountBits = 4u;
-SMOOTHRT_CONST uint kLeafCountMask = 15u;  // a leaf holds at most 15 triangles
-SMOOTHRT_CONST uint kMaxLeafSize = 15u;
+// The 4-wide BVH (kernel/traverse.glsl walks it, bvh/bvh_flatten.h writes it).
+SMOOTHRT_CONST uint kBvhWidth = 4u;        // children per node, at most
+SMOOTHRT_CONST uint kMaxLeafSize = 4u;     // triangles per leaf, at most
+// WideNode::child: a leaf is kChildLeaf | (count - 1) << kLeafCountShift | first
+// triangle; anything else is the index of an interior node.
+SMOOTHRT_CONST uint kChildLeaf = 0x80000000u;
+SMOOTHRT_CONST uint kLeafCountShift = 29u;
+SMOOTHRT_CONST uint kLeafFirstMask = 0x1FFFFFFFu;  // 2^29 triangles
+// WideNode::up: parent << kUpParentShift | slot in the parent's child[];
+// the root's is kNoParent.
+SMOOTHRT_CONST uint kUpParentShift = 2u;
+SMOOTHRT_CONST uint kNoParent = 0xFFFFFFFFu;
+// WalkState::next_node: the node to visit | (0: every child; s + 1: the
+// children after slot s in near-first order) << kWalkResumeShift, or kWalkDone.
+SMOOTHRT_CONST uint kWalkResumeShift = 28u;
+SMOOTHRT_CONST uint kWalkNodeMask = 0x0FFFFFFFu;  // 2^28 nodes
+SMOOTHRT_CONST uint kWalkDone = 0xFFFFFFFFu;
 
 SMOOTHRT_CONST uint kNoPrim = 0xFFFFFFFFu;  // primid of a miss
 
@@ -41,15 +55,26 @@ SMOOTHRT_CONST uint kModePrimary = 1u;  // AOVs only: primary rays, no shading
 SMOOTHRT_CONST uint kLightPoint = 0u;
 SMOOTHRT_CONST uint kLightDirectional = 1u;
 
-// One node of the depth-first BVH array (Smits 1998). A node's first child
-// follows it; `skip` is the index of the next node after its whole subtree
-// (the array's length for the last subtree), so a missed box jumps there.
-struct BvhNode {
-  vec3 bmin;                 // offset  0
-  uint skip;                 // offset 12
-  vec3 bmax;                 // offset 16
-  uint prim_first_and_count; // offset 28: leaf: first << 4 | count (1..15); interior: 0
-};                           // total 32 bytes
+// One node of the 4-wide BVH: its children's boxes as structure-of-arrays
+// (one vec4 per plane, lane k for child slot k, so one box test covers all
+// four), the children, the way back up, and which child to visit first for
+// each of the eight ray octants. Slots at child_count and above are unused.
+struct WideNode {
+  vec4 lo_x;         // offset   0
+  vec4 hi_x;         // offset  16
+  vec4 lo_y;         // offset  32
+  vec4 hi_y;         // offset  48
+  vec4 lo_z;         // offset  64
+  vec4 hi_z;         // offset  80
+  uvec4 child;       // offset  96: leaf or interior node per slot (kChildLeaf)
+  uint up;           // offset 112: parent << 2 | slot in the parent, kNoParent at the root
+  uint child_count;  // offset 116: 1 to kBvhWidth
+  // Near-first child order per ray octant (bit 0: dir.x < 0, bit 1: dir.y < 0,
+  // bit 2: dir.z < 0): octant o's byte is in order[o >> 2] at bit 8 * (o & 3),
+  // and its 2-bit field p is the slot to visit p-th.
+  uint order_lo;     // offset 120: octants 0-3
+  uint order_hi;     // offset 124: octants 4-7
+};                   // total 128 bytes
 
 // What the intersection test reads: the three vertices as the tessellator
 // wrote them. Vertices, not edges: two triangles sharing an edge must see
@@ -106,10 +131,10 @@ struct FrameParams {
   uint mode;             // offset  92: kModeColor / kModePrimary
   float tan_half_vfov;   // offset  96
   float aspect;          // offset 100: width / height
-  uint node_count;       // offset 104: nodes in one depth-first copy of the BVH
+  uint node_count;       // offset 104: WideNodes in the BVH
   uint tri_count;        // offset 108
   uint pad0;             // offset 112
-  uint bvh_orders;       // offset 116: 1 (one copy) or 6 (one per dominant ray direction)
+  uint bvh_width;        // offset 116: 2 or 4, children per node at most (the kernel walks both alike)
   uint pad1;             // offset 120
   uint pad2;             // offset 124
 };                       // total 128 bytes
@@ -145,7 +170,7 @@ struct WalkState {
   vec3 origin;     // offset  0
   float t_max;     // offset 12
   vec3 dir;        // offset 16: unit length
-  uint next_node;  // offset 28: node_count once the walk is over
+  uint next_node;  // offset 28: node and resume point (kWalkResumeShift), kWalkDone when over
   float hit_t;     // offset 32
   uint hit_prim;   // offset 36: kNoPrim until something is hit
   float hit_u;     // offset 40
@@ -194,8 +219,11 @@ SMOOTHRT_CONST uint kPhaseDone = 4u;     // `result` is final
 SMOOTHRT_CONST uint kPhaseCut = 5u;      // a loop ended early: the device broke the kernel
 
 #ifdef __cplusplus
-static_assert(sizeof(BvhNode) == 32 && offsetof(BvhNode, skip) == 12 &&
-              offsetof(BvhNode, bmax) == 16 && offsetof(BvhNode, prim_first_and_count) == 28);
+static_assert(sizeof(WideNode) == 128 && offsetof(WideNode, hi_x) == 16 &&
+              offsetof(WideNode, lo_y) == 32 && offsetof(WideNode, hi_z) == 80 &&
+              offsetof(WideNode, child) == 96 && offsetof(WideNode, up) == 112 &&
+              offsetof(WideNode, child_count) == 116 && offsetof(WideNode, order_lo) == 120 &&
+              offsetof(WideNode, order_hi) == 124);
 static_assert(sizeof(TriGeom) == 48 && offsetof(TriGeom, prim_id) == 12 &&
               offsetof(TriGeom, v1) == 16 && offsetof(TriGeom, material) == 28 &&
               offsetof(TriGeom, v2) == 32 && offsetof(TriGeom, object) == 44);
@@ -214,7 +242,7 @@ static_assert(sizeof(FrameParams) == 128 && offsetof(FrameParams, width) == 12 &
               offsetof(FrameParams, ambient) == 80 && offsetof(FrameParams, mode) == 92 &&
               offsetof(FrameParams, tan_half_vfov) == 96 && offsetof(FrameParams, aspect) == 100 &&
               offsetof(FrameParams, node_count) == 104 && offsetof(FrameParams, tri_count) == 108 &&
-              offsetof(FrameParams, bvh_orders) == 116);
+              offsetof(FrameParams, bvh_width) == 116);
 static_assert(sizeof(PixelOut) == 48 && offsetof(PixelOut, primid) == 12 &&
               offsetof(PixelOut, normal) == 16 && offsetof(PixelOut, depth) == 28 &&
               offsetof(PixelOut, objid) == 32 && offsetof(PixelOut, rays) == 36);

@@ -10,7 +10,7 @@
 namespace smoothrt {
 
 struct PackedScene {
-  BvhNodeArray nodes;                    // depth-first, skip-linked
+  WideNodeArray nodes;                   // 4-wide (or binary) BVH, depth first
   std::vector<gpu::TriGeom> tri_geom;    // in BVH leaf order
   std::vector<gpu::TriShade> tri_shade;  // parallel to tri_geom
   std::vector<gpu::Material> materials;  // never empty

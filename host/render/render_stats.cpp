@@ -53,7 +53,7 @@ nlohmann::json make_stats_json(const std::string& backend, const std::string& de
   j["total_ms"] = total_ms;
   j["mrays_per_s"] = trace.trace_ms > 0.0 ? double(trace.rays) / trace.trace_ms / 1000.0 : 0.0;
   j["peak_rss_mb"] = peak_rss_mb();
-  const std::size_t device_bytes = scene.nodes.size() * sizeof(gpu::BvhNode) +
+  const std::size_t device_bytes = scene.nodes.size() * sizeof(gpu::WideNode) +
                                    scene.tri_geom.size() * sizeof(gpu::TriGeom) +
                                    scene.tri_shade.size() * sizeof(gpu::TriShade);
   j["device_bytes_per_triangle"] =

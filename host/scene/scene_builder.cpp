@@ -9,7 +9,9 @@
 
 #include "bvh/bvh_builder.h"
 #include "bvh/bvh_flatten.h"
-#include "bvh/bvh_ordered.h"
+#include "bvh/bvh_collapse.h"
+#include "bvh/bvh_flatten.h"
+#include "bvh/bvh_sah.h"
 #include "util/huge_pages.h"
 #include "scene/camera_setup.h"
 #include "scene/floor_placement.h"
@@ -159,7 +161,7 @@ LightDesc default_key_light() {
 
 void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
                    std::vector<gpu::TriShade> shade, SceneStats& stats,
-                   std::optional<bool> ordered_bvh) {
+                   std::uint32_t bvh_width) {
   auto start = Clock::now();
   std::vector<Aabb> bounds;
   resize_on_huge_pages(bounds, geom.size());
@@ -169,13 +171,9 @@ void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
     bounds[t].grow(g.v1);
     bounds[t].grow(g.v2);
   }
-  const BvhTree tree = build_bvh(bounds);
-  // Six near-first copies unless they pass kMaxOrderedBvhNodes; one plain
-  // copy otherwise.
-  const bool ordered =
-      ordered_bvh.value_or(tree.nodes.size() * kBvhOrders <= kMaxOrderedBvhNodes);
-  FlatBvh flat = ordered ? flatten_ordered(tree) : flatten_depth_first(tree);
-  scene.frame.bvh_orders = ordered ? kBvhOrders : 1u;
+  const WideTree tree = collapse_bvh(build_bvh(bounds), bvh_width);
+  FlatBvh flat = flatten_wide(tree);
+  scene.frame.bvh_width = bvh_width;
   stats.bvh_build_ms = ms_since(start);
   stats.sah_cost = sah_cost(tree);
   scene.nodes = std::move(flat.nodes);
@@ -187,8 +185,7 @@ void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
   }
   stats.triangles = scene.tri_geom.size();
   stats.bvh_nodes = scene.nodes.size();
-  scene.frame.node_count =
-      static_cast<std::uint32_t>(scene.nodes.size() / std::max(scene.frame.bvh_orders, 1u));
+  scene.frame.node_count = static_cast<std::uint32_t>(scene.nodes.size());
   scene.frame.tri_count = static_cast<std::uint32_t>(scene.tri_geom.size());
 }
 
@@ -225,7 +222,7 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
         counts.materials = std::max<std::size_t>(desc.materials.size(), 1);
         counts.lights = std::max<std::size_t>(desc.lights.size(), 1);
         counts.samples = frame.spp;
-        counts.ordered_bvh = overrides.ordered_bvh;
+        counts.bvh_width = overrides.bvh_width;
         overrides.check_size(counts);
       };
     SurfaceResult surface;
@@ -260,7 +257,7 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
   report_stage(overrides.stage,
                "building the BVH over " + std::to_string(world.geom.size()) + " triangles");
   pack_geometry(scene, std::move(world.geom), std::move(world.shade), stats,
-                overrides.ordered_bvh);
+                overrides.bvh_width);
 
   // Materials, lights, camera and samples.
   for (const MaterialDesc& m : desc.materials) scene.materials.push_back(pack_material(m));

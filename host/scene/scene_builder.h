@@ -27,9 +27,9 @@ struct SceneOverrides {
   bool no_weld = false;
   bool keep_duplicates = false;  // for every object, whatever the scene says
   bool primary_only = false;  // AOV renders: primary rays only
-  // BVH layout: six near-first copies (ordered) or one (plain); default
-  // ordered unless the copies would pass kMaxOrderedBvhNodes.
-  std::optional<bool> ordered_bvh;
+  // Children per BVH node: 4 (the default) or 2 (the binary tree, as a
+  // reference: `--bvh binary`).
+  std::uint32_t bvh_width = gpu::kBvhWidth;
   OverlayKind overlay = OverlayKind::None;  // which SceneStats::overlay_lines to collect
   StageCallback stage;  // told as each object's stages and the BVH build begin
   // Called before each object is smoothed and tessellated, with the counts of
@@ -51,16 +51,11 @@ struct SceneStats {
   std::vector<Segment> overlay_lines;
 };
 
-// Above this many nodes in all six ordered copies (512 MB, about 2.5 M
-// triangles), the BVH is stored once: five more copies of a bigger tree cost
-// more memory and build time than their 1.6x in traversal is worth there.
-inline constexpr std::size_t kMaxOrderedBvhNodes = std::size_t(16) << 20;
-
 // Builds the BVH over world-space triangles and stores them in its leaf
 // order: the last step of build_scene, open to tests.
 void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
                    std::vector<gpu::TriShade> shade, SceneStats& stats,
-                   std::optional<bool> ordered_bvh = std::nullopt);
+                   std::uint32_t bvh_width = gpu::kBvhWidth);
 
 PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
                         SceneStats& stats);

@@ -14,13 +14,15 @@ struct SceneCounts {
   std::size_t materials = 1;
   std::size_t lights = 1;
   std::uint32_t samples = 1;        // samples per pixel
-  std::optional<bool> ordered_bvh;  // SceneOverrides::ordered_bvh; default: as pack_geometry picks
+  std::uint32_t bvh_width = 4;      // SceneOverrides::bvh_width
 };
 
-// BVH nodes per triangle the builder makes (leaves of two on average): 1.00 on
-// a regular quad grid, 1.06 to 1.13 on the pawn and the bunnies at levels 8 and
-// 24. The estimate errs high; the backend's exact check after packing stays.
-inline constexpr double kBvhNodesPerTriangleEstimate = 1.15;
+// BVH nodes per triangle the builder makes (leaves of one or two triangles
+// on average), for 4-wide and binary trees: 0.27 and about 0.55 on the
+// bunnies at levels 8 to 22, 0.31 and 0.58 on a regular quad grid. The estimate errs
+// high; the backend's exact check after packing stays.
+inline constexpr double kWideNodesPerTriangleEstimate = 0.33;
+inline constexpr double kBinaryNodesPerTriangleEstimate = 0.6;
 
 // Bytes of the PackedScene's arrays and FrameParams (what the Vulkan backend
 // uploads) for a scene of these counts.

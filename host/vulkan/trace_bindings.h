@@ -21,11 +21,11 @@ SMOOTHRT_START_BINDINGS(TraceBinding)
   // A storage buffer rather than a uniform buffer: lavapipe inlines uniform
   // values into the shader and recompiles it (seconds) for every new frame.
   kBindingFrame = 0,      // storage buffer: one FrameParams
-  // The big arrays are uniform texel buffers of RGBA32UI texels (a BvhNode
-  // is 2, a TriGeom or TriShade 3): llvmpipe gathers a texel fetch with eight
+  // The big arrays are uniform texel buffers of RGBA32UI texels (a WideNode
+  // is 8, a TriGeom or TriShade 3): llvmpipe gathers a texel fetch with eight
   // vector loads, where it reads a storage buffer one lane and one component
   // at a time in a loop (Mesa 22, lp_bld_nir_soa.c): primary rays 1.4x faster.
-  kBindingNodes = 1,      // uniform texel buffer[kMaxChunks]: BvhNode chunks
+  kBindingNodes = 1,      // uniform texel buffer[kMaxChunks]: WideNode chunks
   kBindingTriGeom = 2,    // uniform texel buffer[kMaxChunks]: TriGeom chunks
   kBindingTriShade = 3,   // uniform texel buffer[kMaxChunks]: TriShade chunks
   kBindingMaterials = 4,  // storage buffer: Material[]
@@ -40,7 +40,7 @@ SMOOTHRT_END_BINDINGS()
 // elements, so no single binding exceeds maxTexelBufferElements.
 SMOOTHRT_CONST kMaxChunks = 8u;
 // Texels (16 bytes, RGBA32UI) per element of each chunked array.
-SMOOTHRT_CONST kNodeTexels = 2u;
+SMOOTHRT_CONST kNodeTexels = 8u;
 SMOOTHRT_CONST kTriGeomTexels = 3u;
 SMOOTHRT_CONST kTriShadeTexels = 3u;
 // Specialization constant ids: the chunk shift, and how many chunks the

@@ -8,11 +8,11 @@ namespace smoothrt::vk {
 namespace {
 
 constexpr VkDeviceSize kTexelBytes = 16;  // RGBA32UI
-static_assert(sizeof(gpu::BvhNode) == kNodeTexels * kTexelBytes);
+static_assert(sizeof(gpu::WideNode) == kNodeTexels * kTexelBytes);
 static_assert(sizeof(gpu::TriGeom) == kTriGeomTexels * kTexelBytes);
 static_assert(sizeof(gpu::TriShade) == kTriShadeTexels * kTexelBytes);
 constexpr VkDeviceSize kLargestChunkedElement =
-    std::max({sizeof(gpu::BvhNode), sizeof(gpu::TriGeom), sizeof(gpu::TriShade)});
+    std::max({sizeof(gpu::WideNode), sizeof(gpu::TriGeom), sizeof(gpu::TriShade)});
 // 1 << shift must stay a valid uint in GLSL; the int cap of max_chunk_shift
 // binds first today (at 29), this guards the loop if that cap ever goes.
 constexpr std::uint32_t kMaxChunkShift = 30;
@@ -49,8 +49,10 @@ std::uint32_t max_chunk_shift(std::uint32_t max_texel_buffer_elements,
                               VkDeviceSize max_allocation_size) {
   VkDeviceSize limit = VkDeviceSize(max_texel_buffer_elements) * kTexelBytes;
   if (max_allocation_size > 0) limit = std::min(limit, max_allocation_size);
-  // texelFetch takes an int: some drivers allow 2^32 - 1 texels.
-  limit = std::min(limit, VkDeviceSize(std::numeric_limits<std::int32_t>::max()) * kTexelBytes);
+  // texelFetch takes an int: some drivers allow 2^32 - 1 texels; a view of
+  // 2^31 still ends at index INT_MAX.
+  limit = std::min(limit,
+                   (VkDeviceSize(std::numeric_limits<std::int32_t>::max()) + 1) * kTexelBytes);
   std::uint32_t shift = 0;
   while (shift < kMaxChunkShift && (chunk_capacity(shift + 1) * kLargestChunkedElement) <= limit)
     ++shift;
@@ -62,7 +64,7 @@ void check_scene_consistency(const PackedScene& s) {
   auto fail = [](const std::string& what) {
     throw std::invalid_argument("PackedScene is inconsistent: " + what);
   };
-  if (std::size_t(f.node_count) * std::max(f.bvh_orders, 1u) != s.nodes.size())
+  if (std::size_t(f.node_count) != s.nodes.size())
     fail("frame.node_count " + std::to_string(f.node_count) + " but " +
          std::to_string(s.nodes.size()) + " nodes");
   if (s.tri_shade.size() != s.tri_geom.size())
@@ -96,7 +98,7 @@ SceneFootprint scene_footprint(const PackedScene& scene, const Device& device,
         ") can hold; maxTexelBufferElements is " +
         std::to_string(device.limits().maxTexelBufferElements) + ". Use a lower --level.";
   };
-  check_array(scene.nodes.size(), sizeof(gpu::BvhNode), "BVH nodes");
+  check_array(scene.nodes.size(), sizeof(gpu::WideNode), "BVH nodes");
   check_array(scene.tri_geom.size(), sizeof(gpu::TriGeom), "triangles (TriGeom)");
   check_array(scene.tri_shade.size(), sizeof(gpu::TriShade), "triangles (TriShade)");
 

@@ -1,19 +1,30 @@
-// Stackless traversal of the depth-first BVH array with the Kay-Kajiya slab
-// test, and the watertight ray/triangle test.
+// Stackless traversal of the 4-wide BVH with the Kay-Kajiya slab test on
+// four boxes at once, and the watertight ray/triangle test.
 #ifndef SMOOTHRT_KERNEL_TRAVERSE_GLSL
 #define SMOOTHRT_KERNEL_TRAVERSE_GLSL
 
 #include "ray.glsl"
 
-// Does the ray meet the box within [0, t_max]?
-bool slab_hit(IN(Ray) r, IN(vec3) bmin, IN(vec3) bmax, float t_max) {
-  precise vec3 t0 = bmin * r.inv_dir - r.origin_term;
-  precise vec3 t1 = bmax * r.inv_dir - r.origin_term;
-  float t_near = k_max(k_max(k_min(t0.x, t1.x), k_min(t0.y, t1.y)),
-                       k_max(k_min(t0.z, t1.z), 0.0f));
-  float t_far = k_min(k_min(k_max(t0.x, t1.x), k_max(t0.y, t1.y)),
-                      k_min(k_max(t0.z, t1.z), t_max));
-  return t_near <= t_far;
+// Which of the node's children's boxes the ray meets within [0, t_max]: bit
+// s for slot s; t_near gets each box's entry distance. The near plane on each axis is picked by the direction's sign
+// instead of a min per lane: the same distances as min(t_lo, t_hi) (1/dir is
+// never zero, see k_safe_reciprocal), one operation fewer. The four-lane
+// operations are the preludes' K_*4 (SSE in C++, vector built-ins in GLSL),
+// each exactly what its scalar form computes lane by lane.
+uint child_hits(IN(Ray) r, IN(WideNode) n, float t_max, OUT(vec4) t_near) {
+  bool px = r.inv_dir.x >= 0.0f;
+  bool py = r.inv_dir.y >= 0.0f;
+  bool pz = r.inv_dir.z >= 0.0f;
+  vec4 near_x = K_MUL_SUB4(px ? n.lo_x : n.hi_x, r.inv_dir.x, r.origin_term.x);
+  vec4 far_x = K_MUL_SUB4(px ? n.hi_x : n.lo_x, r.inv_dir.x, r.origin_term.x);
+  vec4 near_y = K_MUL_SUB4(py ? n.lo_y : n.hi_y, r.inv_dir.y, r.origin_term.y);
+  vec4 far_y = K_MUL_SUB4(py ? n.hi_y : n.lo_y, r.inv_dir.y, r.origin_term.y);
+  vec4 near_z = K_MUL_SUB4(pz ? n.lo_z : n.hi_z, r.inv_dir.z, r.origin_term.z);
+  vec4 far_z = K_MUL_SUB4(pz ? n.hi_z : n.lo_z, r.inv_dir.z, r.origin_term.z);
+  t_near = K_MAX4(K_MAX4(near_x, near_y), K_MAX4(near_z, vec4(0.0f)));
+  vec4 t_far = K_MIN4(K_MIN4(far_x, far_y), K_MIN4(far_z, vec4(t_max)));
+  uint hits = K_LE_MASK4(t_near, t_far);
+  return hits & ((1u << n.child_count) - 1u);
 }
 
 // A vertex in the ray's sheared frame: the ray runs along +z from (0, 0, 0).
@@ -74,20 +85,38 @@ bool intersect_triangle(IN(Ray) r, IN(TriGeom) g, uint tri, INOUT(Hit) hit) {
   return true;
 }
 
-// First node of the BVH copy this ray walks: with six ordered copies
-// (bvh_ordered.h), the one for its dominant axis and sign, whose children
-// come near-first for it.
-uint bvh_base(KCTX_DECL IN(vec3) d) {
-  if (FRAME.bvh_orders <= 1u) {
-    return 0u;
-  }
-  float ax = k_abs(d.x);
-  float ay = k_abs(d.y);
-  float az = k_abs(d.z);
-  uint axis = (ax >= ay && ax >= az) ? 0u : ((ay >= az) ? 1u : 2u);
-  float component = axis == 0u ? d.x : (axis == 1u ? d.y : d.z);
-  uint order = 2u * axis + (component < 0.0f ? 1u : 0u);
-  return order * FRAME.node_count;
+// The ray's octant: bit 0 for dir.x < 0, bit 1 for y, bit 2 for z (the
+// signs of 1/dir, which keep dir's, zeros included).
+uint ray_octant(IN(Ray) r) {
+  return (r.inv_dir.x < 0.0f ? 1u : 0u) | (r.inv_dir.y < 0.0f ? 2u : 0u) |
+         (r.inv_dir.z < 0.0f ? 4u : 0u);
+}
+
+// The node's near-first child order for an octant: four 2-bit slots, the
+// slot to visit first in the low bits.
+uint octant_order(IN(WideNode) n, uint octant) {
+  uint word = octant < 4u ? n.order_lo : n.order_hi;
+  return (word >> (8u * (octant & 3u))) & 255u;
+}
+
+// Slot hits (bit s: slot s) as position hits (bit p: the p-th slot of `order`).
+uint ordered_hits(uint slot_hits, uint order) {
+  return ((slot_hits >> (order & 3u)) & 1u) | (((slot_hits >> ((order >> 2u) & 3u)) & 1u) << 1u) |
+         (((slot_hits >> ((order >> 4u) & 3u)) & 1u) << 2u) |
+         (((slot_hits >> ((order >> 6u) & 3u)) & 1u) << 3u);
+}
+
+// The positions that come after the one holding `slot` in `order`.
+uint positions_after(uint order, uint slot) {
+  uint position = ((order & 3u) == slot) ? 0u
+                  : (((order >> 2u) & 3u) == slot) ? 1u
+                  : (((order >> 4u) & 3u) == slot) ? 2u : 3u;
+  return (30u << position) & 15u;
+}
+
+// Index of the lowest set bit of a nonzero 4-bit mask.
+uint lowest_bit4(uint m) {
+  return (m & 1u) != 0u ? 0u : ((m & 2u) != 0u ? 1u : ((m & 4u) != 0u ? 2u : 3u));
 }
 
 // A walk of w.dir from w.origin over (0, t_max), ready to start.
@@ -113,58 +142,119 @@ Hit walk_hit(IN(WalkState) w) {
   return h;
 }
 
-// Goes on with the stackless walk: a missed box jumps to its skip index; a
-// hit box (leaf or not) continues with the next node in the array. The box
-// test uses the nearest hit so far, so far subtrees drop out; with any_hit
-// the first intersection ends the walk. Each node visited and each triangle
-// tested costs one unit of `budget`; the walk stops when it is spent (a leaf
-// is finished first, so by at most kMaxLeafSize more) and w holds what the
-// next call needs. The walk is over when w.next_node reaches node_count.
+// A placeholder until the walk reads its first node.
+WideNode no_node() {
+  WideNode n;
+  n.lo_x = vec4(0.0f);
+  n.hi_x = vec4(0.0f);
+  n.lo_y = vec4(0.0f);
+  n.hi_y = vec4(0.0f);
+  n.lo_z = vec4(0.0f);
+  n.hi_z = vec4(0.0f);
+  n.child = uvec4(0u);
+  n.up = kNoParent;
+  n.child_count = 0u;
+  n.order_lo = 0u;
+  n.order_hi = 0u;
+  return n;
+}
+
+// Goes on with the walk. At a node, the children whose boxes the ray meets
+// (nearest hit so far as the far limit) are taken in the node's near-first
+// order for the ray's octant; the first of them is entered, or, for a leaf,
+// its triangles are tested and the node goes on after that slot. When no
+// child is left, the walk backs up to the parent, which goes on after the
+// slot it came from and tests its boxes again: children it had not reached
+// yet may have dropped out since, as the hit came nearer. The order is fixed
+// per octant, so "after this slot" is all the walk needs to remember: no
+// stack, no per-level trail, and the walk can stop after any node, its whole
+// position one word (WalkState::next_node, node | resume slot).
+//
+// Going on after a leaf does not read the node again: its children still to
+// visit and their entry distances are kept, and a child whose entry is now
+// beyond the nearest hit drops out. That is exactly the set a fresh test of
+// the boxes would give (entry <= min(exit, t_old) and entry <= t is entry <=
+// min(exit, t) for t <= t_old), so a walk stopped by its budget and resumed
+// from next_node alone makes the same choices.
+//
+// Each node visited and each triangle tested costs one unit of `budget`;
+// the walk stops when it is spent (a leaf is finished first, so by at most
+// kMaxLeafSize more). With any_hit the first intersection ends the walk.
 //
 // Written as two loops (Aila & Laine 2009, "while-while"): the inner one
-// walks boxes until the next hit leaf, the outer one tests that leaf's
+// walks nodes until the next hit leaf, the outer one tests that leaf's
 // triangles. In SIMD execution (llvmpipe runs 8 rays a vector) the rays'
-// triangle tests then run together instead of each box step paying for a
+// triangle tests then run together instead of each node step paying for a
 // neighbour's leaf.
 void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget) {
   Ray r = make_ray(w.origin, w.dir);
   Hit hit = walk_hit(w);
-  uint node_count = FRAME.node_count;
-  uint base = bvh_base(KCTX r.dir);
-  uint i = w.next_node;
-  while (i < node_count && budget > 0) {
-    uint leaf = 0u;  // prim_first_and_count of the next hit leaf; 0: none
-    while (i < node_count && budget > 0) {
+  uint octant = ray_octant(r);
+  uint at = FRAME.node_count == 0u ? kWalkDone : w.next_node;
+  // The node last read: its index, child order, children's entry distances
+  // and the positions still to visit.
+  uint cached = kWalkDone;
+  WideNode node = no_node();
+  uint order = 0u;
+  vec4 t_near = vec4(0.0f);
+  uint todo = 0u;
+  while (at != kWalkDone && budget > 0) {
+    uint leaf = 0u;  // child word of the next hit leaf; 0: none
+    while (at != kWalkDone && budget > 0) {
       budget = budget - 1;
-      BvhNode node = NODE(base + i);
-      // A missed box jumps to `skip`, often far off in the array: start
-      // loading it during the box test (C++ only; GLSL has no prefetch).
-      PREFETCH_NODE(base + node.skip);
-      bool entered = slab_hit(r, node.bmin, node.bmax, hit.t);
-      i = entered ? i + 1u : node.skip;
-      if (entered && node.prim_first_and_count != 0u) {
-        leaf = node.prim_first_and_count;
+      uint node_index = at & kWalkNodeMask;
+      if (node_index == cached) {
+        todo = todo & ordered_hits(K_LE_MASK4(t_near, vec4(hit.t)), order);
+      } else {
+        node = NODE(node_index);
+        cached = node_index;
+        order = octant_order(node, octant);
+        todo = ordered_hits(child_hits(r, node, hit.t, t_near), order);
+        uint resume = at >> kWalkResumeShift;
+        if (resume != 0u) {
+          todo = todo & positions_after(order, resume - 1u);
+        }
+        // The walk is bound by memory: start reading every child it is
+        // about to visit, not only the next (C++; GLSL has no prefetch).
+        PREFETCH_CHILDREN(node, todo, order);
+      }
+      if (todo == 0u) {
+        at = node.up == kNoParent ? kWalkDone
+                                  : ((node.up >> kUpParentShift) |
+                                     (((node.up & 3u) + 1u) << kWalkResumeShift));
+        continue;
+      }
+      uint position = lowest_bit4(todo);
+      todo = todo & ~(1u << position);
+      uint slot = (order >> (2u * position)) & 3u;
+      uint child = node.child[slot];
+      if ((child & kChildLeaf) != 0u) {
+        leaf = child;
+        at = node_index | ((slot + 1u) << kWalkResumeShift);
         break;
       }
+      at = child;
     }
-    uint count = leaf & kLeafCountMask;
-    uint first = leaf >> kLeafCountBits;
+    uint count = leaf == 0u ? 0u : ((leaf >> kLeafCountShift) & 3u) + 1u;
+    uint first = leaf & kLeafFirstMask;
     budget = budget - int(count);
     for (uint k = 0u; k < count; ++k) {
       if (intersect_triangle(r, TRI_GEOM(first + k), first + k, hit) && any_hit) {
-        i = node_count;
+        at = kWalkDone;
         break;
       }
     }
   }
-  w.next_node = i;
+  w.next_node = at;
   w.hit_t = hit.t;
   w.hit_prim = hit.tri;
   w.hit_u = hit.u;
   w.hit_v = hit.v;
 }
 
-bool walk_over(KCTX_DECL IN(WalkState) w) { return w.next_node >= FRAME.node_count; }
+bool walk_over(KCTX_DECL IN(WalkState) w) {
+  return w.next_node == kWalkDone || FRAME.node_count == 0u;
+}
 
 // A whole walk at once, for tests and tools that trace single rays.
 Hit trace_ray(KCTX_DECL IN(Ray) r, float t_max, bool any_hit) {

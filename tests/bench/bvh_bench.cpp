@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "bvh/bvh_builder.h"
+#include "bvh/bvh_collapse.h"
 #include "bvh/bvh_flatten.h"
+#include "bvh/bvh_sah.h"
 
 namespace {
 
@@ -52,15 +54,16 @@ BENCHMARK(BM_BuildBvh1MRandomTriangles)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
-void BM_FlattenBvh1MRandomTriangles(benchmark::State& state) {
+// Collapse to 4-wide and flatten: the rest of the BVH stage after build_bvh.
+void BM_CollapseAndFlattenBvh1MRandomTriangles(benchmark::State& state) {
   const smoothrt::BvhTree tree = smoothrt::build_bvh(random_triangle_boxes());
   for (auto _ : state) {
-    smoothrt::FlatBvh flat = smoothrt::flatten_depth_first(tree);
+    smoothrt::FlatBvh flat = smoothrt::flatten_wide(smoothrt::collapse_bvh(tree, 4));
     benchmark::DoNotOptimize(flat.nodes.data());
   }
   state.SetItemsProcessed(state.iterations() *
                           static_cast<std::int64_t>(tree.nodes.size()));
 }
-BENCHMARK(BM_FlattenBvh1MRandomTriangles)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CollapseAndFlattenBvh1MRandomTriangles)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -17,17 +17,17 @@ struct RaySet {
   std::vector<kernel::Ray> rays;
 };
 
-// Arguments: level, ordered BVH (1) or plain (0).
-const RaySet& ray_set(std::uint32_t level, bool ordered) {
-  static std::map<std::pair<std::uint32_t, bool>, RaySet> cache;
-  auto [it, fresh] = cache.try_emplace({level, ordered});
+// Arguments: level, BVH width (4: wide, 2: binary).
+const RaySet& ray_set(std::uint32_t level, std::uint32_t width) {
+  static std::map<std::pair<std::uint32_t, std::uint32_t>, RaySet> cache;
+  auto [it, fresh] = cache.try_emplace({level, width});
   if (fresh) {
     SceneDesc desc =
         default_scene_for_mesh(std::string(SMOOTHRT_SOURCE_DIR) + "/scenes/meshes/bunny_1k_quad.obj");
     desc.image = {256, 256, 1};
     SceneOverrides overrides;
     overrides.level = level;
-    overrides.ordered_bvh = ordered;
+    overrides.bvh_width = width;
     SceneStats stats;
     it->second.scene = build_scene(desc, overrides, stats);
     const gpu::FrameParams& f = it->second.scene.frame;
@@ -39,7 +39,7 @@ const RaySet& ray_set(std::uint32_t level, bool ordered) {
 }
 
 void BM_TraceClosestPrimaryRays(benchmark::State& state) {
-  const RaySet& set = ray_set(std::uint32_t(state.range(0)), state.range(1) != 0);
+  const RaySet& set = ray_set(std::uint32_t(state.range(0)), std::uint32_t(state.range(1)));
   const PackedScene& s = set.scene;
   const kernel::KernelContext ctx{s.nodes.data(),     s.tri_geom.data(), s.tri_shade.data(),
                                   s.materials.data(), s.lights.data(),   s.samples.data(),
@@ -51,12 +51,23 @@ void BM_TraceClosestPrimaryRays(benchmark::State& state) {
   benchmark::DoNotOptimize(hits);
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(set.rays.size()));
   state.counters["triangles"] = double(s.tri_geom.size());
+  // Work per ray, outside the timing: the walk's budget units (one per node
+  // visit and one per triangle test) on the same rays.
+  std::uint64_t steps = 0;
+  for (const kernel::Ray& r : set.rays) {
+    gpu::WalkState w = kernel::begin_walk(r.origin, r.dir, kernel::kFar);
+    const int budget = 1 << 30;
+    int left = budget;
+    kernel::walk_bvh(ctx, w, false, left);
+    steps += std::uint64_t(budget - left);
+  }
+  state.counters["steps_per_ray"] = double(steps) / double(set.rays.size());
 }
 BENCHMARK(BM_TraceClosestPrimaryRays)
-    ->Args({8, 0})
-    ->Args({8, 1})
-    ->Args({22, 0})
-    ->Args({22, 1})
+    ->Args({8, 2})
+    ->Args({8, 4})
+    ->Args({22, 2})
+    ->Args({22, 4})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
