@@ -84,11 +84,12 @@ TEST(Smoothing, PnControlPointsMatchHandDerivedValues) {
   const double s = 1.0 / std::sqrt(2.0);
   pm.normals = {{0, 0, 1}, {s, 0, s}, {0, s, s}};
   pm.face_vertices = {0, 1, 2};
+  pm.corner_normals = {0, 1, 2};
   pm.face_offsets = {0, 3};
   pm.source_face = {0};
   HalfEdgeMesh topo = build_half_edge_mesh(pm.face_offsets, pm.face_vertices);
   SmartEdges se = build_smart_edges(pm, topo);
-  auto curves = build_edge_curves(pm, topo, se, kTangentScale);
+  auto curves = build_edge_curves(pm, topo, se, {}, kTangentScale);
   ControlNets nets = build_control_nets(pm, topo, se, curves, kTangentScale);
   ASSERT_EQ(nets.triangles.size(), 1u);
   const TriPatch& p = nets.triangles[0];

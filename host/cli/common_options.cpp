@@ -6,6 +6,31 @@
 
 namespace smoothrt::cli {
 
+void add_sharp_edge_options(CLI::App& cmd, SharpEdgeCliOptions& o) {
+  cmd.add_option("--crease-angle", o.crease_angle,
+                 "make edges sharp where their faces meet at more than DEG degrees "
+                 "(default: none; OBJ smoothing groups and crease tags still apply)")
+      ->check(CLI::Range(0.0, 180.0));
+  cmd.add_flag("--no-smoothing-groups", o.no_smoothing_groups,
+               "ignore the OBJ's smoothing groups ('s' statements)");
+  cmd.add_option("--normals", o.normals,
+                 "interpolated (the paper's shading normals, default) | geometric (the "
+                 "patches' true normals)")
+      ->check(CLI::IsMember({"interpolated", "geometric"}));
+}
+
+void SharpEdgeCliOptions::apply(SurfaceOptions& out) const {
+  out.smooth.sharp.crease_angle_degrees = crease_angle;
+  out.smooth.sharp.smoothing_groups = !no_smoothing_groups;
+  if (normals) out.normals = parse_normals_mode(*normals).value_or(NormalsMode::Interpolated);
+}
+
+void SharpEdgeCliOptions::apply(SceneOverrides& out) const {
+  out.crease_angle = crease_angle;
+  out.no_smoothing_groups = no_smoothing_groups;
+  if (normals) out.normals = parse_normals_mode(*normals);
+}
+
 void add_surface_options(CLI::App& cmd, SurfaceCliOptions& o) {
   cmd.add_option("--level", o.level, "uniform tessellation level L (1-256; default 8)");
   cmd.add_option("--smoothing", o.smoothing, "flat | bezier | pn | auto (default auto)")
@@ -16,6 +41,7 @@ void add_surface_options(CLI::App& cmd, SurfaceCliOptions& o) {
   cmd.add_flag("--no-weld", o.no_weld, "keep vertices at equal positions apart");
   cmd.add_flag("--keep-duplicates", o.keep_duplicates,
                "keep faces with the same corners as an earlier face (dropped by default)");
+  add_sharp_edge_options(cmd, o.sharp);
 }
 
 SurfaceOptions SurfaceCliOptions::resolve(std::optional<SmoothingMode> scene_mode,
@@ -28,6 +54,7 @@ SurfaceOptions SurfaceCliOptions::resolve(std::optional<SmoothingMode> scene_mod
       parse_normal_weighting(normal_weighting).value_or(NormalWeighting::Uniform);
   out.weld = !no_weld;
   out.keep_duplicates = keep_duplicates;
+  sharp.apply(out);
   check_level(out.level);
   return out;
 }

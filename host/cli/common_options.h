@@ -7,9 +7,20 @@
 #include <CLI/CLI.hpp>
 
 #include "mesh/poly_mesh.h"
+#include "scene/scene_builder.h"
 #include "tessellate/surface_pipeline.h"
 
 namespace smoothrt::cli {
+
+// --- sharp edges and normals (SPEC section 8), on every command that smooths ---
+struct SharpEdgeCliOptions {
+  std::optional<double> crease_angle;
+  bool no_smoothing_groups = false;
+  std::optional<std::string> normals;
+  void apply(SurfaceOptions& out) const;   // tessellate
+  void apply(SceneOverrides& out) const;   // render, bench, conform
+};
+void add_sharp_edge_options(CLI::App& cmd, SharpEdgeCliOptions& options);
 
 struct SurfaceCliOptions {
   std::optional<std::uint32_t> level;
@@ -17,6 +28,7 @@ struct SurfaceCliOptions {
   std::string normal_weighting = "uniform";
   bool no_weld = false;
   bool keep_duplicates = false;
+  SharpEdgeCliOptions sharp;
 
   // Command line first, then the scene's values, then the defaults.
   SurfaceOptions resolve(std::optional<SmoothingMode> scene_mode,

@@ -67,6 +67,7 @@ void add_scene_options(CLI::App& cmd, SceneCliOptions& o) {
                  "ordered (six near-first copies, faster) | plain (one copy, 1/6 the nodes); "
                  "default ordered unless too large")
       ->check(CLI::IsMember({"ordered", "plain"}));
+  add_sharp_edge_options(cmd, o.sharp);
 }
 
 SceneOverrides SceneCliOptions::overrides(bool primary_only) const {
@@ -81,6 +82,7 @@ SceneOverrides SceneCliOptions::overrides(bool primary_only) const {
   out.keep_duplicates = keep_duplicates;
   out.primary_only = primary_only;
   if (bvh) out.ordered_bvh = *bvh == "ordered";
+  sharp.apply(out);
   return out;
 }
 

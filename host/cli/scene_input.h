@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/common_options.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_desc.h"
 #include "util/file_overlap.h"
@@ -31,6 +32,7 @@ struct SceneCliOptions {
   std::optional<std::string> bvh;
   bool no_weld = false;
   bool keep_duplicates = false;
+  SharpEdgeCliOptions sharp;  // --crease-angle --no-smoothing-groups --normals
   SceneOverrides overrides(bool primary_only) const;
 };
 void add_scene_options(CLI::App& cmd, SceneCliOptions& options);

@@ -158,6 +158,7 @@ void clean_mesh(PolyMesh& mesh, const CleanupOptions& options, MeshDiagnostics& 
     cleaned.face_vertices.resize(cleaned.face_offsets[cleaned.face_count() - 1]);
     cleaned.face_offsets.pop_back();
     cleaned.face_lines.pop_back();
+    cleaned.face_groups.pop_back();
   };
   std::vector<std::uint32_t> corners, sorted;
   for (std::size_t f = 0; f < mesh.face_count(); ++f) {
@@ -186,7 +187,7 @@ void clean_mesh(PolyMesh& mesh, const CleanupOptions& options, MeshDiagnostics& 
       drop(f, "repeats a vertex, which pinches its outline into two loops");
       continue;
     }
-    cleaned.add_face(corners, mesh.face_lines[f]);
+    cleaned.add_face(corners, mesh.face_lines[f], mesh.smoothing_group(f));
     const std::size_t last = cleaned.face_count() - 1;
     glm::dvec3 raw;
     polygon_normal(cleaned, last, &raw);
@@ -206,6 +207,12 @@ void clean_mesh(PolyMesh& mesh, const CleanupOptions& options, MeshDiagnostics& 
                      PolygonTriangulation::Method::FallbackFan)
       ++diag.self_intersecting_ngons;
   }
+
+  // Crease tags follow their vertices to the welded ones.
+  cleaned.creases = mesh.creases;
+  if (weld)
+    for (CreaseTag& c : cleaned.creases)
+      for (std::uint32_t& v : c.vertices) v = remap[v];
 
   std::vector<bool> referenced(cleaned.positions.size(), false);
   for (std::uint32_t v : cleaned.face_vertices) referenced[v] = true;
@@ -238,6 +245,10 @@ std::vector<std::string> MeshDiagnostics::warnings() const {
   add(nonmanifold_edges, "non-manifold edge(s) (more than two faces): extra faces split off there");
   add(inconsistent_edges, "edge(s) between inconsistently oriented faces: normals re-oriented");
   add(boundary_edges, "boundary edge(s): the mesh is open");
+  if (unmatched_creases)
+    out.push_back(std::to_string(unmatched_creases) +
+                  " crease tag(s) naming two vertices that share no edge, ignored; the first at "
+                  "line " + std::to_string(first_unmatched_crease_line));
   return out;
 }
 

@@ -3,8 +3,13 @@
 // data, and the repairs of mesh_cleanup.
 #include "mesh/obj_loader.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -25,7 +30,9 @@ namespace {
 struct LineIndex {
   std::vector<std::uint32_t> vertex_lines;
   std::vector<std::uint32_t> face_lines;
-  std::vector<std::uint32_t> face_sizes;  // tinyobjloader keeps these in 8 bits
+  std::vector<std::uint32_t> face_sizes;   // tinyobjloader keeps these in 8 bits
+  std::vector<std::uint32_t> face_groups;  // the smoothing group in force at each face
+  std::vector<CreaseTag> creases;          // 0-based vertex indices, as OpenSubdiv writes them
 };
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
@@ -112,8 +119,84 @@ int count_face_refs(const std::string& name, std::uint32_t line_no, const char* 
   return refs;
 }
 
+// The whitespace-separated words of [p, end), up to a comment.
+std::vector<std::string> words_of(const char* p, const char* end) {
+  std::vector<std::string> words;
+  while (p < end) {
+    while (p < end && is_space(*p)) ++p;
+    if (p >= end || *p == '#') break;
+    const char* word_end = p;
+    while (word_end < end && !is_space(*word_end)) ++word_end;
+    words.emplace_back(p, word_end);
+    p = word_end;
+  }
+  return words;
+}
+
+// A decimal integer in [0, 2^32 - 2] (the whole word), or nothing.
+std::optional<std::uint32_t> whole_uint(const std::string& word) {
+  std::uint32_t value = 0;
+  auto [ptr, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+  if (ec != std::errc() || ptr != word.data() + word.size() || value == kDefaultSmoothingGroup)
+    return std::nullopt;
+  return value;
+}
+
+// `s off`, `s 0` or `s N`: the smoothing group of the faces that follow.
+std::uint32_t parse_smoothing_line(const std::string& name, std::uint32_t line_no,
+                                   const char* p, const char* end) {
+  const std::vector<std::string> words = words_of(p, end);
+  if (words.size() == 1) {
+    std::string word = words[0];
+    for (char& c : word) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (word == "off") return kSmoothingOff;
+    if (auto group = whole_uint(word)) return *group;
+  }
+  throw InputError(name, line_no,
+                   "a smoothing group statement must be 's off' or 's N' with N a "
+                   "non-negative integer");
+}
+
+// `t crease 2/1/0 a b sharpness`: OpenSubdiv's crease tag, vertex pairs
+// (a, b), (c, d), ... with one sharpness for all or one per pair. Pairs of
+// sharpness > 0 become sharp edges (there is no semi-sharp: any crease is
+// sharp). Other tags (corner, hole, interpolateboundary, ...) are ignored.
+void parse_tag_line(const std::string& name, std::uint32_t line_no, const char* p,
+                    const char* end, std::vector<CreaseTag>& creases) {
+  const std::vector<std::string> words = words_of(p, end);
+  if (words.empty() || words[0] != "crease") return;
+  auto bad = [&](const std::string& what) {
+    throw InputError(name, line_no, "crease tag: " + what +
+                                        " (expected 't crease 2/1/0 VERTEX VERTEX SHARPNESS', "
+                                        "0-based vertex indices)");
+  };
+  std::uint32_t counts[3] = {0, 0, 0};
+  if (words.size() < 2 ||
+      std::sscanf(words[1].c_str(), "%u/%u/%u", &counts[0], &counts[1], &counts[2]) != 3)
+    bad("no argument counts");
+  const std::uint32_t ints = counts[0], floats = counts[1];
+  if (ints < 2 || ints % 2 != 0) bad("needs pairs of vertex indices");
+  if (floats < 1) bad("needs a sharpness");
+  if (words.size() < 2 + std::size_t(ints) + floats) bad("fewer arguments than its counts say");
+  std::vector<double> sharpness(floats);
+  for (std::uint32_t k = 0; k < floats; ++k) {
+    const std::string& word = words[2 + ints + k];
+    char* parsed_end = nullptr;
+    sharpness[k] = std::strtod(word.c_str(), &parsed_end);
+    if (parsed_end == word.c_str() || *parsed_end != '\0' || !std::isfinite(sharpness[k]))
+      bad("sharpness '" + word + "' is not a number");
+  }
+  for (std::uint32_t j = 0; j < ints; j += 2) {
+    const auto a = whole_uint(words[2 + j]), b = whole_uint(words[3 + j]);
+    if (!a || !b) bad("vertex index '" + words[2 + j + (a ? 1 : 0)] + "' is not a 0-based index");
+    if (sharpness[floats > 1 ? std::min(j / 2, floats - 1) : 0] > 0.0)
+      creases.push_back({{*a, *b}, line_no});
+  }
+}
+
 LineIndex index_lines(const std::string& text, const std::string& name) {
   LineIndex index;
+  std::uint32_t group = kDefaultSmoothingGroup;
   std::uint32_t line_no = 0;
   std::size_t pos = 0;
   while (pos < text.size()) {
@@ -133,11 +216,16 @@ LineIndex index_lines(const std::string& text, const std::string& name) {
       check_vertex_line(name, line_no, p + 2, end);
     } else if (end - p >= 2 && p[0] == 'f' && is_space(p[1])) {
       index.face_lines.push_back(line_no);
+      index.face_groups.push_back(group);
       int refs = count_face_refs(name, line_no, p + 2, end);
       index.face_sizes.push_back(static_cast<std::uint32_t>(refs));
       if (refs < 3)
         throw InputError(name, line_no,
                          "a face needs at least 3 vertices, this one has " + std::to_string(refs));
+    } else if (end - p >= 2 && p[0] == 's' && is_space(p[1])) {
+      group = parse_smoothing_line(name, line_no, p + 2, end);
+    } else if (end - p >= 2 && p[0] == 't' && is_space(p[1])) {
+      parse_tag_line(name, line_no, p + 2, end, index.creases);
     }
     pos = eol + 1;
   }
@@ -214,13 +302,21 @@ LoadedMesh parse_obj(const std::string& text, const std::string& name,
         }
         corners.push_back(static_cast<std::uint32_t>(vi));
       }
-      mesh.add_face(corners, line);
+      mesh.add_face(corners, line, index.face_groups[face_no]);
       offset += count;
       ++face_no;
     }
   }
   if (face_no != index.face_lines.size())
     throw InputError(name, 0, "the 'f' lines could not all be read");
+  for (const CreaseTag& crease : index.creases)
+    for (std::uint32_t v : crease.vertices)
+      if (v >= vertex_count)
+        throw InputError(name, crease.line,
+                         "crease tag: vertex index " + std::to_string(v) +
+                             " out of range (0-based, the file has " +
+                             std::to_string(vertex_count) + " vertices)");
+  mesh.creases = std::move(index.creases);
 
   LoadedMesh loaded;
   loaded.mesh = std::move(mesh);

@@ -216,6 +216,11 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
     options.smooth.weighting = overrides.weighting;
     options.weld = object.weld && !overrides.no_weld;
     options.keep_duplicates = object.keep_duplicates || overrides.keep_duplicates;
+    options.smooth.sharp.crease_angle_degrees =
+        overrides.crease_angle ? overrides.crease_angle : object.crease_angle;
+    options.smooth.sharp.smoothing_groups =
+        object.smoothing_groups && !overrides.no_smoothing_groups;
+    options.normals = overrides.normals.value_or(object.normals.value_or(NormalsMode::Interpolated));
     options.keep_surface = overrides.overlay != OverlayKind::None;
     options.stage = overrides.stage;
     if (overrides.check_size)

@@ -26,6 +26,9 @@ struct SceneOverrides {
   NormalWeighting weighting = NormalWeighting::Uniform;
   bool no_weld = false;
   bool keep_duplicates = false;  // for every object, whatever the scene says
+  std::optional<double> crease_angle;  // degrees, for every object
+  bool no_smoothing_groups = false;    // ignore `s` statements in every object
+  std::optional<NormalsMode> normals;  // for every object
   bool primary_only = false;  // AOV renders: primary rays only
   // BVH layout: six near-first copies (ordered) or one (plain); default
   // ordered unless the copies would pass kMaxOrderedBvhNodes.

@@ -47,6 +47,9 @@ struct ObjectDesc {
   glm::mat4 transform{1.0f};               // object to world
   bool weld = true;
   bool keep_duplicates = false;  // keep faces with the same corners as an earlier one
+  std::optional<double> crease_angle;  // degrees; edges whose faces meet above it are sharp
+  bool smoothing_groups = true;        // honour the OBJ's `s` statements
+  std::optional<NormalsMode> normals;  // default interpolated
 };
 
 struct LightDesc {

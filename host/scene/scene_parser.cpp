@@ -307,7 +307,7 @@ class SceneReader {
   ObjectDesc read_object(const Json& value, const JsonPointer& p) {
     expect_object(value, p);
     check_keys(value, p, {"mesh", "smoothing", "level", "material", "weld", "keep_duplicates",
-                          "transform"});
+                          "transform", "crease_angle", "smoothing_groups", "normals"});
     ObjectDesc object;
     object.mesh_path = mesh_path(require(value, p, "mesh"), p / "mesh");
     if (const Json* v = find(value, "smoothing")) {
@@ -325,7 +325,27 @@ class SceneReader {
       object.keep_duplicates = boolean(*v, p / "keep_duplicates");
     if (const Json* v = find(value, "transform"))
       object.transform = transform(*v, p / "transform");
+    read_sharp_edges(value, p, object);
     return object;
+  }
+
+  // "crease_angle", "smoothing_groups" and "normals" (SPEC section 8).
+  void read_sharp_edges(const Json& value, const JsonPointer& p, ObjectDesc& object) const {
+    if (const Json* v = find(value, "crease_angle")) {
+      const float degrees = real(*v, p / "crease_angle");
+      if (!(degrees >= 0.0f && degrees <= 180.0f))
+        fail(p / "crease_angle", "must be an angle in degrees in [0, 180], got " + v->dump());
+      object.crease_angle = degrees;
+    }
+    if (const Json* v = find(value, "smoothing_groups"))
+      object.smoothing_groups = boolean(*v, p / "smoothing_groups");
+    if (const Json* v = find(value, "normals")) {
+      const std::string name = string(*v, p / "normals");
+      object.normals = parse_normals_mode(name);
+      if (!object.normals)
+        fail(p / "normals",
+             "unknown normals '" + name + "' (expected interpolated or geometric)");
+    }
   }
 
   // Relative paths are relative to the scene file's folder. The file itself

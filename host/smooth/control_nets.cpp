@@ -1,7 +1,9 @@
 #include "smooth/control_nets.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include "smooth/crease_curves.h"
 #include "smooth/vertex_normals.h"
 #include "util/huge_pages.h"
 
@@ -28,51 +30,78 @@ glm::dvec3 pn_edge_handle(const glm::dvec3& pa, const glm::dvec3& pb, const glm:
   return pa + (e - glm::dot(e, na) * na) / 3.0;
 }
 
+EdgeNormals edge_normals_from(const PatchMesh& pm, const HalfEdgeMesh& topo,
+                              const EdgeCurve& c, std::uint32_t h) {
+  // Corner h sits at h's origin, corner next(h) at its end.
+  const HalfEdge& he = topo.half_edges[h];
+  const bool from_lo = he.origin == topo.edge_vertices[he.edge][0];
+  const glm::dvec3& na = pm.corner_normal(from_lo ? h : he.next);
+  const glm::dvec3& nb = pm.corner_normal(from_lo ? he.next : h);
+  EdgeNormals n{na, glm::dvec3(0.0), nb};
+  if (c.quad_rule) {
+    // Makes the PN normal along this edge the normalised linear blend the
+    // quad's bilinear normals give (METHOD.md).
+    n.mid = na + nb;
+  } else {
+    const glm::dvec3 d = c.points[3] - c.points[0];
+    const double dd = glm::dot(d, d);
+    const double v = dd > 0.0 ? 2.0 * glm::dot(d, na + nb) / dd : 0.0;
+    n.mid = normalize_or(na + nb - v * d, na + nb);
+  }
+  return n;
+}
+
 std::vector<EdgeCurve> build_edge_curves(const PatchMesh& pm, const HalfEdgeMesh& topo,
-                                         const SmartEdges& se, double tangent_scale) {
+                                         const SmartEdges& se,
+                                         const std::vector<std::uint8_t>& sharp,
+                                         double tangent_scale) {
   const std::size_t edge_count = topo.edge_vertices.size();
   std::vector<bool> touches_quad(edge_count, false);
   std::vector<std::uint32_t> lo_half_edge(edge_count, kNoHalfEdge);  // a half-edge leaving lo
   std::vector<std::uint32_t> hi_half_edge(edge_count, kNoHalfEdge);  // a half-edge leaving hi
+  std::vector<std::uint32_t> first_half_edge(edge_count, kNoHalfEdge);
   for (std::uint32_t h = 0; h < topo.half_edges.size(); ++h) {
     const HalfEdge& he = topo.half_edges[h];
     if (patch_has_quad(pm, topo, h)) touches_quad[he.edge] = true;
     auto& slot = he.origin == topo.edge_vertices[he.edge][0] ? lo_half_edge : hi_half_edge;
     if (slot[he.edge] == kNoHalfEdge) slot[he.edge] = h;
+    if (first_half_edge[he.edge] == kNoHalfEdge) first_half_edge[he.edge] = h;
   }
+  const bool any_sharp = std::find(sharp.begin(), sharp.end(), 1) != sharp.end();
+  const CreaseFrames creases(pm, topo, any_sharp ? sharp : std::vector<std::uint8_t>{});
 
-  std::vector<EdgeCurve> curves;  // 168 bytes an edge: 340 MB for a million quads
+  std::vector<EdgeCurve> curves;  // 176 bytes an edge: 350 MB for a million quads
   resize_on_huge_pages(curves, edge_count);
   for (std::size_t e = 0; e < edge_count; ++e) {
     const std::uint32_t lo = topo.edge_vertices[e][0], hi = topo.edge_vertices[e][1];
     const glm::dvec3 pa = pm.positions[lo], pb = pm.positions[hi];
-    const glm::dvec3 na = pm.normals[lo], nb = pm.normals[hi];
     EdgeCurve& c = curves[e];
     c.quad_rule = touches_quad[e];
+    c.sharp = any_sharp && sharp[e];
+    c.first_half_edge = first_half_edge[e];
     c.points[0] = pa;
     c.points[3] = pb;
-    if (c.quad_rule) {
+    // Every face of a smooth edge sees the same normal at each end (the
+    // first half-edge's), so either side's smart edge gives the same handle.
+    const std::uint32_t h_lo = lo_half_edge[e], h_hi = hi_half_edge[e];
+    if (c.sharp) {
+      c.points[1] = creases.crease_handle(lo, hi);
+      c.points[2] = creases.crease_handle(hi, lo);
+    } else if (c.quad_rule) {
       // A boundary edge may be seen from one side only; its smart edge from
       // the other end is the same formula with the ends swapped.
-      const SmartEdge from_lo = lo_half_edge[e] != kNoHalfEdge ? se.along[lo_half_edge[e]]
-                                                               : make_smart_edge(pa, pb, na);
-      const SmartEdge from_hi = hi_half_edge[e] != kNoHalfEdge ? se.along[hi_half_edge[e]]
-                                                               : make_smart_edge(pb, pa, nb);
+      const glm::dvec3& na = pm.corner_normal(h_lo != kNoHalfEdge ? h_lo : topo.half_edges[h_hi].next);
+      const glm::dvec3& nb = pm.corner_normal(h_hi != kNoHalfEdge ? h_hi : topo.half_edges[h_lo].next);
+      const SmartEdge from_lo = h_lo != kNoHalfEdge ? se.along[h_lo] : make_smart_edge(pa, pb, na);
+      const SmartEdge from_hi = h_hi != kNoHalfEdge ? se.along[h_hi] : make_smart_edge(pb, pa, nb);
       c.points[1] = quad_edge_handle(pa, from_lo, tangent_scale);
       c.points[2] = quad_edge_handle(pb, from_hi, tangent_scale);
-      // Makes the PN normal along this edge the normalised linear blend the
-      // quad's bilinear normals give (METHOD.md).
-      c.normal_mid = na + nb;
     } else {
-      c.points[1] = pn_edge_handle(pa, pb, na);
-      c.points[2] = pn_edge_handle(pb, pa, nb);
-      const glm::dvec3 d = pb - pa;
-      const double dd = glm::dot(d, d);
-      const double v = dd > 0.0 ? 2.0 * glm::dot(d, na + nb) / dd : 0.0;
-      c.normal_mid = normalize_or(na + nb - v * d, na + nb);
+      const EdgeNormals n = edge_normals_from(pm, topo, c, c.first_half_edge);
+      c.points[1] = pn_edge_handle(pa, pb, n.start);
+      c.points[2] = pn_edge_handle(pb, pa, n.end);
     }
-    c.normal_start = na;
-    c.normal_end = nb;
+    c.normals = edge_normals_from(pm, topo, c, c.first_half_edge);
   }
   return curves;
 }
@@ -105,7 +134,8 @@ ControlNets build_control_nets(const PatchMesh& pm, const HalfEdgeMesh& topo,
       return curve_points_from(curves[he.edge], he.origin == topo.edge_vertices[he.edge][0]);
     };
     auto mid_normal = [&](std::uint32_t k) {
-      return curves[topo.half_edges[h0 + k].edge].normal_mid;
+      const EdgeCurve& c = curves[topo.half_edges[h0 + k].edge];
+      return c.sharp ? edge_normals_from(pm, topo, c, h0 + k).mid : c.normals.mid;
     };
     if (pm.patch_size(f) == 4) {
       QuadPatch q;
@@ -124,7 +154,7 @@ ControlNets build_control_nets(const PatchMesh& pm, const HalfEdgeMesh& topo,
       q.c[2][1] = inner(1);
       q.c[2][2] = inner(2);
       q.c[1][2] = inner(3);
-      for (int k = 0; k < 4; ++k) q.corner_normals[k] = pm.normals[v[k]];
+      for (int k = 0; k < 4; ++k) q.corner_normals[k] = pm.corner_normal(h0 + k);
       nets.patch_slot[f] = static_cast<std::uint32_t>(nets.quads.size());
       nets.quads.push_back(q);
     } else {
@@ -142,9 +172,9 @@ ControlNets build_control_nets(const PatchMesh& pm, const HalfEdgeMesh& topo,
       const glm::dvec3 E = (p.b210 + p.b120 + p.b021 + p.b012 + p.b102 + p.b201) / 6.0;
       const glm::dvec3 V = (p.b300 + p.b030 + p.b003) / 3.0;
       p.b111 = E + (E - V) / 2.0;
-      p.n200 = pm.normals[v[0]];
-      p.n020 = pm.normals[v[1]];
-      p.n002 = pm.normals[v[2]];
+      p.n200 = pm.corner_normal(h0);
+      p.n020 = pm.corner_normal(h0 + 1);
+      p.n002 = pm.corner_normal(h0 + 2);
       p.n110 = mid_normal(0);
       p.n011 = mid_normal(1);
       p.n101 = mid_normal(2);
@@ -199,9 +229,38 @@ glm::dvec3 evaluate_position(const EdgeCurve& c, double u) {
   return b[0] * c.points[0] + b[1] * c.points[1] + b[2] * c.points[2] + b[3] * c.points[3];
 }
 
-glm::dvec3 evaluate_normal(const EdgeCurve& c, double u) {
+glm::dvec3 evaluate_normal(const EdgeNormals& n, double u) {
   const double v = 1.0 - u;
-  return c.normal_start * (v * v) + c.normal_end * (u * u) + c.normal_mid * (u * v);
+  return n.start * (v * v) + n.end * (u * u) + n.mid * (u * v);
+}
+
+glm::dvec3 evaluate_geometric_normal(const QuadPatch& q, double s, double t) {
+  // Derivatives of the Bernstein form: 3 sum B2_i(s) B3_j(t) (c[i+1][j] - c[i][j]), and in t.
+  const double s1 = 1.0 - s, t1 = 1.0 - t;
+  const double b2s[3] = {s1 * s1, 2.0 * s * s1, s * s};
+  const double b2t[3] = {t1 * t1, 2.0 * t * t1, t * t};
+  const auto b3s = bernstein3(s), b3t = bernstein3(t);
+  glm::dvec3 ds(0.0), dt(0.0);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 4; ++j) {
+      ds += (b2s[i] * b3t[j]) * (q.c[i + 1][j] - q.c[i][j]);
+      dt += (b3s[j] * b2t[i]) * (q.c[j][i + 1] - q.c[j][i]);
+    }
+  return glm::cross(ds, dt);
+}
+
+glm::dvec3 evaluate_geometric_normal(const TriPatch& p, double a0, double a1, double a2) {
+  // dP/da_k = 3 sum over i+j+k=2 of B2_ijk b_(ijk + e_k); the patch's own
+  // parameters are (a0, a1) with a2 = 1 - a0 - a1.
+  const double w200 = a0 * a0, w020 = a1 * a1, w002 = a2 * a2;
+  const double w110 = 2.0 * a0 * a1, w011 = 2.0 * a1 * a2, w101 = 2.0 * a0 * a2;
+  const glm::dvec3 d0 = p.b300 * w200 + p.b120 * w020 + p.b102 * w002 + p.b210 * w110 +
+                        p.b111 * w011 + p.b201 * w101;
+  const glm::dvec3 d1 = p.b210 * w200 + p.b030 * w020 + p.b012 * w002 + p.b120 * w110 +
+                        p.b021 * w011 + p.b111 * w101;
+  const glm::dvec3 d2 = p.b201 * w200 + p.b021 * w020 + p.b003 * w002 + p.b111 * w110 +
+                        p.b012 * w011 + p.b102 * w101;
+  return glm::cross(d0 - d2, d1 - d2);
 }
 
 }  // namespace smoothrt

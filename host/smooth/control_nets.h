@@ -14,23 +14,41 @@
 
 namespace smoothrt {
 
+// Quadratic normal control points along an edge, in its canonical direction.
+struct EdgeNormals {
+  glm::dvec3 start, mid, end;
+};
+
 // The boundary curve of an edge, in its canonical direction (lower vertex
 // index first). An edge that touches a quad uses the quad rule for its
 // handles, an edge between triangles only the PN rule (METHOD.md, "Mixed
-// meshes"), so a quad and a triangle on one edge meet exactly.
+// meshes"), so a quad and a triangle on one edge meet exactly. A sharp edge
+// is one curve too, shared by its faces, but built from the crease line
+// (crease_handle) and with normals that differ by side.
 struct EdgeCurve {
   std::array<glm::dvec3, 4> points;  // P_lo, handle at lo, handle at hi, P_hi
-  glm::dvec3 normal_start, normal_mid, normal_end;  // quadratic normal control points
+  EdgeNormals normals;  // seen from first_half_edge's face: from every face of a smooth edge
   bool quad_rule;
+  bool sharp;
+  std::uint32_t first_half_edge;  // the lowest half-edge on the edge
 };
+
+// The normal controls of `curve` on the side of half-edge h (one of the
+// curve's): the blended normals of h's face at both ends, and the mid-edge
+// control of the curve's rule (quad: N_lo + N_hi; PN: Vlachos' n110).
+EdgeNormals edge_normals_from(const PatchMesh& patches, const HalfEdgeMesh& topology,
+                              const EdgeCurve& curve, std::uint32_t h);
 
 // Edge handle of the quad rule: Pa + T * |Pb - Pa| * k.
 glm::dvec3 quad_edge_handle(const glm::dvec3& pa, const SmartEdge& edge, double tangent_scale);
 // Edge handle of the PN rule: Pa + (e - (e.Na) Na) / 3, i.e. b210 of Vlachos.
 glm::dvec3 pn_edge_handle(const glm::dvec3& pa, const glm::dvec3& pb, const glm::dvec3& na);
 
+// `sharp` holds one flag per edge of `topology` (may be empty: none sharp).
 std::vector<EdgeCurve> build_edge_curves(const PatchMesh& patches, const HalfEdgeMesh& topology,
-                                         const SmartEdges& smart_edges, double tangent_scale);
+                                         const SmartEdges& smart_edges,
+                                         const std::vector<std::uint8_t>& sharp,
+                                         double tangent_scale);
 
 // The edge curve's control points (or normal controls) seen from `from`.
 std::array<glm::dvec3, 4> curve_points_from(const EdgeCurve& curve, bool from_lo);
@@ -72,6 +90,10 @@ glm::dvec3 evaluate_normal(const QuadPatch& q, double s, double t);
 glm::dvec3 evaluate_position(const TriPatch& p, double a0, double a1, double a2);
 glm::dvec3 evaluate_normal(const TriPatch& p, double a0, double a1, double a2);
 glm::dvec3 evaluate_position(const EdgeCurve& c, double u);
-glm::dvec3 evaluate_normal(const EdgeCurve& c, double u);
+glm::dvec3 evaluate_normal(const EdgeNormals& n, double u);
+// The true (geometric) normal of a patch, the cross product of its partial
+// derivatives, unnormalised; zero where they are parallel.
+glm::dvec3 evaluate_geometric_normal(const QuadPatch& q, double s, double t);
+glm::dvec3 evaluate_geometric_normal(const TriPatch& p, double a0, double a1, double a2);
 
 }  // namespace smoothrt

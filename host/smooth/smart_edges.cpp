@@ -20,12 +20,12 @@ SmartEdges build_smart_edges(const PatchMesh& pm, const HalfEdgeMesh& topo) {
   resize_on_huge_pages(se.diagonal, topo.half_edges.size());
   for (std::uint32_t h = 0; h < topo.half_edges.size(); ++h) {
     const std::uint32_t a = topo.half_edges[h].origin, b = topo.dest(h);
-    se.along[h] = make_smart_edge(pm.positions[a], pm.positions[b], pm.normals[a]);
+    se.along[h] = make_smart_edge(pm.positions[a], pm.positions[b], pm.corner_normal(h));
     const std::uint32_t f = topo.half_edges[h].face;
     if (pm.patch_size(f) == 4) {
       const std::uint32_t opposite = topo.half_edges[topo.half_edges[h].next].next;
       const std::uint32_t o = topo.half_edges[opposite].origin;
-      se.diagonal[h] = make_smart_edge(pm.positions[a], pm.positions[o], pm.normals[a]);
+      se.diagonal[h] = make_smart_edge(pm.positions[a], pm.positions[o], pm.corner_normal(h));
     }
   }
   return se;

@@ -1,6 +1,7 @@
 // "Smart" edges (the paper, section 2.2): per half-edge, the blended normal at
-// its origin, the unit tangent toward the other end in that normal's plane,
-// and the edge's length; quads add two diagonal pseudo-edges per corner pair.
+// its origin corner (sharp edges give a vertex one normal per side), the unit
+// tangent toward the other end in that normal's plane, and the edge's length;
+// quads add two diagonal pseudo-edges per corner pair.
 #pragma once
 
 #include <vector>
@@ -13,7 +14,7 @@
 namespace smoothrt {
 
 struct SmartEdge {
-  glm::dvec3 normal;   // blended normal at the origin
+  glm::dvec3 normal;   // blended normal at the origin corner
   glm::dvec3 tangent;  // unit projection of the edge onto the origin's tangent plane
   double length;       // |end - origin|
 };

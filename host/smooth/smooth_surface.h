@@ -14,6 +14,7 @@ namespace smoothrt {
 struct SmoothSurface {
   PatchMesh patches;
   HalfEdgeMesh topology;  // of the patches
+  std::vector<std::uint8_t> sharp;  // per edge of `topology`: 1 on a sharp edge
   SmartEdges smart_edges;
   std::vector<EdgeCurve> curves;
   ControlNets nets;
@@ -25,8 +26,10 @@ HalfEdgeMesh analyse_input_topology(const PolyMesh& mesh, MeshDiagnostics& diagn
 
 // Builds the smooth surface of a non-flat mode. `input_topology` (from
 // analyse_input_topology) becomes the surface's own when no face is split, so
-// pass it with std::move where it is not needed afterwards.
+// pass it with std::move where it is not needed afterwards. The sharp edges
+// options.sharp finds are counted in `diagnostics`, when given.
 SmoothSurface build_smooth_surface(const PolyMesh& mesh, HalfEdgeMesh input_topology,
-                                   const SmoothOptions& options);
+                                   const SmoothOptions& options,
+                                   MeshDiagnostics* diagnostics = nullptr);
 
 }  // namespace smoothrt

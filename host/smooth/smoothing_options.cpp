@@ -17,6 +17,16 @@ std::optional<NormalWeighting> parse_normal_weighting(const std::string& name) {
   return std::nullopt;
 }
 
+std::optional<NormalsMode> parse_normals_mode(const std::string& name) {
+  if (name == "interpolated") return NormalsMode::Interpolated;
+  if (name == "geometric") return NormalsMode::Geometric;
+  return std::nullopt;
+}
+
+const char* to_string(NormalsMode mode) {
+  return mode == NormalsMode::Geometric ? "geometric" : "interpolated";
+}
+
 const char* to_string(SmoothingMode mode) {
   switch (mode) {
     case SmoothingMode::Flat: return "flat";

@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include "mesh/half_edge.h"
 #include "mesh/poly_mesh.h"
 #include "smooth/smoothing_options.h"
 
@@ -18,6 +19,19 @@ namespace smoothrt {
 std::vector<glm::dvec3> blended_vertex_normals(const PolyMesh& mesh,
                                                const std::vector<std::int8_t>& face_orientation,
                                                NormalWeighting weighting);
+
+// Normals per face corner where sharp edges split the faces around a vertex
+// into wedges (the faces reached from one another across smooth edges): each
+// wedge gets the blended normal of its own faces, by the same rule as above.
+// A vertex without a sharp edge is one wedge, whatever its connectivity, so
+// without sharp edges every corner gets blended_vertex_normals exactly.
+struct CornerNormals {
+  std::vector<glm::dvec3> normals;  // by normal id; id v is vertex v's first wedge
+  std::vector<std::uint32_t> corner;  // per corner (slot of mesh.face_vertices): its normal id
+};
+CornerNormals corner_normals(const PolyMesh& mesh, const HalfEdgeMesh& topology,
+                             const std::vector<std::uint8_t>& sharp_edges,
+                             NormalWeighting weighting);
 
 // v / |v|, or `fallback` when v has no length.
 glm::dvec3 normalize_or(const glm::dvec3& v, const glm::dvec3& fallback);

@@ -71,11 +71,12 @@ TriMesh build_surface(const PolyMesh& mesh, const SurfaceOptions& options,
     start = Clock::now();
     out = tessellate_flat(mesh, topology);
   } else {
-    SmoothSurface surface = build_smooth_surface(mesh, std::move(topology), options.smooth);
+    SmoothSurface surface =
+        build_smooth_surface(mesh, std::move(topology), options.smooth, &diagnostics);
     if (timings) timings->smooth_ms = ms_since(start);
     report_stage(options.stage, "tessellating at level " + std::to_string(options.level));
     start = Clock::now();
-    out = tessellate(surface, options.level);
+    out = tessellate(surface, options.level, options.normals);
     if (surface_out) *surface_out = std::move(surface);
   }
   if (timings) timings->tessellate_ms = ms_since(start);

@@ -19,6 +19,7 @@ namespace smoothrt {
 struct SurfaceOptions {
   SmoothOptions smooth;
   std::uint32_t level = kDefaultLevel;
+  NormalsMode normals = NormalsMode::Interpolated;  // flat mode: face normals either way
   bool weld = true;
   bool keep_duplicates = false;  // keep faces with the same corners as an earlier one
   bool keep_surface = false;  // also return the input mesh and the smooth surface (overlays)

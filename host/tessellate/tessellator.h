@@ -15,7 +15,14 @@ namespace smoothrt {
 // blocks: the corners (input vertex order), L-1 per edge (edge id order,
 // computed from the edge curve alone so neighbours meet exactly), then each
 // patch's interior. Triangles come patch by patch in input face order.
-TriMesh tessellate(const SmoothSurface& surface, std::uint32_t level);
+// Normals share their vertex's index, except where they cannot
+// (normal_indices is then filled): along sharp edges the second side's
+// normals follow the vertices, one block of L-1 per side edge and one per
+// further corner normal, in the order the patches first need them; with
+// `geometric` normals every patch writes its own, lattice point by lattice
+// point, in the order of its vertices.
+TriMesh tessellate(const SmoothSurface& surface, std::uint32_t level,
+                   NormalsMode normals = NormalsMode::Interpolated);
 
 // The input polygons as they are, with face normals: triangles unchanged,
 // quads split along the corner 0 -> 2 diagonal, n-gons split inside their
