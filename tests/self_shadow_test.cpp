@@ -1,0 +1,135 @@
+// Self-shadow blotches (issue 14, part 1): on the lit side of a smooth
+// object, how many pixels does the renderer put in shadow where nothing but
+// the surface's own local wrinkles is in the way?
+//
+// For every pixel whose shading normal faces the light (n . l > 0.3) the
+// render (CPU reference, one directional light, no ambient, pure diffuse, so
+// a shadowed pixel is black) is compared with an independent shadow test
+// against a much finer tessellation of the same surface, which ignores
+// occluders nearer than 2 % of the object's size (the wrinkles of the coarse
+// tessellation and the gap between the two tessellations):
+//  - blotch: rendered in shadow, no occluder beyond 2 %;
+//  - real shadow kept: of the pixels with an occluder beyond 2 %, the share
+//    rendered in shadow.
+// The figures of every model and light are printed; the test fails past the
+// thresholds below.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "cpu_ref/cpu_backend.h"
+#include "reference_occlusion.h"
+#include "scene/scene_builder.h"
+#include "tessellate/surface_pipeline.h"
+#include "test_support.h"
+
+namespace smoothrt {
+namespace {
+
+// ---------------------------------------------------------------------------
+// THRESHOLDS: the lead tightens kMaxBlotchFraction to the issue's target,
+// 0.0005 (0.05 % of the lit-facing pixels), once the shadow-ray fix is in.
+// Today's kernel (Hanika's lift only) measures up to 1.4 % here (the pyramid,
+// light from the side), so the bar sits just above that meanwhile.
+constexpr double kMaxBlotchFraction = 0.02;  // TODO(lead, issue 14): 0.0005 after the fix
+constexpr double kMinRealShadowsKept = 0.90;
+// ---------------------------------------------------------------------------
+
+constexpr std::uint32_t kWidth = 160, kHeight = 120;
+constexpr std::uint32_t kRenderLevel = 8;      // the default
+constexpr std::uint32_t kReferenceLevel = 32;  // the independent surface
+constexpr double kNearFraction = 0.02;         // of the object's bounding-box diagonal
+constexpr double kLitFacing = 0.3;
+
+struct ShadowFigures {
+  std::size_t lit_facing = 0, blotches = 0, real = 0, real_kept = 0;
+};
+
+// `light_travel`: the way the light travels, in the camera's axes (right, up, forward).
+ShadowFigures measure(const std::string& mesh_file, const glm::dvec3& light_travel) {
+  SceneDesc desc = default_scene_for_mesh(mesh_file);
+  desc.image = {kWidth, kHeight, 1};
+  desc.ambient = glm::vec3(0.0f);
+  desc.max_bounces = 0;
+  desc.materials[0].diffuse = glm::vec3(1.0f);
+  desc.materials[0].specular = glm::vec3(0.0f);
+  SceneOverrides overrides;
+  overrides.level = kRenderLevel;
+  // The light is placed against the auto-framed camera: build once to know it.
+  SceneStats stats;
+  PackedScene scene = build_scene(desc, overrides, stats);
+  const gpu::FrameParams& frame = scene.frame;
+  const glm::dvec3 f(frame.cam_forward), r(frame.cam_right), u(frame.cam_up);
+  const glm::dvec3 travel =
+      glm::normalize(light_travel.x * r + light_travel.y * u + light_travel.z * f);
+  LightDesc light;
+  light.type = LightDesc::Type::Directional;
+  light.direction = glm::vec3(travel);
+  desc.lights = {light};
+  scene = build_scene(desc, overrides, stats);
+  const TraceResult image = CpuBackend().trace(scene, {});
+
+  SurfaceOptions fine;
+  fine.level = kReferenceLevel;
+  const TriMesh reference_mesh = build_surface_from_file(mesh_file, fine).mesh;
+  glm::dvec3 lo(1e300), hi(-1e300);
+  for (const glm::vec3& p : reference_mesh.positions) {
+    lo = glm::min(lo, glm::dvec3(p));
+    hi = glm::max(hi, glm::dvec3(p));
+  }
+  const double near = kNearFraction * glm::length(hi - lo);
+  const test::ReferenceOcclusion reference(reference_mesh);
+
+  const glm::dvec3 to_light = -travel, eye(frame.cam_eye);
+  const double tan_half = frame.tan_half_vfov, aspect = frame.aspect;
+  ShadowFigures out;
+  for (std::uint32_t y = 0; y < kHeight; ++y)
+    for (std::uint32_t x = 0; x < kWidth; ++x) {
+      const gpu::PixelOut& p = image.pixels[std::size_t(y) * kWidth + x];
+      if (p.primid == gpu::kNoPrim) continue;
+      if (glm::dot(glm::dvec3(p.normal), to_light) <= kLitFacing) continue;
+      const double a = (2.0 * (x + 0.5) / kWidth - 1.0) * tan_half * aspect;
+      const double b = (1.0 - 2.0 * (y + 0.5) / kHeight) * tan_half;
+      const glm::dvec3 dir = glm::normalize(f + a * r + b * u);
+      const glm::dvec3 hit = eye + double(p.depth) * dir;
+      const bool rendered_dark = p.color.x < 0.05f;
+      const bool really_occluded = reference.occluded(hit, to_light, near);
+      ++out.lit_facing;
+      out.blotches += rendered_dark && !really_occluded;
+      out.real += really_occluded;
+      out.real_kept += rendered_dark && really_occluded;
+    }
+  return out;
+}
+
+TEST(SelfShadow, LitFacingPixelsAreShadowedOnlyByRealOccluders) {
+  // The demo and hard-case bunnies, the mixed bunny and the closed OpenSubdiv
+  // shapes; the light from in front (above the camera's left shoulder) and
+  // from the side (grazing the silhouette's right half).
+  const char* models[] = {"catmark_pawn_creased.obj", "bunny_1k_quad.obj", "bunny_hybrid.obj",
+                          "catmark_pawn.obj",         "catmark_torus.obj", "catmark_cube.obj",
+                          "catmark_pyramid.obj",      "catmark_smoothtris0.obj"};
+  struct Light {
+    const char* name;
+    glm::dvec3 travel;
+  };
+  const Light lights[] = {{"front", {0.35, -0.5, 1.0}}, {"side", {-1.0, -0.35, 0.25}}};
+  std::printf("%-26s %-6s %10s %9s %8s %10s\n", "model", "light", "lit-facing", "blotches",
+              "blotch%", "real kept");
+  for (const char* model : models)
+    for (const Light& light : lights) {
+      const ShadowFigures s = measure(test::mesh_path(model), light.travel);
+      ASSERT_GT(s.lit_facing, 500u) << model << " " << light.name;
+      const double blotch = double(s.blotches) / double(s.lit_facing);
+      const double kept = s.real ? double(s.real_kept) / double(s.real) : 1.0;
+      std::printf("%-26s %-6s %10zu %9zu %7.3f%% %4zu/%-4zu\n", model, light.name, s.lit_facing,
+                  s.blotches, 100.0 * blotch, s.real_kept, s.real);
+      EXPECT_LE(blotch, kMaxBlotchFraction) << model << ", light from the " << light.name;
+      if (s.real >= 20) {
+        EXPECT_GE(kept, kMinRealShadowsKept) << model << ", light from the " << light.name;
+      }
+    }
+}
+
+}  // namespace
+}  // namespace smoothrt
