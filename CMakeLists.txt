@@ -54,7 +54,7 @@ file(GLOB SMOOTHRT_CORE_SOURCES CONFIGURE_DEPENDS
   host/scene/*.cpp host/image/*.cpp host/render/*.cpp host/util/*.cpp cpu_ref/*.cpp)
 # The demo scene's mesh is compiled into the program (`smoothrt render` with
 # no input needs no files).
-file(READ scenes/meshes/bunny_1k_quad.obj SMOOTHRT_DEMO_MESH_OBJ)
+file(READ scenes/meshes/catmark_pawn_creased.obj SMOOTHRT_DEMO_MESH_OBJ)
 configure_file(host/scene/demo_mesh.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/scene/demo_mesh.h @ONLY)
 add_library(smoothrt_core STATIC ${SMOOTHRT_CORE_SOURCES})
 target_include_directories(smoothrt_core PUBLIC host ${CMAKE_CURRENT_SOURCE_DIR}

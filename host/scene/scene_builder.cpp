@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "bvh/bvh_builder.h"
 #include "bvh/bvh_flatten.h"
@@ -302,15 +303,20 @@ SceneDesc embedded_demo_scene() {
   checker.mirror = 0.25f;
   desc.materials.push_back(bunny);
   desc.materials.push_back(checker);
+  // OpenSubdiv's pawn (588 quads and a 24-gon base, its crease tags in the
+  // file), stood up (it is modelled z-up), 18x its size, over the origin.
   ObjectDesc object;
-  object.mesh_path = "bunny_1k_quad.obj (embedded)";
+  object.mesh_path = "catmark_pawn_creased.obj (embedded)";
   object.mesh_text = kDemoMeshObj;
   object.material = 1;
+  const glm::mat4 upright = glm::rotate(glm::mat4(1.0f), glm::radians(-90.0f), {1, 0, 0});
+  object.transform = glm::translate(glm::mat4(1.0f), {-31.442f, 0.0f, -22.948f}) * upright *
+                     glm::scale(glm::mat4(1.0f), glm::vec3(18.0f));
   desc.objects.push_back(object);
   desc.floor = FloorDesc{std::nullopt, 60.0f, 2, std::nullopt};
   CameraDesc camera;
-  camera.eye = {9.0f, 9.5f, 20.0f};
-  camera.target = {0.0f, 4.2f, 0.0f};
+  camera.eye = {8.0f, 8.5f, 19.0f};
+  camera.target = {0.0f, 4.4f, 0.0f};
   camera.vfov_degrees = 35.0f;
   desc.camera = camera;
   LightDesc key;

@@ -73,7 +73,8 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
 SceneDesc default_scene_for_mesh(const std::string& mesh_path);
 
 // The demo scene compiled into the program (`smoothrt render` with no input):
-// a smoothed 6-quad cube, a sphere in the making, over a checker floor.
+// OpenSubdiv's 588-quad pawn with its creases, in porcelain, over a mirror
+// checker floor, 800x600 at 4 spp.
 SceneDesc embedded_demo_scene();
 
 }  // namespace smoothrt
