@@ -108,8 +108,10 @@ pair cube "**Cube → sphere** (the paper's test): the 6-quad cube with its edge
 six bicubic Bézier patches with their control nets in orange, hidden lines hidden." \
   cube_flat.json --overlay edges -- cube_sphere.json --overlay control
 
-pair bunny_quads "**Quads → bicubic Bézier**: the 1002-quad bunny, flat, and smoothed at \
-level 8 — the silhouette loses its facets." \
+pair bunny_quads "**Quads → bicubic Bézier, the hard case**: the 1002-quad bunny (334 \
+triangles split into three quads each, so every vertex is irregular), flat, and smoothed at \
+level 8 — the silhouette loses its facets, but the quad rule wrinkles at the irregular \
+vertices, and the shading hides it only in part." \
   paper_quad_flat.json -- paper_quad_smooth.json
 
 pair bunny_tris "**Triangles → Curved PN triangles**: the 1000-triangle bunny, flat, and \
@@ -127,6 +129,16 @@ smooth surface, where the triangles' PN patches follow the quad's boundary curve
 pair pawn "**Smooth reflections**: a chrome pawn (two mirror bounces) reflecting the \
 checker floor, faceted on the flat input and continuous on the smooth surface." \
   pawn_mirror_flat.json -- pawn_mirror_smooth.json
+
+pair sharp_edges "**Sharp edges**: every edge smooth (left), and with \`crease_angle\` 40 on the \
+cube and the capped cylinder and the pawn's own OpenSubdiv crease tags (right): the cube stays \
+a cube, the cylinder's rim a circle with a smooth side, the pawn's base rings sharp." \
+  sharp_edges_smooth.json -- sharp_edges.json
+
+pair normals "**\`--normals geometric\`**: the smoothed cube shaded with the paper's \
+interpolated normals (left) and with each patch's true normal (right), which shows the seams \
+where neighbouring patches meet at up to 6.3° (METHOD.md)." \
+  cube_sphere.json -- cube_sphere.json --normals geometric
 
 mv "$work/gallery.md" "$gallery"
 echo "gallery: docs/gallery.md ($(du -ch "$images"/*.png | tail -1 | cut -f1) of images)"

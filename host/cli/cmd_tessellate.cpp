@@ -11,6 +11,21 @@
 
 namespace smoothrt::cli {
 
+namespace {
+
+// The sharp-edge and normal choices that differ from the defaults, for the
+// output's comment line.
+std::string sharp_edge_comment(const SurfaceOptions& o) {
+  std::string out;
+  if (o.smooth.sharp.crease_angle_degrees)
+    out += " --crease-angle " + std::to_string(*o.smooth.sharp.crease_angle_degrees);
+  if (!o.smooth.sharp.smoothing_groups) out += " --no-smoothing-groups";
+  if (o.normals == NormalsMode::Geometric) out += " --normals geometric";
+  return out;
+}
+
+}  // namespace
+
 void add_tessellate_command(CLI::App& app) {
   struct Args {
     std::string input, output;
@@ -34,7 +49,8 @@ void add_tessellate_command(CLI::App& app) {
     bar.stage("writing " + args->output);
     const std::string comment = "smoothrt " SMOOTHRT_VERSION " tessellate " + args->input +
                                 " --smoothing " + to_string(options.smooth.mode) +
-                                " --level " + std::to_string(options.level);
+                                " --level " + std::to_string(options.level) +
+                                sharp_edge_comment(options);
     write_file_atomically(args->output, format_obj(result.mesh, comment));
     bar.clear();
     if (!args->quiet) {
