@@ -66,6 +66,7 @@ void add_scene_options(CLI::App& cmd, SceneCliOptions& o) {
   cmd.add_option("--bvh", o.bvh,
                  "wide (4 children per node, the default) | binary (2, the reference)")
       ->check(CLI::IsMember({"wide", "binary"}));
+  add_sharp_edge_options(cmd, o.sharp);
 }
 
 SceneOverrides SceneCliOptions::overrides(bool primary_only) const {
@@ -80,6 +81,7 @@ SceneOverrides SceneCliOptions::overrides(bool primary_only) const {
   out.keep_duplicates = keep_duplicates;
   out.primary_only = primary_only;
   if (bvh) out.bvh_width = *bvh == "binary" ? 2u : gpu::kBvhWidth;
+  sharp.apply(out);
   return out;
 }
 

@@ -26,6 +26,9 @@ struct SceneOverrides {
   NormalWeighting weighting = NormalWeighting::Uniform;
   bool no_weld = false;
   bool keep_duplicates = false;  // for every object, whatever the scene says
+  std::optional<double> crease_angle;  // degrees, for every object
+  bool no_smoothing_groups = false;    // ignore `s` statements in every object
+  std::optional<NormalsMode> normals;  // for every object
   bool primary_only = false;  // AOV renders: primary rays only
   // Children per BVH node: 4 (the default) or 2 (the binary tree, as a
   // reference: `--bvh binary`).
@@ -65,7 +68,8 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
 SceneDesc default_scene_for_mesh(const std::string& mesh_path);
 
 // The demo scene compiled into the program (`smoothrt render` with no input):
-// a smoothed 6-quad cube, a sphere in the making, over a checker floor.
+// OpenSubdiv's 588-quad pawn with its creases, in porcelain, over a mirror
+// checker floor, 800x600 at 4 spp.
 SceneDesc embedded_demo_scene();
 
 }  // namespace smoothrt
