@@ -32,6 +32,7 @@ WideTree collapse_bvh(const BvhTree& tree, std::uint32_t width) {
     std::uint32_t binary, wide;
   };
   std::vector<Work> work{{0, 0}};
+  wide.nodes.reserve(tree.nodes.size() + 1);  // never more than the binary tree's, plus a root
   wide.nodes.emplace_back();
   while (!work.empty()) {
     const Work w = work.back();

@@ -32,31 +32,36 @@ void clear_child(gpu::WideNode& n, std::uint32_t slot) {
 }  // namespace
 
 std::uint64_t octant_orders(const gpu::WideNode& node) {
+  // Twice each box centre (lo + hi is exact in double).
+  std::array<glm::dvec3, 4> centre{};
+  for (std::uint32_t s = 0; s < node.child_count && s < 4; ++s) {
+    centre[s] = glm::dvec3(double(node.lo_x[s]) + double(node.hi_x[s]),
+                           double(node.lo_y[s]) + double(node.hi_y[s]),
+                           double(node.lo_z[s]) + double(node.hi_z[s]));
+  }
+  const std::uint32_t used = std::min(node.child_count, 4u);
   std::uint64_t orders = 0;
-  for (std::uint32_t octant = 0; octant < 8; ++octant) {
-    const double sx = (octant & 1u) ? -1.0 : 1.0;
-    const double sy = (octant & 2u) ? -1.0 : 1.0;
-    const double sz = (octant & 4u) ? -1.0 : 1.0;
+  for (std::uint32_t octant = 0; octant < 4; ++octant) {
+    const glm::dvec3 diagonal((octant & 1u) ? -1.0 : 1.0, (octant & 2u) ? -1.0 : 1.0, 1.0);
+    // A ray going along the octant's diagonal meets smaller keys first.
+    // Insertion sort: stable, and at most four elements.
     std::array<double, 4> key{};
     std::array<std::uint32_t, 4> slots{0, 1, 2, 3};
-    for (std::uint32_t s = 0; s < 4; ++s) {
-      if (s >= node.child_count) {
-        key[s] = std::numeric_limits<double>::infinity();  // unused slots last
-        continue;
+    for (std::uint32_t s = 0; s < used; ++s) key[s] = glm::dot(centre[s], diagonal);
+    for (std::uint32_t i = 1; i < used; ++i) {
+      for (std::uint32_t j = i; j > 0 && key[slots[j]] < key[slots[j - 1]]; --j) {
+        std::swap(slots[j], slots[j - 1]);
       }
-      // Twice the centre (lo + hi is exact in double), projected on the
-      // octant's diagonal: a ray going that way meets smaller keys first.
-      key[s] = sx * (double(node.lo_x[s]) + double(node.hi_x[s])) +
-               sy * (double(node.lo_y[s]) + double(node.hi_y[s])) +
-               sz * (double(node.lo_z[s]) + double(node.hi_z[s]));
     }
-    std::stable_sort(slots.begin(), slots.end(),
-                     [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
-    std::uint64_t byte = 0;
+    // The opposite octant (7 - octant) negates every key: the used slots in
+    // reverse. Unused slots stay last in both.
+    std::uint64_t near_first = 0, far_first = 0;
     for (std::uint32_t p = 0; p < 4; ++p) {
-      byte |= std::uint64_t(slots[p]) << (2 * p);
+      near_first |= std::uint64_t(slots[p]) << (2 * p);
+      const std::uint32_t back = p < used ? slots[used - 1 - p] : slots[p];
+      far_first |= std::uint64_t(back) << (2 * p);
     }
-    orders |= byte << (8 * octant);
+    orders |= near_first << (8 * octant) | far_first << (8 * (7 - octant));
   }
   return orders;
 }

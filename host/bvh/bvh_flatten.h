@@ -33,7 +33,8 @@ FlatBvh flatten_wide(const WideTree& tree);
 // The slot order for each of the eight ray octants (gpu::WideNode::order_lo
 // and order_hi, octant o's byte at bit 8 * o of the pair): slots sorted by
 // how far along the octant's diagonal their box centres lie, nearest first,
-// ties by slot. Exposed for tests.
+// ties by slot in octants 0-3 and the other way in their opposites 4-7
+// (each the reverse of the other); unused slots last. Exposed for tests.
 std::uint64_t octant_orders(const gpu::WideNode& node);
 
 }  // namespace smoothrt
