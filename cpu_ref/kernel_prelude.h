@@ -14,6 +14,7 @@
 namespace smoothrt::kernel {
 
 using namespace smoothrt::gpu;
+using glm::findMSB;
 using glm::floatBitsToUint;
 using glm::uintBitsToFloat;
 using std::floor;
@@ -46,6 +47,10 @@ struct KernelContext {
 #define SAMPLE(i) ctx.samples[i]
 #define PREFETCH_NODE(i) __builtin_prefetch(ctx.nodes + (i))
 #define K_NATIVE_SQRT(x) std::sqrt(x)
+// IEEE division and sqrt are already correctly rounded; exact_math.glsl's
+// routines are compiled too, for tests/exact_math_test.cpp.
+#define K_EXACT_MATH false
+#define K_IMPRECISE_ULPS 0u
 
 // Each translation unit that includes the kernel gets its own copy (GLSL has
 // no `inline`); which of them a unit does not call is no one's concern.
@@ -72,5 +77,7 @@ namespace {
 #undef SAMPLE
 #undef PREFETCH_NODE
 #undef K_NATIVE_SQRT
+#undef K_EXACT_MATH
+#undef K_IMPRECISE_ULPS
 
 }  // namespace smoothrt::kernel

@@ -11,15 +11,56 @@
 #define SMOOTHRT_KERNEL_MATH_GLSL
 
 // The kernel's only division and square root: Vulkan lets OpFDiv be off by
-// 2.5 ulp and sqrt be as loose as inversesqrt, so these two are the places
-// a device could differ from the CPU (a test checks that no other kernel
-// line divides or takes a root). K_NATIVE_SQRT is sqrt in GLSL and std::sqrt
-// in C++ (cpu_ref/kernel_prelude.h), which imports no sqrt of its own.
-float k_div(float a, float b) {
-  precise float q = a / b;
-  return q;
+// 2.5 ulp and sqrt be as loose as inversesqrt, so these are the places a
+// device could differ from the CPU (a test checks that no other kernel line
+// divides or takes a root). The includer defines
+//  - K_NATIVE_SQRT(x): sqrt in GLSL, std::sqrt in C++ (the prelude imports
+//    no sqrt of its own);
+//  - K_EXACT_MATH: whether k_div and k_sqrt use exact_math.glsl's correctly
+//    rounded routines (GLSL: `--gpu-math exact`, the default) or the
+//    device's own operations; C++ uses its IEEE `/` and std::sqrt, which
+//    tests/exact_math_test.cpp proves give the same bits;
+//  - K_IMPRECISE_ULPS: 0, or (GLSL, SMOOTHRT_VK_IMPRECISE=N) how many ulp
+//    the device's own division and root are made to be off by, standing in
+//    for a device at Vulkan's minimum precision.
+
+// q moved by up to `ulps` units in the last place, by a fixed hash of the
+// operands: what a device within `ulps` of the right answer may return. 0,
+// Inf, NaN and the floats within `ulps` steps of them stay as they are.
+float k_perturbed(float q, float a, float b, uint ulps) {
+  uint bits = floatBitsToUint(q);
+  uint magnitude = bits & 0x7FFFFFFFu;
+  if (ulps == 0u || magnitude <= ulps || magnitude >= 0x7F800000u - ulps) {
+    return q;
+  }
+  uint h = floatBitsToUint(a) * 0x9E3779B1u + floatBitsToUint(b) * 0x85EBCA77u;
+  h = (h ^ (h >> 15u)) * 0x2C1B3C6Du;
+  h = h ^ (h >> 13u);
+  uint step = h % (2u * ulps + 1u);  // 0 to 2 ulps; `ulps` leaves q alone
+  return uintBitsToFloat(bits + step - ulps);
 }
-float k_sqrt(float a) { return K_NATIVE_SQRT(a); }
+
+// The device's own a / b and sqrt(a), each perturbed by up to `ulps`.
+float k_div_native(float a, float b, uint ulps) {
+  precise float q = a / b;
+  return k_perturbed(q, a, b, ulps);
+}
+float k_sqrt_native(float a, uint ulps) { return k_perturbed(K_NATIVE_SQRT(a), a, a, ulps); }
+
+#include "exact_math.glsl"
+
+float k_div(float a, float b) {
+  if (K_EXACT_MATH) {
+    return k_div_exact(a, b, K_IMPRECISE_ULPS);
+  }
+  return k_div_native(a, b, K_IMPRECISE_ULPS);
+}
+float k_sqrt(float a) {
+  if (K_EXACT_MATH) {
+    return k_sqrt_exact(a, K_IMPRECISE_ULPS);
+  }
+  return k_sqrt_native(a, K_IMPRECISE_ULPS);
+}
 vec3 k_div3(IN(vec3) v, float b) { return vec3(k_div(v.x, b), k_div(v.y, b), k_div(v.z, b)); }
 
 float k_min(float a, float b) { return a < b ? a : b; }
