@@ -17,6 +17,9 @@ layout(constant_id = kSpecChunkCount) const uint kChunkCount = 1u;
 // FrameParams.mode, fixed per pipeline: a primary-ray pipeline has no
 // shading code, which llvmpipe would otherwise run under an empty mask.
 layout(constant_id = kSpecMode) const uint kFrameMode = kModeColor;
+// --gpu-math exact|native, and SMOOTHRT_VK_IMPRECISE (kernel/math.glsl).
+layout(constant_id = kSpecExactMath) const bool kExactMath = true;
+layout(constant_id = kSpecImpreciseUlps) const uint kImpreciseUlps = 0u;
 
 layout(std430, set = 0, binding = kBindingFrame) readonly buffer FrameBlock {
   FrameParams frame_params;
@@ -108,6 +111,8 @@ TriShade read_tri_shade(uint i) {
 #define SAMPLE(i) sample_offsets[i]
 #define PREFETCH_NODE(i)
 #define K_NATIVE_SQRT(x) sqrt(x)
+#define K_EXACT_MATH kExactMath
+#define K_IMPRECISE_ULPS kImpreciseUlps
 
 #include "kernel/render_pixel.glsl"
 

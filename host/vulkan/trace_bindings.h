@@ -52,6 +52,10 @@ SMOOTHRT_CONST kSpecChunkCount = 1u;
 // And FrameParams.mode (kModeColor or kModePrimary), for the same reason:
 // primary rays ran 1.4x faster without the masked-off shading code.
 SMOOTHRT_CONST kSpecMode = 2u;
+// Division and square root: exact routines (1) or the device's own (0); and
+// SMOOTHRT_VK_IMPRECISE's ulps (0: none), see shaders/kernel/math.glsl.
+SMOOTHRT_CONST kSpecExactMath = 3u;
+SMOOTHRT_CONST kSpecImpreciseUlps = 4u;
 
 #undef SMOOTHRT_START_BINDINGS
 #undef SMOOTHRT_END_BINDINGS

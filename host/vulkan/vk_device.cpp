@@ -24,9 +24,11 @@ Device::Device(const Instance& /*instance*/, VkPhysicalDevice physical,
                const VulkanDeviceInfo& info)
     : physical_(physical), name_(info.name), where_("Vulkan device '" + info.name + "'") {
   // The device is Vulkan 1.2 or newer (describe_device refuses older ones),
-  // so the driver and subgroup properties are there.
-  VkPhysicalDeviceDriverProperties driver{.sType =
-                                              VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+  // so the driver, subgroup and float-control properties are there.
+  VkPhysicalDeviceFloatControlsProperties controls{
+      .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FLOAT_CONTROLS_PROPERTIES};
+  VkPhysicalDeviceDriverProperties driver{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES,
+                                          .pNext = &controls};
   VkPhysicalDeviceSubgroupProperties subgroup{
       .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES, .pNext = &driver};
   VkPhysicalDeviceMaintenance3Properties maintenance3{
@@ -37,6 +39,7 @@ Device::Device(const Instance& /*instance*/, VkPhysicalDevice physical,
   limits_ = properties.properties.limits;
   max_allocation_size_ = maintenance3.maxMemoryAllocationSize;
   loop_budget_ = loop_budget_for(driver.driverID, subgroup.subgroupSize);
+  float_controls_ = float_controls_from(controls);
   vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
 
   const std::optional<std::uint32_t> family = compute_queue_family(physical_);

@@ -6,6 +6,7 @@
 #include <functional>
 #include <string>
 
+#include "vulkan/vk_float_controls.h"
 #include "vulkan/vk_instance.h"
 
 namespace smoothrt::vk {
@@ -25,6 +26,8 @@ class Device {
   VkDeviceSize max_allocation_size() const { return max_allocation_size_; }
   // Loop iterations one pixel may run in one dispatch (TileParams::budget).
   int loop_budget() const { return loop_budget_; }
+  // The float-control modes the tracer's SPIR-V declares on this device.
+  const FloatControls& float_controls() const { return float_controls_; }
 
   // Throws RuntimeError naming this device unless result is VK_SUCCESS.
   void check(VkResult result, std::string_view what) const;
@@ -45,6 +48,7 @@ class Device {
   VkPhysicalDeviceMemoryProperties memory_{};
   VkDeviceSize max_allocation_size_ = 0;
   int loop_budget_ = 0;
+  FloatControls float_controls_;
 };
 
 // The per-pixel loop budget of a dispatch on a device: on llvmpipe, the share

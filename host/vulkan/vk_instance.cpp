@@ -1,5 +1,7 @@
 #include "vulkan/vk_instance.h"
 
+#include "vulkan/vk_float_controls.h"
+
 #include <array>
 #include <atomic>
 #include <cstdio>
@@ -230,6 +232,9 @@ VulkanDeviceInfo describe_device(VkPhysicalDevice device, std::uint32_t index) {
     vkGetPhysicalDeviceProperties2(device, &properties2);
     info.driver = driver.driverName;
     if (driver.driverInfo[0] != '\0') info.driver += std::string(", ") + driver.driverInfo;
+    const FloatControls controls = query_float_controls(device);
+    info.float_controls = describe(controls);
+    info.bit_identity_caveats = bit_identity_caveats(controls, true);
   } else {
     info.driver = "driver version " + std::to_string(properties.driverVersion);
   }

@@ -35,8 +35,9 @@ constexpr std::array<BindingShape, 10> kBindings = {{
 
 }  // namespace
 
-TracePipeline::TracePipeline(const Device& device, std::uint32_t chunk_shift)
-    : device_(device), chunk_shift_(chunk_shift) {
+TracePipeline::TracePipeline(const Device& device, std::uint32_t chunk_shift,
+                             const KernelMath& math)
+    : device_(device), chunk_shift_(chunk_shift), math_(math) {
   try {
     create();
   } catch (...) {
@@ -78,9 +79,11 @@ void TracePipeline::create() {
   device.check(vkCreatePipelineLayout(vk_device, &layout_info, nullptr, &layout_),
                "vkCreatePipelineLayout");
 
+  const std::vector<std::uint32_t> spirv =
+      with_float_controls(kTraceSpirv, device.float_controls());
   VkShaderModuleCreateInfo module_info{.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO,
-                                       .codeSize = sizeof(kTraceSpirv),
-                                       .pCode = kTraceSpirv};
+                                       .codeSize = spirv.size() * sizeof(std::uint32_t),
+                                       .pCode = spirv.data()};
   device.check(vkCreateShaderModule(vk_device, &module_info, nullptr, &module_),
                "vkCreateShaderModule");
 
@@ -107,8 +110,11 @@ void TracePipeline::create() {
 VkPipeline TracePipeline::create_pipeline(std::uint32_t chunk_count, std::uint32_t mode) const {
   struct Constants {
     std::uint32_t chunk_shift, chunk_count, mode;
-  } constants{chunk_shift_, chunk_count, mode};
-  const std::array<VkSpecializationMapEntry, 3> entries = {{
+    VkBool32 exact_math;
+    std::uint32_t imprecise_ulps;
+  } constants{chunk_shift_, chunk_count, mode, math_.exact ? VK_TRUE : VK_FALSE,
+              math_.imprecise_ulps};
+  const std::array<VkSpecializationMapEntry, 5> entries = {{
       {.constantID = kSpecChunkShift,
        .offset = offsetof(Constants, chunk_shift),
        .size = sizeof(std::uint32_t)},
@@ -116,6 +122,12 @@ VkPipeline TracePipeline::create_pipeline(std::uint32_t chunk_count, std::uint32
        .offset = offsetof(Constants, chunk_count),
        .size = sizeof(std::uint32_t)},
       {.constantID = kSpecMode, .offset = offsetof(Constants, mode), .size = sizeof(std::uint32_t)},
+      {.constantID = kSpecExactMath,
+       .offset = offsetof(Constants, exact_math),
+       .size = sizeof(VkBool32)},
+      {.constantID = kSpecImpreciseUlps,
+       .offset = offsetof(Constants, imprecise_ulps),
+       .size = sizeof(std::uint32_t)},
   }};
   const VkSpecializationInfo specialization{.mapEntryCount = std::uint32_t(entries.size()),
                                             .pMapEntries = entries.data(),

@@ -1,7 +1,7 @@
-// The compute pipeline (trace.comp with its chunk shift, chunk count and
-// frame mode specialised; one per count and mode, made when a scene first
-// needs it), its descriptor set layout and the single descriptor set the
-// tracer rewrites.
+// The compute pipeline (trace.comp with its chunk shift, chunk count, frame
+// mode and kernel math specialised; one per count and mode, made when a scene
+// first needs it; the SPIR-V declares the device's float controls), its
+// descriptor set layout and the single descriptor set the tracer rewrites.
 #pragma once
 
 #include <array>
@@ -18,6 +18,12 @@ struct BufferRange {
   VkDeviceSize range = VK_WHOLE_SIZE;
 };
 
+// How the kernel divides and takes square roots (shaders/kernel/math.glsl).
+struct KernelMath {
+  bool exact = true;                 // correctly rounded routines, or the device's own
+  std::uint32_t imprecise_ulps = 0;  // the device's own made off by up to this many ulp
+};
+
 // What one trace binds, in the shader's binding order.
 struct TraceDescriptors {
   BufferRange frame;
@@ -29,7 +35,7 @@ struct TraceDescriptors {
 
 class TracePipeline {
  public:
-  TracePipeline(const Device& device, std::uint32_t chunk_shift);
+  TracePipeline(const Device& device, std::uint32_t chunk_shift, const KernelMath& math);
   ~TracePipeline();
   TracePipeline(const TracePipeline&) = delete;
   TracePipeline& operator=(const TracePipeline&) = delete;
@@ -57,6 +63,7 @@ class TracePipeline {
 
   const Device& device_;
   std::uint32_t chunk_shift_;
+  KernelMath math_;
   VkPipeline current_ = VK_NULL_HANDLE;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;

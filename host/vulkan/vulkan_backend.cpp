@@ -27,20 +27,23 @@ double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+// The environment variable `name` as an integer from 0 to `max`; nothing when unset.
+std::optional<std::uint32_t> env_integer(const char* name, std::uint32_t max) {
+  const char* env = std::getenv(name);
+  if (env == nullptr || *env == '\0') return std::nullopt;
+  char* end = nullptr;
+  const unsigned long value = std::strtoul(env, &end, 10);
+  if (*end != '\0' || *env == '-' || value > max)
+    throw InputError(std::string(name) + "=" + env + ": expected an integer from 0 to " +
+                     std::to_string(max));
+  return std::uint32_t(value);
+}
+
 // options.chunk_shift, else SMOOTHRT_VK_CHUNK_SHIFT, else the device's maximum.
 std::uint32_t resolve_chunk_shift(const VulkanBackendOptions& options, const vk::Device& device) {
   const std::uint32_t max_shift = vk::max_chunk_shift(device);
   std::optional<std::uint32_t> shift = options.chunk_shift;
-  if (!shift) {
-    if (const char* env = std::getenv("SMOOTHRT_VK_CHUNK_SHIFT"); env != nullptr && *env != '\0') {
-      char* end = nullptr;
-      const unsigned long value = std::strtoul(env, &end, 10);
-      if (*end != '\0' || value > max_shift)
-        throw InputError("SMOOTHRT_VK_CHUNK_SHIFT=" + std::string(env) +
-                         ": expected an integer from 0 to " + std::to_string(max_shift));
-      shift = std::uint32_t(value);
-    }
-  }
+  if (!shift) shift = env_integer("SMOOTHRT_VK_CHUNK_SHIFT", max_shift);
   if (shift && *shift > max_shift)
     throw InputError("Vulkan chunk shift " + std::to_string(*shift) + " exceeds the device's " +
                      std::to_string(max_shift));
@@ -59,6 +62,15 @@ VkDeviceSize resolve_heap_limit(const VulkanBackendOptions& options) {
   return value;
 }
 
+// options' kernel math, the ulps from SMOOTHRT_VK_IMPRECISE unless given.
+// More than 64 ulp would overflow exact_math.glsl's remainders.
+vk::KernelMath resolve_kernel_math(const VulkanBackendOptions& options) {
+  constexpr std::uint32_t kMaxImpreciseUlps = 64;
+  const std::uint32_t ulps =
+      options.imprecise_ulps.value_or(env_integer("SMOOTHRT_VK_IMPRECISE", kMaxImpreciseUlps).value_or(0));
+  return {options.exact_math, ulps};
+}
+
 class VulkanBackend final : public TraceBackend {
  public:
   VulkanBackend(std::unique_ptr<vk::Instance> instance, VkPhysicalDevice physical,
@@ -67,7 +79,8 @@ class VulkanBackend final : public TraceBackend {
         device_(*instance_, physical, info),
         chunk_shift_(resolve_chunk_shift(options, device_)),
         heap_limit_(resolve_heap_limit(options)),
-        pipeline_(device_, chunk_shift_),
+        math_(resolve_kernel_math(options)),
+        pipeline_(device_, chunk_shift_, math_),
         dispatcher_(device_, pipeline_, options.tile_size, options.max_tiles_per_batch),
         scene_(device_, chunk_shift_),
         dummy_(device_, kDummyBytes,
@@ -90,6 +103,17 @@ class VulkanBackend final : public TraceBackend {
 
   std::string name() const override { return "vulkan"; }
   std::string device_name() const override { return device_.name(); }
+
+  VulkanMathReport math_report() const {
+    VulkanMathReport report{vk::describe(device_.float_controls()),
+                            vk::bit_identity_caveats(device_.float_controls(), math_.exact)};
+    if (math_.imprecise_ulps > 0)
+      report.bit_identity_caveats.push_back(
+          "SMOOTHRT_VK_IMPRECISE=" + std::to_string(math_.imprecise_ulps) +
+          ": the device's own division and square root are made off by up to " +
+          std::to_string(math_.imprecise_ulps) + " ulp");
+    return report;
+  }
 
   // What trace()'s footprint check allows, less the chunk limits (256 M
   // elements per array on lavapipe, past any heap).
@@ -146,6 +170,7 @@ class VulkanBackend final : public TraceBackend {
   vk::Device device_;
   std::uint32_t chunk_shift_;
   VkDeviceSize heap_limit_;
+  vk::KernelMath math_;
   vk::TracePipeline pipeline_;
   vk::TileDispatcher dispatcher_;
   vk::SceneBuffers scene_;
@@ -155,6 +180,12 @@ class VulkanBackend final : public TraceBackend {
 };
 
 }  // namespace
+
+std::optional<VulkanMathReport> vulkan_math_report(const TraceBackend& backend) {
+  const auto* vulkan = dynamic_cast<const VulkanBackend*>(&backend);
+  if (vulkan == nullptr) return std::nullopt;
+  return vulkan->math_report();
+}
 
 std::unique_ptr<TraceBackend> create_vulkan_backend(std::optional<std::uint32_t> device_index,
                                                     const VulkanBackendOptions& options) {

@@ -28,6 +28,10 @@ struct VulkanDeviceInfo {
   std::string api_version;      // e.g. "1.3.230"
   bool has_compute = false;     // has a queue family with compute
   std::string unusable_reason;  // why the tracer cannot run on it; empty when it can
+  // What the device guarantees for 32-bit floats (float controls), one line,
+  // and why it cannot promise the CPU's bits with exact kernel math (none: it can).
+  std::string float_controls;
+  std::vector<std::string> bit_identity_caveats;
 };
 
 // Every physical device, in the loader's order. Creates (and destroys) its own
@@ -51,6 +55,13 @@ struct VulkanBackendOptions {
   std::optional<std::uint64_t> heap_limit;
   std::uint32_t tile_size = 256;          // pixels per dispatch side
   std::uint32_t max_tiles_per_batch = 8;  // dispatches per submission (one fence each)
+  // `--gpu-math exact` (default): division and square root correctly rounded
+  // by shaders/kernel/exact_math.glsl; false: the device's own operations.
+  bool exact_math = true;
+  // Tests only: the device's own division and square root made off by up to
+  // this many ulp, a stand-in for a device at Vulkan's minimum precision.
+  // Default: the environment variable SMOOTHRT_VK_IMPRECISE when set, else 0.
+  std::optional<std::uint32_t> imprecise_ulps;
 };
 
 // A backend on device `device_index`, or on pick_best_device's choice.
@@ -63,6 +74,16 @@ struct VulkanBackendOptions {
 // run the tracer, or device creation failed).
 std::unique_ptr<TraceBackend> create_vulkan_backend(std::optional<std::uint32_t> device_index,
                                                     const VulkanBackendOptions& options = {});
+
+// What a Vulkan backend promises about its floats: its device's float
+// controls (VulkanDeviceInfo::float_controls) and why it may not give the CPU
+// reference's bits: the device's caveats, plus `--gpu-math native` and
+// SMOOTHRT_VK_IMPRECISE when in effect. Nothing for another backend.
+struct VulkanMathReport {
+  std::string float_controls;
+  std::vector<std::string> bit_identity_caveats;
+};
+std::optional<VulkanMathReport> vulkan_math_report(const TraceBackend& backend);
 
 // SMOOTHRT_VALIDATION=1 enables VK_LAYER_KHRONOS_validation on every instance
 // created afterwards; its warnings and errors go to stderr and are counted here.
