@@ -178,6 +178,19 @@ if(SMOOTHRT_VULKAN)
     COMMAND smoothrt conform ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/quad_auto.json --quiet
             --bvh ordered --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-split-ordered)
   set_tests_properties(conformance.split_ordered_bvh PROPERTIES ENVIRONMENT "SMOOTHRT_VK_CHUNK_SHIFT=16")
+  # A device at Vulkan's minimum precision, stood in for by lavapipe with its
+  # own division and sqrt made off by up to 2 ulp: exact kernel math (the
+  # default) gives the CPU's bits on every scene; native math must differ.
+  add_test(NAME conformance.imprecise_device_exact
+    COMMAND smoothrt conform ${SMOOTHRT_CONFORMANCE_SCENES} --quiet --bit-identical
+            --gpu-math exact --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-imprecise-exact)
+  add_test(NAME conformance.imprecise_device_native
+    COMMAND smoothrt conform ${SMOOTHRT_CONFORMANCE_SCENES} --quiet --bit-identical
+            --gpu-math native --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-imprecise-native)
+  set_tests_properties(conformance.imprecise_device_exact conformance.imprecise_device_native
+    PROPERTIES ENVIRONMENT "SMOOTHRT_VK_IMPRECISE=2")
+  set_tests_properties(conformance.imprecise_device_native PROPERTIES
+    PASS_REGULAR_EXPRESSION "smoothrt: error: conformance failed")
   add_test(NAME vulkan_tests.validation_layer
     COMMAND smoothrt_tests --gtest_filter=Vulkan*)
   set_tests_properties(vulkan_tests.validation_layer PROPERTIES

@@ -19,12 +19,15 @@ bool vulkan_compiled_in() {
 }
 
 std::unique_ptr<TraceBackend> create_backend(const std::string& name,
-                                             std::optional<std::uint32_t> device, bool quiet) {
+                                             std::optional<std::uint32_t> device, bool quiet,
+                                             bool exact_gpu_math) {
   if (name == "cpu") return std::make_unique<CpuBackend>();
 #ifdef SMOOTHRT_HAVE_VULKAN
-  if (name == "vulkan") return create_vulkan_backend(device);
+  VulkanBackendOptions options;
+  options.exact_math = exact_gpu_math;
+  if (name == "vulkan") return create_vulkan_backend(device, options);
   try {
-    return create_vulkan_backend(device);
+    return create_vulkan_backend(device, options);
   } catch (const VulkanUnavailable& e) {
     if (!quiet)
       std::cerr << "smoothrt: notice: no usable Vulkan device (" << e.what()
@@ -33,6 +36,7 @@ std::unique_ptr<TraceBackend> create_backend(const std::string& name,
   }
 #else
   (void)device;
+  (void)exact_gpu_math;
   if (name == "vulkan") throw RuntimeError("this smoothrt was built without the Vulkan backend");
   if (!quiet)
     std::cerr << "smoothrt: notice: built without Vulkan; rendering on the CPU reference\n";

@@ -13,8 +13,10 @@ namespace smoothrt::cli {
 
 // `auto`: the best Vulkan device, else the CPU reference with a one-line
 // notice on stderr. `vulkan`: Vulkan or a RuntimeError (exit 1).
+// `exact_gpu_math`: VulkanBackendOptions::exact_math (--gpu-math).
 std::unique_ptr<TraceBackend> create_backend(const std::string& name,
-                                             std::optional<std::uint32_t> device, bool quiet);
+                                             std::optional<std::uint32_t> device, bool quiet,
+                                             bool exact_gpu_math = true);
 
 // The check build_scene makes before tessellating (SceneOverrides::check_size):
 // a scene whose buffers (estimate_scene_bytes) would not fit `backend` is

@@ -7,6 +7,7 @@
 
 #include "cli/backend_factory.h"
 #include "cli/commands.h"
+#include "cli/common_options.h"
 #include "cli/scene_input.h"
 #include "cpu_ref/cpu_backend.h"
 #include "render/render_stats.h"
@@ -46,6 +47,7 @@ void add_bench_command(CLI::App& app) {
     std::optional<std::uint32_t> device;
     unsigned threads = 0, repeat = 3;
     SceneCliOptions scene;
+    GpuMathCliOption gpu_math;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("bench", "time preprocessing and tracing");
@@ -58,6 +60,7 @@ void add_bench_command(CLI::App& app) {
       ->check(CLI::Range(1u, 100u));
   cmd->add_option("--json", args->json, "write the figures (SPEC section 7 keys) as JSON");
   add_scene_options(*cmd, args->scene);
+  add_gpu_math_option(*cmd, args->gpu_math);
   cmd->callback([args] {
     if (!args->json.empty()) check_output_path(args->json);
     std::vector<NamedPath> inputs;
@@ -72,7 +75,7 @@ void add_bench_command(CLI::App& app) {
     // Every backend before the table: a bad --device fails before the header.
     std::vector<std::unique_ptr<TraceBackend>> backends;
     for (const std::string& name : names)
-      backends.push_back(create_backend(name, args->device, true));
+      backends.push_back(create_backend(name, args->device, true, args->gpu_math.exact()));
     // --threads 0 means all cores, as in render; the JSON records the count used.
     const unsigned threads = cpu_threads(args->threads);
     int device_width = 6;
@@ -92,7 +95,7 @@ void add_bench_command(CLI::App& app) {
       if (k > 0)
         for (std::size_t b = 0; b < backends.size(); ++b) {
           backends[b].reset();
-          backends[b] = create_backend(names[b], args->device, true);
+          backends[b] = create_backend(names[b], args->device, true, args->gpu_math.exact());
         }
       return_freed_memory();
       const bool peak_per_input = reset_peak_rss();
@@ -117,6 +120,7 @@ void add_bench_command(CLI::App& app) {
         j["primary_mrays_per_s"] =
             prim.trace_ms > 0 ? double(prim.primary_rays) / prim.trace_ms / 1000.0 : 0.0;
         if (backend->name() == "cpu") j["threads"] = threads;
+        if (backend->name() == "vulkan") j["gpu_math"] = args->gpu_math.value;
         j["peak_rss_scope"] = peak_per_input ? "input" : "process";
         std::printf("%-22s %-7s %-*s %10zu %8zu %7.2f %6.1f %8.1f %8.1f %8.1f %8.1f %8.1f %9.1f %9.2f %8.2f %8.0f\n",
                     std::filesystem::path(input).filename().string().c_str(),

@@ -5,6 +5,7 @@
 
 #include "cli/backend_factory.h"
 #include "cli/commands.h"
+#include "cli/common_options.h"
 #include "cli/scene_input.h"
 #include "cpu_ref/cpu_backend.h"
 #include "image/image_io.h"
@@ -18,6 +19,29 @@
 #endif
 
 namespace smoothrt::cli {
+namespace {
+
+// Up front: whether this device, with these settings, can promise the CPU's
+// bits at all, and if not why (section "Floating point on every device").
+void print_bit_identity_promise(const TraceBackend& gpu) {
+  std::vector<std::string> caveats;
+#ifdef SMOOTHRT_HAVE_VULKAN
+  if (const std::optional<VulkanMathReport> report = vulkan_math_report(gpu)) {
+    std::printf("float controls: %s\n", report->float_controls.c_str());
+    caveats = report->bit_identity_caveats;
+  }
+#else
+  (void)gpu;
+#endif
+  if (caveats.empty()) {
+    std::printf("bit identity: promised (exact division and square root, float controls declared)\n");
+    return;
+  }
+  std::printf("bit identity: not promised:\n");
+  for (const std::string& caveat : caveats) std::printf("  - %s\n", caveat.c_str());
+}
+
+}  // namespace
 
 void add_conform_command(CLI::App& app) {
   struct Args {
@@ -26,6 +50,8 @@ void add_conform_command(CLI::App& app) {
     std::optional<std::uint32_t> device;
     std::vector<std::string> aovs;
     SceneCliOptions scene;
+    GpuMathCliOption gpu_math;
+    bool bit_identical = false;
     bool quiet = false;
   };
   auto args = std::make_shared<Args>();
@@ -37,6 +63,9 @@ void add_conform_command(CLI::App& app) {
   cmd->add_option("--aov", args->aovs, "AOVs compared: color depth normal primid objid (default all)")
       ->check(CLI::IsMember(aov_names()));
   add_scene_options(*cmd, args->scene);
+  add_gpu_math_option(*cmd, args->gpu_math);
+  cmd->add_flag("--bit-identical", args->bit_identical,
+                "pass only scenes whose every pixel (colour, AOVs, ray count) has the same bits");
   cmd->add_flag("--quiet", args->quiet, "print only the table");
   cmd->callback([args] {
     std::error_code ec;
@@ -51,9 +80,11 @@ void add_conform_command(CLI::App& app) {
     };
     const ConformanceCriteria criteria{wants("color"), wants("depth"), wants("normal"),
                                        wants("primid"), wants("objid")};
-    std::unique_ptr<TraceBackend> gpu = create_backend("vulkan", args->device, args->quiet);
+    std::unique_ptr<TraceBackend> gpu =
+        create_backend("vulkan", args->device, args->quiet, args->gpu_math.exact());
     CpuBackend cpu;
     std::printf("device: %s\n", gpu->device_name().c_str());
+    print_bit_identity_promise(*gpu);
     std::printf("%-28s %9s %8s %7s %6s %7s %8s %11s %10s %12s  %s\n", "scene", "pixels", "primid",
                 "objid", "max", "p99.9", "over_tol", "depth_rel", "normal", "rays_diff", "result");
     bool all_passed = true;
@@ -69,7 +100,7 @@ void add_conform_command(CLI::App& app) {
       const TraceResult on_gpu = gpu->trace(scene, {});
       const TraceResult on_cpu = cpu.trace(scene, {});
       const ConformanceReport r = compare_traces(on_gpu, on_cpu);
-      const bool passed = conforms(r, criteria);
+      const bool passed = conforms(r, criteria) && (!args->bit_identical || r.bit_different == 0);
       all_passed = all_passed && passed;
       const std::string& name = names[k];
       const std::string base = (std::filesystem::path(args->out_dir) / name).string();

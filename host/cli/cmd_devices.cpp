@@ -21,10 +21,19 @@ void add_devices_command(CLI::App& app) {
       return;
     }
     std::printf("%-6s %-40s %-11s %-40s %s\n", "index", "name", "type", "driver", "api");
-    for (const VulkanDeviceInfo& d : devices)
+    for (const VulkanDeviceInfo& d : devices) {
       std::printf("%-6u %-40s %-11s %-40s %s%s\n", d.index, d.name.c_str(), d.type.c_str(),
                   d.driver.c_str(), d.api_version.c_str(),
                   d.unusable_reason.empty() ? "" : ("  (unusable: " + d.unusable_reason + ")").c_str());
+      if (d.float_controls.empty()) continue;  // older than Vulkan 1.2
+      // What the device guarantees for the tracer's floats, and so whether
+      // it can give the CPU reference's bits (with --gpu-math exact).
+      std::printf("       float controls: %s\n", d.float_controls.c_str());
+      if (d.bit_identity_caveats.empty())
+        std::printf("       bit identity with the CPU: promised\n");
+      for (const std::string& caveat : d.bit_identity_caveats)
+        std::printf("       bit identity with the CPU not promised: %s\n", caveat.c_str());
+    }
     const auto best = pick_best_device(devices);
     if (best)
       std::printf("auto picks: %u (%s)\n", *best, devices[*best].name.c_str());

@@ -5,6 +5,7 @@
 
 #include "cli/backend_factory.h"
 #include "cli/commands.h"
+#include "cli/common_options.h"
 #include "cli/progress.h"
 #include "cli/scene_input.h"
 #include "render/aov.h"
@@ -24,6 +25,7 @@ void add_render_command(CLI::App& app) {
     std::optional<std::uint32_t> device;
     unsigned threads = 0;
     SceneCliOptions scene;
+    GpuMathCliOption gpu_math;
     bool quiet = false;
   };
   auto args = std::make_shared<Args>();
@@ -45,6 +47,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "CPU threads (default: all cores)");
   cmd->add_option("--stats", args->stats, "write the render statistics as JSON");
   add_scene_options(*cmd, args->scene);
+  add_gpu_math_option(*cmd, args->gpu_math);
   cmd->add_flag("--quiet", args->quiet, "print nothing but errors");
   cmd->callback([args] {
     const auto start = std::chrono::steady_clock::now();
@@ -66,7 +69,7 @@ void add_render_command(CLI::App& app) {
     output_format(output, aov);
     bar.clear();  // the backend's notice, if any, on a line of its own
     std::unique_ptr<TraceBackend> backend =
-        create_backend(args->backend, args->device, args->quiet);
+        create_backend(args->backend, args->device, args->quiet, args->gpu_math.exact());
 
     SceneStats stats;
     SceneOverrides overrides = args->scene.overrides(aov != Aov::Color);

@@ -32,6 +32,13 @@ SurfaceOptions SurfaceCliOptions::resolve(std::optional<SmoothingMode> scene_mod
   return out;
 }
 
+void add_gpu_math_option(CLI::App& cmd, GpuMathCliOption& option) {
+  cmd.add_option("--gpu-math", option.value,
+                 "Vulkan division and square root: exact (correctly rounded, the CPU's bits on "
+                 "every device; default) | native (the device's own, faster, Vulkan allows 2.5 ulp)")
+      ->check(CLI::IsMember({"exact", "native"}));
+}
+
 void print_warnings(const std::string& input, const MeshDiagnostics& diagnostics) {
   for (const std::string& w : diagnostics.warnings())
     std::cerr << "smoothrt: warning: " << input << ": " << w << "\n";

@@ -25,6 +25,16 @@ struct SurfaceCliOptions {
 
 void add_surface_options(CLI::App& cmd, SurfaceCliOptions& options);
 
+// --gpu-math exact|native (render, bench, conform): whether the Vulkan kernel
+// divides and takes square roots with its correctly rounded routines
+// (default) or with the device's own operations.
+struct GpuMathCliOption {
+  std::string value = "exact";
+  bool exact() const { return value == "exact"; }
+};
+
+void add_gpu_math_option(CLI::App& cmd, GpuMathCliOption& option);
+
 // One line per tolerated problem of the input, on stderr.
 void print_warnings(const std::string& input, const MeshDiagnostics& diagnostics);
 
