@@ -103,6 +103,26 @@ TEST(ExactMath, SquareRootMatchesIeeeAcrossTheWholeRangeEvenFromAGuessOffByAFewU
   }
 }
 
+// Results just below a power of two, from guesses that land on it: the
+// power's lower neighbour is only half a unit away, so the fast path's
+// half-unit test must not vouch for it (it did, once, for sqrt).
+TEST(ExactMath, AGuessOnAPowerOfTwoJustAboveTheResultIsCorrected) {
+  for (std::uint32_t ulps = 0; ulps <= 4; ++ulps) {
+    for (std::uint32_t field = 1; field < 255; ++field)
+      for (std::uint32_t below = 0; below < 8; ++below) {
+        const float x = from_bits((field << 23 | 0x7FFFFFu) - below);
+        ASSERT_TRUE(same_float(std::sqrt(x), k_sqrt_exact(x, ulps)))
+            << std::hexfloat << "sqrt " << x << " from a guess off by " << ulps;
+      }
+    for (std::uint32_t i = 0; i < 64; ++i)
+      for (std::uint32_t j = 0; j < 64; ++j) {
+        const float a = from_bits(0x3F7FFFC0u + i), b = from_bits(0x3F800000u + j);
+        ASSERT_TRUE(same_float(a / b, k_div_exact(a, b, ulps)))
+            << std::hexfloat << a << " / " << b << " from a guess off by " << ulps;
+      }
+  }
+}
+
 // The stand-in for an imprecise device really is one: most results move,
 // none by more than the ulps asked for, and the pattern is fixed.
 TEST(ExactMath, ImpreciseNativeOperationsAreOffByAtMostTheUlpsAskedFor) {

@@ -73,9 +73,20 @@ uint round_and_pack(uint q, int field, int rest_vs_half, bool rest_is_zero) {
   return kept + (up ? 1u : 0u);
 }
 
-// a / b, correctly rounded; the device's division (off by up to `ulps`
-// more) is used for guesses only.
-float k_div_exact(float a, float b, uint ulps) {
+// Whether bits are those of a normal float (not 0, denormal, Inf or NaN).
+bool is_normal_bits(uint bits) { return (bits & kInfBits) - kHiddenBit < kInfBits - kHiddenBit; }
+
+// Whether a result's bits can be checked by the fast paths below: normal,
+// and not a power of two, whose lower neighbour is only half a unit away
+// (so the half-unit test around it would be wrong on that side).
+bool is_checkable_bits(uint bits) { return is_normal_bits(bits) && (bits & kFracBits) != 0u; }
+
+// The significand of normal float bits, hidden bit included, and the exponent field.
+uint significand_of(uint bits) { return (bits & kFracBits) | kHiddenBit; }
+int field_of(uint bits) { return int((bits >> 23u) & 0xFFu); }
+
+// a / b correctly rounded, from scratch: the slow path of k_div_exact.
+float k_div_full(float a, float b, uint ulps) {
   uint bits_a = floatBitsToUint(a);
   uint bits_b = floatBitsToUint(b);
   uint sign = (bits_a ^ bits_b) & kSignBit;
@@ -124,9 +135,8 @@ float k_div_exact(float a, float b, uint ulps) {
   return uintBitsToFloat(sign | round_and_pack(q, field, rest_vs_half, r == 0));
 }
 
-// sqrt(x), correctly rounded; the device's root (off by up to `ulps` more)
-// is used for a guess only.
-float k_sqrt_exact(float x, uint ulps) {
+// sqrt(x) correctly rounded, from scratch: the slow path of k_sqrt_exact.
+float k_sqrt_full(float x, uint ulps) {
   uint bits = floatBitsToUint(x);
   if ((bits & ~kSignBit) == 0u || bits == kInfBits) {
     return x;  // ±0 and +Inf are their own roots
@@ -158,6 +168,57 @@ float k_sqrt_exact(float x, uint ulps) {
   // is never exactly halfway, and never denormal or infinite.
   int field = 150 + ((p.e - 150 - int(j)) >> 1);
   return uintBitsToFloat(round_and_pack(q, field, r > int(q) ? 1 : -1, r == 0));
+}
+
+// a / b, correctly rounded. The fast path checks the device's own quotient
+// q: with a, b and q normal, q = mq * 2^(field_q - 150) is the rounded a / b
+// exactly when the remainder R = ma * 2^k - mq * mb (k = field_a - field_b -
+// field_q + 150, 22 to 24 for any q near a / b) has |2R| < mb (a quotient of
+// normal floats is never halfway) and q is not a power of two. R needs 50 bits but is small, so it is
+// computed modulo 2^32; a q wrong by 256 ulp or more could pass, which no
+// Vulkan device is allowed. Anything else (zeros, denormals, Inf, NaN, a q
+// that fails) takes k_div_full. ~30 integer operations for the usual case.
+float k_div_exact(float a, float b, uint ulps) {
+  float q = k_div_native(a, b, ulps);
+  uint bits_a = floatBitsToUint(a);
+  uint bits_b = floatBitsToUint(b);
+  uint bits_q = floatBitsToUint(q);
+  uint sign = (bits_a ^ bits_b) & kSignBit;
+  if (is_normal_bits(bits_b)) {
+    if ((bits_a & ~kSignBit) == 0u) {
+      return uintBitsToFloat(sign);  // 0 / b: a signed zero
+    }
+    if (is_normal_bits(bits_a) && is_checkable_bits(bits_q)) {
+      int k = field_of(bits_a) - field_of(bits_b) - field_of(bits_q) + 150;
+      uint mb = significand_of(bits_b);
+      // (The shift is masked only to stay defined when k is out of range.)
+      int r = int((significand_of(bits_a) << (uint(k) & 31u)) - significand_of(bits_q) * mb);
+      int half_mb = int((mb + 1u) >> 1u);  // |2R| < mb exactly when |R| < half_mb
+      if (k >= 22 && k <= 24 && r > -half_mb && r < half_mb) {
+        return uintBitsToFloat(sign | (bits_q & ~kSignBit));
+      }
+    }
+  }
+  return k_div_full(a, b, ulps);
+}
+
+// sqrt(x), correctly rounded. The fast path checks the device's own root q
+// as k_div_exact does: for x and q normal, q is the rounded sqrt(x) exactly
+// when R = mx * 2^j - mq^2 (j = field_x - 2 field_q + 150, 22 to 24) has
+// -mq < R <= mq and q is not a power of two. The rest takes k_sqrt_full.
+float k_sqrt_exact(float x, uint ulps) {
+  float q = k_sqrt_native(x, ulps);
+  uint bits_x = floatBitsToUint(x);
+  uint bits_q = floatBitsToUint(q);
+  if (bits_x < kSignBit && is_normal_bits(bits_x) && is_checkable_bits(bits_q)) {
+    int j = field_of(bits_x) - 2 * field_of(bits_q) + 150;
+    uint mq = significand_of(bits_q);
+    int r = int((significand_of(bits_x) << (uint(j) & 31u)) - mq * mq);
+    if (j >= 22 && j <= 24 && r > -int(mq) && r <= int(mq)) {
+      return uintBitsToFloat(bits_q & ~kSignBit);
+    }
+  }
+  return k_sqrt_full(x, ulps);
 }
 
 #endif
