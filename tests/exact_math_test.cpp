@@ -76,7 +76,7 @@ TEST(ExactMath, DivisionMatchesIeeeOnRandomOperandsEvenFromAGuessOffByAFewUlp) {
   std::uniform_int_distribution<std::uint32_t> near_exponent(120, 134);
   std::uniform_int_distribution<std::uint32_t> tiny(0, 0x1FFFu);
   std::uniform_int_distribution<int> small_power(0, 8);
-  for (std::uint32_t ulps : {0u, 1u, 2u, 3u, 8u}) {
+  for (std::uint32_t ulps : {0u, 1u, 2u, 3u, 32u}) {
     for (int i = 0; i < 400000; ++i) {
       const float a = from_bits(any_bits(rng)), b = from_bits(any_bits(rng));
       ASSERT_TRUE(same_float(a / b, k_div_exact(a, b, ulps)))
@@ -94,7 +94,7 @@ TEST(ExactMath, DivisionMatchesIeeeOnRandomOperandsEvenFromAGuessOffByAFewUlp) {
 
 // Every 251st bit pattern: all exponents, denormals, negatives and NaNs.
 TEST(ExactMath, SquareRootMatchesIeeeAcrossTheWholeRangeEvenFromAGuessOffByAFewUlp) {
-  for (std::uint32_t ulps : {0u, 2u, 8u}) {
+  for (std::uint32_t ulps : {0u, 2u, 32u}) {
     for (std::uint64_t bits = ulps; bits <= 0xFFFFFFFFu; bits += 251) {
       const float x = from_bits(std::uint32_t(bits));
       ASSERT_TRUE(same_float(std::sqrt(x), k_sqrt_exact(x, ulps)))

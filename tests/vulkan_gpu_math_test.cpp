@@ -82,7 +82,7 @@ TEST(VulkanGpuMath, DevicesAndConformSayWhatTheDeviceGuarantees) {
 TEST(VulkanGpuMath, ABadImpreciseSettingIsRefused) {
   if (!have_vulkan_device()) GTEST_SKIP() << "no Vulkan device";
   test::TempDir dir("gpu_math_bad");
-  for (const std::string value : {"two", "-1", "65"}) {
+  for (const std::string value : {"two", "-1", "33"}) {
     const auto r = test::run_smoothrt("render " + scene("size_1x1") + " --backend vulkan -o " +
                                           dir.file("o.png"),
                                       "SMOOTHRT_VK_IMPRECISE=" + value);

@@ -63,9 +63,9 @@ VkDeviceSize resolve_heap_limit(const VulkanBackendOptions& options) {
 }
 
 // options' kernel math, the ulps from SMOOTHRT_VK_IMPRECISE unless given.
-// More than 64 ulp would overflow exact_math.glsl's remainders.
+// Beyond 32 ulp exact_math.glsl's square-root remainders could overflow.
 vk::KernelMath resolve_kernel_math(const VulkanBackendOptions& options) {
-  constexpr std::uint32_t kMaxImpreciseUlps = 64;
+  constexpr std::uint32_t kMaxImpreciseUlps = 32;
   const std::uint32_t ulps =
       options.imprecise_ulps.value_or(env_integer("SMOOTHRT_VK_IMPRECISE", kMaxImpreciseUlps).value_or(0));
   return {options.exact_math, ulps};

@@ -6,7 +6,7 @@
 // its exact remainder. The device's own division and root (k_div_native,
 // k_sqrt_native, which the includer defines, each perturbed by `ulps` for
 // tests) only give a first guess, which one Newton step on the exact
-// remainder and a ±1 fix make exact; a guess off by up to about 100 ulp is
+// remainder and a ±1 fix make exact; a guess off by up to 32 ulp is
 // still corrected. No loops: llvmpipe counts every loop iteration of an
 // invocation against one limit (render_pixel.glsl).
 //
