@@ -15,6 +15,7 @@
 namespace smoothrt::kernel {
 
 using namespace smoothrt::gpu;
+using glm::findMSB;
 using glm::floatBitsToUint;
 using glm::uintBitsToFloat;
 using std::floor;
@@ -96,6 +97,10 @@ inline void prefetch_children(const KernelContext& ctx, const WideNode& node, st
 #define K_MIN4(a, b) min4(a, b)
 #define K_MAX4(a, b) max4(a, b)
 #define K_LE_MASK4(a, b) le_mask4(a, b)
+// IEEE division and sqrt are already correctly rounded; exact_math.glsl's
+// routines are compiled too, for tests/exact_math_test.cpp.
+#define K_EXACT_MATH false
+#define K_IMPRECISE_ULPS 0u
 
 // Each translation unit that includes the kernel gets its own copy (GLSL has
 // no `inline`); which of them a unit does not call is no one's concern.
@@ -126,5 +131,7 @@ namespace {
 #undef K_MIN4
 #undef K_MAX4
 #undef K_LE_MASK4
+#undef K_EXACT_MATH
+#undef K_IMPRECISE_ULPS
 
 }  // namespace smoothrt::kernel

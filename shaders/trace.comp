@@ -17,6 +17,9 @@ layout(constant_id = kSpecChunkCount) const uint kChunkCount = 1u;
 // FrameParams.mode, fixed per pipeline: a primary-ray pipeline has no
 // shading code, which llvmpipe would otherwise run under an empty mask.
 layout(constant_id = kSpecMode) const uint kFrameMode = kModeColor;
+// --gpu-math exact|native, and SMOOTHRT_VK_IMPRECISE (kernel/math.glsl).
+layout(constant_id = kSpecExactMath) const bool kExactMath = true;
+layout(constant_id = kSpecImpreciseUlps) const uint kImpreciseUlps = 0u;
 
 layout(std430, set = 0, binding = kBindingFrame) readonly buffer FrameBlock {
   FrameParams frame_params;
@@ -134,6 +137,8 @@ uint k_le_mask4(vec4 a, vec4 b) {
   bvec4 le = lessThanEqual(a, b);
   return (le.x ? 1u : 0u) | (le.y ? 2u : 0u) | (le.z ? 4u : 0u) | (le.w ? 8u : 0u);
 }
+#define K_EXACT_MATH kExactMath
+#define K_IMPRECISE_ULPS kImpreciseUlps
 
 #include "kernel/render_pixel.glsl"
 
