@@ -47,24 +47,28 @@ Ray make_ray(IN(vec3) origin, IN(vec3) dir) {
   float ay = k_abs(dir.y);
   float az = k_abs(dir.z);
   // (x, y, z) -> (y, z, x) for kz = x, (z, x, y) for kz = y, (x, y, z) for kz = z.
+  // The shear factors multiply by 1/dir[kz] (already in inv_dir: dir[kz] is
+  // the largest component, never replaced by the tiny value) rather than
+  // divide again: divisions are what an exact kernel pays for on devices
+  // that round them loosely (kernel/exact_math.glsl).
   if (ax >= ay && ax >= az) {
-    float sx = k_div(dir.y, dir.x);
-    float sy = k_div(dir.z, dir.x);
+    precise float sx = dir.y * r.inv_dir.x;
+    precise float sy = dir.z * r.inv_dir.x;
     r.shear_x = vec3(-sx, 1.0f, 0.0f);
     r.shear_y = vec3(-sy, 0.0f, 1.0f);
-    r.shear_z = vec3(k_div(1.0f, dir.x), 0.0f, 0.0f);
+    r.shear_z = vec3(r.inv_dir.x, 0.0f, 0.0f);
   } else if (ay >= az) {
-    float sx = k_div(dir.z, dir.y);
-    float sy = k_div(dir.x, dir.y);
+    precise float sx = dir.z * r.inv_dir.y;
+    precise float sy = dir.x * r.inv_dir.y;
     r.shear_x = vec3(0.0f, -sx, 1.0f);
     r.shear_y = vec3(1.0f, -sy, 0.0f);
-    r.shear_z = vec3(0.0f, k_div(1.0f, dir.y), 0.0f);
+    r.shear_z = vec3(0.0f, r.inv_dir.y, 0.0f);
   } else {
-    float sx = k_div(dir.x, dir.z);
-    float sy = k_div(dir.y, dir.z);
+    precise float sx = dir.x * r.inv_dir.z;
+    precise float sy = dir.y * r.inv_dir.z;
     r.shear_x = vec3(1.0f, 0.0f, -sx);
     r.shear_y = vec3(0.0f, 1.0f, -sy);
-    r.shear_z = vec3(0.0f, 0.0f, k_div(1.0f, dir.z));
+    r.shear_z = vec3(0.0f, 0.0f, r.inv_dir.z);
   }
   return r;
 }

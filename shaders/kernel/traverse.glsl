@@ -74,14 +74,18 @@ bool intersect_triangle(IN(Ray) r, IN(TriGeom) g, uint tri, INOUT(Hit) hit) {
   if (!in_front) {
     return false;
   }
-  float t = k_div(t_scaled, det);
+  // One division for t, u and v.
+  float inv_det = k_div(1.0f, det);
+  precise float t = t_scaled * inv_det;
   if (t <= 0.0f || t >= hit.t) {
     return false;
   }
+  precise float u = w1 * inv_det;
+  precise float v = w2 * inv_det;
   hit.t = t;
   hit.tri = tri;
-  hit.u = k_div(w1, det);
-  hit.v = k_div(w2, det);
+  hit.u = u;
+  hit.v = v;
   return true;
 }
 
