@@ -26,6 +26,7 @@
 
 #include "bvh/aabb.h"
 #include "bvh/bvh_builder.h"
+#include "bvh/bvh_collapse.h"
 #include "bvh/bvh_sah.h"
 #include "cli/embree_compare.h"
 #include "util/errors.h"
@@ -48,9 +49,9 @@ struct TmpNode {
 
 struct TmpInner {
   TmpNode head;
-  std::uint32_t child_count = 0;  // as Embree reported it; must be 2
-  Aabb bounds[2];
-  const TmpNode* child[2] = {nullptr, nullptr};
+  std::uint32_t child_count = 0;  // as Embree reported it; at most the branching factor asked
+  Aabb bounds[4];
+  const TmpNode* child[4] = {nullptr, nullptr, nullptr, nullptr};
 };
 
 // The leaf's primitive ids follow it in the same allocation.
@@ -79,14 +80,14 @@ void set_children(void* node, void** children, unsigned count, void* /*user*/) {
   if (!node) return;
   auto* inner = reinterpret_cast<TmpInner*>(node);
   inner->child_count = count;
-  for (unsigned i = 0; i < std::min(count, 2u); ++i)
+  for (unsigned i = 0; i < std::min(count, 4u); ++i)
     inner->child[i] = static_cast<const TmpNode*>(children[i]);
 }
 
 void set_bounds(void* node, const RTCBounds** bounds, unsigned count, void* /*user*/) {
   if (!node) return;
   auto* inner = reinterpret_cast<TmpInner*>(node);
-  for (unsigned i = 0; i < std::min(count, 2u); ++i) {
+  for (unsigned i = 0; i < std::min(count, 4u); ++i) {
     const RTCBounds& b = *bounds[i];
     inner->bounds[i] = Aabb({b.lower_x, b.lower_y, b.lower_z}, {b.upper_x, b.upper_y, b.upper_z});
   }
@@ -141,19 +142,21 @@ void split_primitive(const RTCBuildPrimitive* prim, unsigned dim, float pos, RTC
   write(right, right_out);
 }
 
-// Copies Embree's tree into ours, depth first, checking that it is a binary
-// tree whose leaves respect `max_leaf` and name existing primitives.
-BvhTree to_bvh_tree(const TmpNode* root, std::span<const Aabb> prim_bounds,
-                    std::uint32_t max_leaf) {
-  BvhTree tree;
+// Copies Embree's tree into our layout-free wide tree, depth first, checking
+// that no node has more than `max_children` children and that leaves respect
+// `max_leaf` and name existing primitives. A binary build gives the binary
+// tree node for node, so one sah_cost() judges both kinds.
+WideTree to_wide_tree(const TmpNode* root, std::span<const Aabb> prim_bounds,
+                      std::uint32_t max_leaf, std::uint32_t max_children) {
+  WideTree tree;
   const auto bad = [](const std::string& what) {
     return RuntimeError("Embree's rtcBuildBVH tree is not usable: " + what);
   };
   Aabb root_bounds;
   if (root->leaf_count == 0) {
     const auto* inner = reinterpret_cast<const TmpInner*>(root);
-    root_bounds.grow(inner->bounds[0]);
-    root_bounds.grow(inner->bounds[1]);
+    for (std::uint32_t k = 0; k < std::min(inner->child_count, 4u); ++k)
+      root_bounds.grow(inner->bounds[k]);
   } else if (root->leaf_count <= max_leaf) {
     const auto* leaf = reinterpret_cast<const TmpLeaf*>(root);
     for (std::uint32_t i = 0; i < root->leaf_count; ++i)
@@ -164,7 +167,7 @@ BvhTree to_bvh_tree(const TmpNode* root, std::span<const Aabb> prim_bounds,
     std::uint32_t slot;
   };
   std::vector<Item> stack{{root, 0}};
-  tree.nodes.push_back(BvhTreeNode{root_bounds});
+  tree.nodes.push_back(WideTreeNode{root_bounds});
   while (!stack.empty()) {
     const Item item = stack.back();
     stack.pop_back();
@@ -186,15 +189,17 @@ BvhTree to_bvh_tree(const TmpNode* root, std::span<const Aabb> prim_bounds,
       continue;
     }
     const auto* inner = reinterpret_cast<const TmpInner*>(item.node);
-    if (inner->child_count != 2)
-      throw bad("a node of " + std::to_string(inner->child_count) + " children (want 2)");
+    if (inner->child_count < 2 || inner->child_count > max_children)
+      throw bad("a node of " + std::to_string(inner->child_count) + " children (want 2 to " +
+                std::to_string(max_children) + ")");
     const auto first = std::uint32_t(tree.nodes.size());
-    tree.nodes[item.slot].left = first;
-    tree.nodes[item.slot].right = first + 1;
-    tree.nodes.push_back(BvhTreeNode{inner->bounds[0]});
-    tree.nodes.push_back(BvhTreeNode{inner->bounds[1]});
-    stack.push_back({inner->child[1], first + 1});
-    stack.push_back({inner->child[0], first});
+    tree.nodes[item.slot].child_count = inner->child_count;
+    for (std::uint32_t k = 0; k < inner->child_count; ++k) {
+      tree.nodes[item.slot].child[k] = first + k;
+      tree.nodes.push_back(WideTreeNode{inner->bounds[k]});
+    }
+    for (std::uint32_t k = inner->child_count; k-- > 0;)
+      stack.push_back({inner->child[k], first + k});
   }
   return tree;
 }
@@ -202,7 +207,7 @@ BvhTree to_bvh_tree(const TmpNode* root, std::span<const Aabb> prim_bounds,
 // Every primitive in the tree exactly once (at least once where spatial
 // splits may copy references): a tree that loses or repeats triangles would
 // make its SAH meaningless.
-void check_references(const BvhTree& tree, std::size_t prims, bool splits, const char* what) {
+void check_references(const WideTree& tree, std::size_t prims, bool splits, const char* what) {
   std::vector<std::uint32_t> seen(prims, 0);
   for (const std::uint32_t id : tree.prim_order) ++seen[id];
   for (std::size_t i = 0; i < prims; ++i)
@@ -214,7 +219,7 @@ void check_references(const BvhTree& tree, std::size_t prims, bool splits, const
 }
 
 struct EmbreeBuild {
-  BvhTree tree;
+  WideTree tree;
   double best_ms = 0.0;
 };
 
@@ -223,7 +228,7 @@ struct EmbreeBuild {
 // are alive until the next rtcBuildBVH on the same RTCBVH.
 EmbreeBuild embree_build(RTCDevice device, const std::vector<RTCBuildPrimitive>& prims,
                          std::span<const Aabb> prim_bounds, const gpu::TriGeom* tris,
-                         RTCBuildQuality quality, bool spatial_splits,
+                         RTCBuildQuality quality, bool spatial_splits, std::uint32_t branching,
                          const BvhBuildOptions& options, unsigned repeat) {
   RTCBVH bvh = rtcNewBVH(device);
   if (!bvh) throw RuntimeError("Embree: rtcNewBVH failed");
@@ -241,7 +246,7 @@ EmbreeBuild embree_build(RTCDevice device, const std::vector<RTCBuildPrimitive>&
     work.resize(capacity);
     RTCBuildArguments args = rtcDefaultBuildArguments();
     args.buildQuality = quality;
-    args.maxBranchingFactor = 2;
+    args.maxBranchingFactor = branching;
     args.minLeafSize = 1;
     args.maxLeafSize = options.max_leaf_size;
     args.traversalCost = options.traversal_cost;
@@ -267,7 +272,7 @@ EmbreeBuild embree_build(RTCDevice device, const std::vector<RTCBuildPrimitive>&
     }
   }
   try {
-    result.tree = to_bvh_tree(root, prim_bounds, options.max_leaf_size);
+    result.tree = to_wide_tree(root, prim_bounds, options.max_leaf_size, branching);
   } catch (...) {
     rtcReleaseBVH(bvh);
     throw;
@@ -331,14 +336,21 @@ void add_embree_builder_figures(const PackedScene& scene, unsigned threads, unsi
   if (!device) throw RuntimeError("Embree: rtcNewDevice failed");
   try {
     const EmbreeBuild medium = embree_build(device, prims, bounds, scene.tri_geom.data(),
-                                            RTC_BUILD_QUALITY_MEDIUM, false, defaults, repeat);
+                                            RTC_BUILD_QUALITY_MEDIUM, false, 2, defaults, repeat);
     check_references(medium.tree, n, false, "MEDIUM");
     figures.embree_builder_sah = sah_cost(medium.tree, defaults);
     figures.embree_builder_ms = medium.best_ms;
     figures.embree_builder_nodes = medium.tree.nodes.size();
 
+    // Embree's 4-wide build against our collapsed tree, one cost model.
+    const EmbreeBuild wide = embree_build(device, prims, bounds, scene.tri_geom.data(),
+                                          RTC_BUILD_QUALITY_MEDIUM, false, 4, defaults, repeat);
+    check_references(wide.tree, n, false, "MEDIUM 4-wide");
+    figures.embree_bvh4_sah = sah_cost(wide.tree, defaults);
+    figures.our_wide_sah = sah_cost(collapse_bvh(ours, 4), defaults);
+
     const EmbreeBuild high = embree_build(device, prims, bounds, scene.tri_geom.data(),
-                                          RTC_BUILD_QUALITY_HIGH, true, defaults, repeat);
+                                          RTC_BUILD_QUALITY_HIGH, true, 2, defaults, repeat);
     check_references(high.tree, n, true, "HIGH");
     figures.embree_builder_high_sah = sah_cost(high.tree, defaults);
     figures.embree_builder_high_ms = high.best_ms;

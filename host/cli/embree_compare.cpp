@@ -146,6 +146,9 @@ void report_embree_figures(const EmbreeFigures& e, double our_bvh_ms, double our
               e.our_sah / e.embree_builder_sah, e.our_build_ms / e.embree_builder_ms,
               e.embree_builder_high_refs_per_prim, e.embree_builder_high_sah,
               e.embree_builder_high_ms);
+  std::printf("%-22s %-7s 4-wide: rtcBuildBVH MEDIUM branching 4 SAH %.2f, ours (collapsed) "
+              "%.2f: %.3fx\n",
+              "", "embree", e.embree_bvh4_sah, e.our_wide_sah, e.our_wide_sah / e.embree_bvh4_sah);
   std::fflush(stdout);
 
   const std::pair<const char*, double> figures[] = {
@@ -168,6 +171,9 @@ void report_embree_figures(const EmbreeFigures& e, double our_bvh_ms, double our
       {"embree_builder_high_refs_per_prim", e.embree_builder_high_refs_per_prim},
       {"ratio_sah_ours_over_embree_builder", e.our_sah / e.embree_builder_sah},
       {"ratio_sah_build_ours_over_embree_builder", e.our_build_ms / e.embree_builder_ms},
+      {"embree_bvh4_sah", e.embree_bvh4_sah},
+      {"our_wide_sah", e.our_wide_sah},
+      {"ratio_wide_sah_ours_over_embree_bvh4", e.our_wide_sah / e.embree_bvh4_sah},
   };
   for (const auto& [key, value] : figures) j[key] = value;
   j["embree_builder_threads"] = e.builder_threads;

@@ -33,6 +33,10 @@ struct EmbreeFigures {
   double embree_builder_high_sah = 0.0;  // HIGH with spatial splits (references copied)
   double embree_builder_high_ms = 0.0;
   double embree_builder_high_refs_per_prim = 0.0;
+  // The 4-wide trees: Embree's rtcBuildBVH with branching factor 4 (MEDIUM)
+  // and ours, build_bvh collapsed by collapse_bvh; sah_cost(WideTree) for both.
+  double embree_bvh4_sah = 0.0;
+  double our_wide_sah = 0.0;
 };
 
 // Builds an Embree scene from scene.tri_geom, traces one ray per pixel
