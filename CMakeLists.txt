@@ -20,6 +20,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
 find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
+# Mesh formats other than OBJ (Debian libassimp-dev 5.2) and .exr output
+# (Debian libopenexr-dev 3.1), both through their CMake configs.
+find_package(assimp 5 REQUIRED CONFIG)
+find_package(OpenEXR 3 REQUIRED CONFIG)
 
 # The same arithmetic on every backend: never fuse a*b+c, never fast-math.
 # The kernel needs it; the host gets it too so tessellation does not depend
@@ -65,6 +69,7 @@ target_compile_definitions(smoothrt_core PUBLIC SMOOTHRT_VERSION="${PROJECT_VERS
   GLM_FORCE_XYZW_ONLY)
 target_link_libraries(smoothrt_core PUBLIC glm::glm tinyobjloader::tinyobjloader
   nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(smoothrt_core PRIVATE assimp::assimp OpenEXR::OpenEXR)
 
 # Third-party single-header implementations live in their own target so our
 # warning flags do not apply to them.

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "cli/progress.h"
+#include "mesh/mesh_import.h"
 #include "scene/scene_parser.h"
 #include "util/errors.h"
 
@@ -33,8 +34,10 @@ SceneDesc load_scene_file_showing_progress(const std::string& path, bool quiet) 
 SceneDesc load_scene_input(const std::string& input, bool quiet) {
   if (input.empty()) return embedded_demo_scene();
   if (has_extension(input, ".json")) return load_scene_file_showing_progress(input, quiet);
-  if (has_extension(input, ".obj")) return default_scene_for_mesh(input);
-  throw InputError(input, 0, "unknown input type: expected a scene (.json) or a mesh (.obj)");
+  if (is_mesh_path(input)) return default_scene_for_mesh(input);
+  throw InputError(input, 0,
+                   std::string("unknown input type: expected a scene (.json) or a mesh (") +
+                       mesh_formats_list() + ")");
 }
 
 std::vector<NamedPath> scene_input_files(const std::string& input, const SceneDesc& desc) {

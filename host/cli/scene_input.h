@@ -12,7 +12,8 @@
 
 namespace smoothrt::cli {
 
-// A .json scene file, a bare .obj mesh (the default scene), or nothing: the
+// A .json scene file, a bare mesh (the default scene; any format of
+// mesh/mesh_import.h), or nothing: the
 // embedded demo scene. A scene file that takes long to parse shows a progress
 // line on stderr when it is a terminal, unless `quiet`.
 SceneDesc load_scene_input(const std::string& input, bool quiet = false);

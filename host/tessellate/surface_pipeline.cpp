@@ -7,6 +7,7 @@
 #include <sstream>
 #include <utility>
 
+#include "mesh/mesh_import.h"
 #include "smooth/smooth_surface.h"
 #include "tessellate/tessellator.h"
 #include "util/errors.h"
@@ -121,7 +122,7 @@ SurfaceResult build_surface_with(const std::string& path, const SurfaceOptions& 
 }  // namespace
 
 SurfaceResult build_surface_from_file(const std::string& path, const SurfaceOptions& options) {
-  return build_surface_with(path, options, [&] { return load_obj(path, load_options(options)); });
+  return build_surface_with(path, options, [&] { return load_mesh(path, load_options(options)); });
 }
 
 SurfaceResult build_surface_from_text(const std::string& text, const std::string& name,

@@ -54,6 +54,7 @@ TriMesh build_surface(const PolyMesh& mesh, const SurfaceOptions& options,
                       MeshDiagnostics& diagnostics, SurfaceTimings* timings = nullptr,
                       std::optional<SmoothSurface>* surface_out = nullptr);
 
+// `path` is any mesh format mesh/mesh_import.h reads, picked by its extension.
 SurfaceResult build_surface_from_file(const std::string& path, const SurfaceOptions& options);
 // The same from OBJ text in memory; `name` stands for the file in messages.
 SurfaceResult build_surface_from_text(const std::string& text, const std::string& name,
