@@ -145,7 +145,9 @@ if(NOT SMOOTHRT_VULKAN)
 endif()
 add_executable(smoothrt_tests ${SMOOTHRT_TEST_SOURCES})
 target_compile_options(smoothrt_tests PRIVATE ${SMOOTHRT_WARNINGS})
-target_link_libraries(smoothrt_tests PRIVATE smoothrt_core GTest::gtest GTest::gtest_main)
+# OpenEXR: the tests read the .exr files back with the library itself.
+target_link_libraries(smoothrt_tests PRIVATE smoothrt_core GTest::gtest GTest::gtest_main
+  OpenEXR::OpenEXR)
 if(SMOOTHRT_VULKAN)
   target_link_libraries(smoothrt_tests PRIVATE smoothrt_vulkan)
 endif()

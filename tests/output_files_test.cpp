@@ -260,14 +260,19 @@ TEST(OutputFiles, ColourGoesToPngOrPfmInAnyCaseAndAnAovWithoutONameIsAPfm) {
   EXPECT_FALSE(fs::exists(dir.file("out.png")));
 }
 
-TEST(OutputFiles, TheFormatTableKnowsPngAndPfm) {
+TEST(OutputFiles, TheFormatTableKnowsPngPfmAndExr) {
   EXPECT_EQ(output_format("a.png", Aov::Color), ImageFormat::Png);
   EXPECT_EQ(output_format("a.PfM", Aov::Color), ImageFormat::Pfm);
   EXPECT_EQ(output_format("dir.png/a.pfm", Aov::Primid), ImageFormat::Pfm);
   EXPECT_EQ(output_format("/dev/null", Aov::Color), ImageFormat::Png);
   EXPECT_EQ(output_format("/dev/null", Aov::Depth), ImageFormat::Pfm);
   EXPECT_THROW(output_format("a.png", Aov::Normal), InputError);
-  EXPECT_THROW(output_format("a.exr", Aov::Color), InputError);  // until SPEC section 8
+  EXPECT_EQ(output_format("a.EXR", Aov::Color), ImageFormat::Exr);
+  EXPECT_EQ(output_format("a.exr", Aov::Normal), ImageFormat::Exr);
+  EXPECT_EQ(output_format("a.exr", Aov::All), ImageFormat::Exr);
+  EXPECT_EQ(output_format("/dev/null", Aov::All), ImageFormat::Exr);
+  EXPECT_THROW(output_format("a.pfm", Aov::All), InputError);
+  EXPECT_THROW(output_format("a.png", Aov::All), InputError);
   EXPECT_THROW(output_format("a.png.tmp", Aov::Color), InputError);
 }
 

@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "image/exr_io.h"
 #include "image/image_io.h"
 #include "render/output_format.h"
 
@@ -12,22 +13,56 @@ namespace {
 struct AovName {
   Aov aov;
   const char* name;
+  // The EXR channel names of its channels, in interleaved order (SPEC
+  // section 8); colour is the one stored as half.
+  std::vector<const char*> exr_channels;
 };
 
-// The one list of AOVs: names for --aov, parse_aov and to_string.
-constexpr AovName kAovNames[] = {
-    {Aov::Color, "color"},   {Aov::Depth, "depth"}, {Aov::Normal, "normal"},
-    {Aov::Primid, "primid"}, {Aov::Objid, "objid"}};
+// The one list of AOVs: names for --aov, parse_aov and to_string, and the
+// channels each has.
+const AovName kAovNames[] = {
+    {Aov::Color, "color", {"R", "G", "B"}},
+    {Aov::Depth, "depth", {"Z"}},
+    {Aov::Normal, "normal", {"N.X", "N.Y", "N.Z"}},
+    {Aov::Primid, "primid", {"primid"}},
+    {Aov::Objid, "objid", {"objid"}},
+    {Aov::All, "all", {}},
+};
+
+const AovName& entry(Aov aov) {
+  for (const AovName& a : kAovNames)
+    if (aov == a.aov) return a;
+  return kAovNames[0];
+}
+
+float index_or_minus_one(std::uint32_t index) {
+  return index == gpu::kNoPrim ? -1.0f : float(index);
+}
+
+// The EXR channels of one single AOV, de-interleaved.
+void add_exr_channels(std::vector<ExrChannel>& out, const TraceResult& r, Aov aov) {
+  const std::vector<float> values = aov_values(r, aov);
+  const std::vector<const char*>& names = entry(aov).exr_channels;
+  const std::size_t stride = names.size();
+  for (std::size_t c = 0; c < stride; ++c) {
+    ExrChannel channel{names[c], aov == Aov::Color, {}};
+    channel.values.reserve(r.pixels.size());
+    for (std::size_t i = c; i < values.size(); i += stride) channel.values.push_back(values[i]);
+    out.push_back(std::move(channel));
+  }
+}
 
 }  // namespace
 
-const std::vector<std::string>& aov_names() {
-  static const std::vector<std::string> names = [] {
+const std::vector<std::string>& aov_names(bool with_all) {
+  static const auto list = [](bool all) {
     std::vector<std::string> out;
-    for (const AovName& a : kAovNames) out.emplace_back(a.name);
+    for (const AovName& a : kAovNames)
+      if (all || a.aov != Aov::All) out.emplace_back(a.name);
     return out;
-  }();
-  return names;
+  };
+  static const std::vector<std::string> single = list(false), every = list(true);
+  return with_all ? every : single;
 }
 
 std::optional<Aov> parse_aov(const std::string& name) {
@@ -36,11 +71,11 @@ std::optional<Aov> parse_aov(const std::string& name) {
   return std::nullopt;
 }
 
-const char* to_string(Aov aov) {
-  for (const AovName& a : kAovNames)
-    if (aov == a.aov) return a.name;
-  return "color";
-}
+const char* to_string(Aov aov) { return entry(aov).name; }
+
+bool primary_rays_only(Aov aov) { return aov != Aov::Color && aov != Aov::All; }
+
+int aov_channel_count(Aov aov) { return int(entry(aov).exr_channels.size()); }
 
 std::vector<glm::vec3> color_buffer(const TraceResult& result) {
   std::vector<glm::vec3> rgb(result.pixels.size());
@@ -48,37 +83,36 @@ std::vector<glm::vec3> color_buffer(const TraceResult& result) {
   return rgb;
 }
 
-std::string encode_aov(const TraceResult& r, Aov aov, const std::string& path) {
-  const std::size_t n = r.pixels.size();
-  const ImageFormat format = output_format(path, aov);  // refuses a name that cannot hold it
+std::vector<float> aov_values(const TraceResult& r, Aov aov) {
   std::vector<float> values;
-  switch (aov) {
-    case Aov::Color:
-      if (format == ImageFormat::Png) return encode_png(r.width, r.height, color_buffer(r));
-      values.reserve(n * 3);
-      for (const auto& p : r.pixels) values.insert(values.end(), {p.color.x, p.color.y, p.color.z});
-      return encode_pfm(r.width, r.height, 3, values);
-    case Aov::Depth:
-      values.reserve(n);
-      for (const auto& p : r.pixels)
+  values.reserve(r.pixels.size() * std::size_t(aov_channel_count(aov)));
+  for (const gpu::PixelOut& p : r.pixels) switch (aov) {
+      case Aov::Color: values.insert(values.end(), {p.color.x, p.color.y, p.color.z}); break;
+      case Aov::Depth:
         values.push_back(p.primid == gpu::kNoPrim ? std::numeric_limits<float>::infinity()
                                                   : p.depth);
-      return encode_pfm(r.width, r.height, 1, values);
-    case Aov::Normal:
-      values.reserve(n * 3);
-      for (const auto& p : r.pixels)
-        values.insert(values.end(), {p.normal.x, p.normal.y, p.normal.z});
-      return encode_pfm(r.width, r.height, 3, values);
-    case Aov::Primid:
-      values.reserve(n);
-      for (const auto& p : r.pixels)
-        values.push_back(p.primid == gpu::kNoPrim ? -1.0f : float(p.primid));
-      return encode_pfm(r.width, r.height, 1, values);
-    case Aov::Objid:
-      values.reserve(n);
-      for (const auto& p : r.pixels)
-        values.push_back(p.objid == gpu::kNoPrim ? -1.0f : float(p.objid));
-      return encode_pfm(r.width, r.height, 1, values);
+        break;
+      case Aov::Normal: values.insert(values.end(), {p.normal.x, p.normal.y, p.normal.z}); break;
+      case Aov::Primid: values.push_back(index_or_minus_one(p.primid)); break;
+      case Aov::Objid: values.push_back(index_or_minus_one(p.objid)); break;
+      case Aov::All: break;  // not one AOV: encode_aov writes each
+    }
+  return values;
+}
+
+std::string encode_aov(const TraceResult& r, Aov aov, const std::string& path) {
+  const ImageFormat format = output_format(path, aov);  // refuses a name that cannot hold it
+  switch (format) {
+    case ImageFormat::Png: return encode_png(r.width, r.height, color_buffer(r));
+    case ImageFormat::Pfm:
+      return encode_pfm(r.width, r.height, aov_channel_count(aov), aov_values(r, aov));
+    case ImageFormat::Exr: {
+      std::vector<ExrChannel> channels;
+      for (const AovName& a : kAovNames)
+        if (a.aov != Aov::All && (aov == Aov::All || aov == a.aov))
+          add_exr_channels(channels, r, a.aov);
+      return encode_exr(r.width, r.height, channels);
+    }
   }
   return {};
 }

@@ -16,15 +16,19 @@ struct FormatRow {
   ImageFormat format;
   bool color;             // the colour image
   bool float_aovs;        // depth, normal, primid (and any later float AOV)
+  bool all;               // every AOV with the colour, as channels of one file
 };
 
-// One row per output format. SPEC section 8's OpenEXR will be one more row.
+// One row per output format.
 constexpr FormatRow kFormats[] = {
-    {".png", ImageFormat::Png, true, false},
-    {".pfm", ImageFormat::Pfm, true, true},
+    {".png", ImageFormat::Png, true, false, false},
+    {".pfm", ImageFormat::Pfm, true, true, false},
+    {".exr", ImageFormat::Exr, true, true, true},
 };
 
-bool holds(const FormatRow& row, Aov aov) { return aov == Aov::Color ? row.color : row.float_aovs; }
+bool holds(const FormatRow& row, Aov aov) {
+  return aov == Aov::Color ? row.color : aov == Aov::All ? row.all : row.float_aovs;
+}
 
 // "a, b or c": the extensions of the formats that can hold `aov` (all of
 // them when there is none).
@@ -66,9 +70,11 @@ ImageFormat output_format(const std::string& path, Aov aov) {
                          ": name the image " + extensions_holding(std::nullopt));
   if (!holds(*row, aov))
     throw InputError(path, 0,
-                     std::string("a ") + row->extension + " file cannot hold the " +
-                         to_string(aov) + " AOV (float values); name the output " +
-                         extensions_holding(aov));
+                     std::string("a ") + row->extension + " file cannot hold " +
+                         (aov == Aov::All ? std::string("every AOV (--aov all) in one file")
+                                          : std::string("the ") + to_string(aov) +
+                                                " AOV (float values)") +
+                         "; name the output " + extensions_holding(aov));
   return row->format;
 }
 

@@ -9,13 +9,14 @@
 
 namespace smoothrt {
 
-enum class ImageFormat { Png, Pfm };
+enum class ImageFormat { Png, Pfm, Exr };
 
 // The format of `path` (by its extension, any case) for writing `aov`.
 // Throws InputError (exit 2) naming the path for an extension no format has,
-// or one whose format cannot hold `aov` (a float AOV in an 8-bit PNG). A
-// device or FIFO (-o /dev/stdout) gets the first format of the table that
-// holds `aov`: PNG for colour, PFM for the AOVs.
+// or one whose format cannot hold `aov` (a float AOV in an 8-bit PNG, `all`
+// in anything but EXR). A device or FIFO (-o /dev/stdout) gets the first
+// format of the table that holds `aov`: PNG for colour, PFM for one AOV,
+// EXR for `all`.
 ImageFormat output_format(const std::string& path, Aov aov);
 
 }  // namespace smoothrt
