@@ -4,9 +4,72 @@
 #include <cmath>
 
 namespace smoothrt {
+namespace {
 
-CameraDesc auto_frame_camera(const Aabb& bounds, float aspect) {
+// The default view direction in (right, up, front) coordinates.
+const glm::dvec3 kDefaultView = glm::normalize(glm::dvec3(0.25, 0.3, 1.0));
+
+// (right, up, front) coordinates to world.
+glm::dvec3 to_world(const ViewBasis& b, const glm::dvec3& d) {
+  return b.right * d.x + b.up * d.y + b.front * d.z;
+}
+
+// Turns (right, up, front) coordinates about `up` by `degrees`, from front
+// toward right: the azimuth grows by `degrees`.
+glm::dvec3 turn_about_up(const glm::dvec3& d, double degrees) {
+  if (degrees == 0.0) return d;  // exactly: the default view stays bit for bit
+  const double a = glm::radians(degrees), c = std::cos(a), s = std::sin(a);
+  return {d.x * c + d.z * s, d.y, d.z * c - d.x * s};
+}
+
+// Direction from the target to the eye, and the camera's up, both in
+// (right, up, front) coordinates.
+struct ViewDirection {
+  glm::dvec3 to_eye, up;
+};
+
+ViewDirection view_direction(const OrbitView& view) {
+  if (!view.azimuth_degrees)
+    return {turn_about_up(kDefaultView, view.turn_degrees), glm::dvec3(0.0, 1.0, 0.0)};
+  const double az = glm::radians(*view.azimuth_degrees + view.turn_degrees);
+  const double el = glm::radians(view.elevation_degrees.value_or(default_elevation_degrees()));
+  const double ca = std::cos(az), sa = std::sin(az), ce = std::cos(el), se = std::sin(el);
+  // The up of a camera tilted by `el`: never parallel to the view, even
+  // looking straight down.
+  return {{sa * ce, se, ca * ce}, {-sa * se, ce, -ca * se}};
+}
+
+}  // namespace
+
+std::optional<UpAxis> parse_up_axis(const std::string& name) {
+  static const std::pair<const char*, UpAxis> kNames[] = {
+      {"x", UpAxis::PosX},  {"-x", UpAxis::NegX}, {"y", UpAxis::PosY},
+      {"-y", UpAxis::NegY}, {"z", UpAxis::PosZ},  {"-z", UpAxis::NegZ}};
+  for (const auto& [text, axis] : kNames)
+    if (name == text) return axis;
+  return std::nullopt;
+}
+
+ViewBasis view_basis(UpAxis up) {
+  const glm::dvec3 x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
+  switch (up) {
+    case UpAxis::PosX: return {-y, x, z};
+    case UpAxis::NegX: return {y, -x, z};
+    case UpAxis::PosY: return {x, y, z};
+    case UpAxis::NegY: return {x, -y, -z};
+    case UpAxis::PosZ: return {x, z, -y};
+    case UpAxis::NegZ: return {x, -z, y};
+  }
+  return {x, y, z};
+}
+
+double default_azimuth_degrees() { return glm::degrees(std::atan2(kDefaultView.x, kDefaultView.z)); }
+
+double default_elevation_degrees() { return glm::degrees(std::asin(kDefaultView.y)); }
+
+CameraDesc orbit_camera(const Aabb& bounds, float aspect, const OrbitView& view) {
   CameraDesc camera;
+  camera.vfov_degrees = view.vfov_degrees;
   if (bounds.empty()) return camera;
   const glm::dvec3 center = glm::dvec3(bounds.centroid());
   // Only 0 is guarded against: an absolute floor would frame a tiny object as a dot.
@@ -14,11 +77,47 @@ CameraDesc auto_frame_camera(const Aabb& bounds, float aspect) {
   const double half_v = glm::radians(double(camera.vfov_degrees)) / 2.0;
   const double half_h = std::atan(std::tan(half_v) * double(aspect));
   const double distance = radius / std::sin(std::min(half_v, half_h)) * 1.02;
-  const glm::dvec3 view = glm::normalize(glm::dvec3(0.25, 0.3, 1.0));
-  camera.eye = glm::vec3(center + view * distance);
+  const ViewBasis basis = view_basis(view.up);
+  const ViewDirection d = view_direction(view);
+  camera.eye = glm::vec3(center + to_world(basis, d.to_eye) * distance);
   camera.target = glm::vec3(center);
-  camera.up = {0.0f, 1.0f, 0.0f};
+  camera.up = glm::vec3(to_world(basis, d.up));
   return camera;
+}
+
+CameraDesc auto_frame_camera(const Aabb& bounds, float aspect) {
+  return orbit_camera(bounds, aspect, OrbitView{});
+}
+
+CameraDesc turn_camera(const CameraDesc& camera, double degrees) {
+  if (degrees == 0.0) return camera;
+  // Rodrigues' rotation of the eye about the up axis through the target.
+  const glm::dvec3 k = glm::normalize(glm::dvec3(camera.up));
+  const glm::dvec3 v = glm::dvec3(camera.eye) - glm::dvec3(camera.target);
+  const double a = glm::radians(degrees), c = std::cos(a), s = std::sin(a);
+  const glm::dvec3 turned = v * c + glm::cross(k, v) * s + k * glm::dot(k, v) * (1.0 - c);
+  CameraDesc out = camera;
+  out.eye = glm::vec3(glm::dvec3(camera.target) + turned);
+  return out;
+}
+
+LightDesc orbit_light(const LightDesc& light, const OrbitView& view) {
+  const double turn =
+      view.turn_degrees + (view.azimuth_degrees ? *view.azimuth_degrees - default_azimuth_degrees()
+                                                : 0.0);
+  if (turn == 0.0 && view.up == UpAxis::PosY) return light;
+  const ViewBasis basis = view_basis(view.up);
+  auto carry = [&](const glm::vec3& v) {
+    return glm::vec3(to_world(basis, turn_about_up(glm::dvec3(v), turn)));
+  };
+  LightDesc out = light;
+  out.direction = carry(light.direction);
+  out.position = carry(light.position);
+  return out;
+}
+
+double turntable_degrees(std::uint32_t frame, std::uint32_t frames) {
+  return frames == 0 ? 0.0 : 360.0 * double(frame) / double(frames);
 }
 
 void set_camera(gpu::FrameParams& frame, const CameraDesc& camera) {

@@ -137,6 +137,8 @@ gpu::Material pack_material(const MaterialDesc& m) {
   return g;
 }
 
+}  // namespace
+
 gpu::Light pack_light(const LightDesc& l) {
   gpu::Light g{};
   const bool point = l.type == LightDesc::Type::Point;
@@ -146,7 +148,6 @@ gpu::Light pack_light(const LightDesc& l) {
   return g;
 }
 
-// The key light of a scene without lights: from the upper left, in front.
 LightDesc default_key_light() {
   LightDesc key;
   key.type = LightDesc::Type::Directional;
@@ -154,8 +155,6 @@ LightDesc default_key_light() {
   key.intensity = 1.0f;
   return key;
 }
-
-}  // namespace
 
 void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
                    std::vector<gpu::TriShade> shade, SceneStats& stats,
@@ -253,6 +252,7 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
                         object.transform);
   }
   check_traceable_size(world.object_bounds, desc.source);
+  stats.object_bounds = world.object_bounds;
   if (desc.floor)
     add_floor(world, *desc.floor, static_cast<std::uint32_t>(desc.objects.size()),
               stats.warnings, desc.source);

@@ -49,6 +49,7 @@ struct SceneStats {
   // World space, only when SceneOverrides::overlay asks: every object's input
   // edges or control nets (a flat object's control net is its polygons).
   std::vector<Segment> overlay_lines;
+  Aabb object_bounds;  // world space, the objects without the floor: what auto-framing frames
 };
 
 // Above this many nodes in all six ordered copies (512 MB, about 2.5 M
@@ -64,6 +65,12 @@ void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
 
 PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
                         SceneStats& stats);
+
+// A light as the kernel reads it (what build_scene packs), and the key light
+// of a scene without lights: directional, from the upper left, in front. A
+// turntable swaps the packed lights between frames (cli/cmd_render.cpp).
+gpu::Light pack_light(const LightDesc& light);
+LightDesc default_key_light();
 
 // The default scene of a bare mesh (SPEC section 1): auto-framed camera, the
 // default key light and ambient, grey plastic, smoothing auto.
