@@ -12,4 +12,7 @@ void add_conform_command(CLI::App& app);
 void add_devices_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 
+// Issue 15: mesh statistics before a render (cmd_info.cpp).
+void add_info_command(CLI::App& app);
+
 }  // namespace smoothrt::cli

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   smoothrt::cli::add_conform_command(app);
   smoothrt::cli::add_devices_command(app);
   smoothrt::cli::add_bench_command(app);
+  smoothrt::cli::add_info_command(app);
 
   try {
     app.parse(argc, argv);

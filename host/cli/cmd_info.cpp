@@ -1,0 +1,34 @@
+// smoothrt info MESH [--json] [--level L] [--smoothing MODE]
+#include <iostream>
+
+#include "cli/commands.h"
+#include "cli/common_options.h"
+#include "scene/mesh_info.h"
+
+namespace smoothrt::cli {
+
+void add_info_command(CLI::App& app) {
+  struct Args {
+    std::string input;
+    SurfaceCliOptions surface;
+    bool json = false;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "info", "describe a mesh: vertices, faces by kind, edges, sharpness tags, bounding box, "
+              "and the triangles and memory each tessellation level would need");
+  cmd->add_option("MESH", args->input, "input mesh (.obj, .ply, .stl, .off, .gltf, .glb, .fbx, .dae)")
+      ->required();
+  add_surface_options(*cmd, args->surface);
+  cmd->add_flag("--json", args->json, "print the figures as one JSON object");
+  cmd->callback([args] {
+    const SurfaceOptions options = args->surface.resolve(std::nullopt, std::nullopt);
+    const MeshInfo info = mesh_info(args->input, options);
+    if (args->json)
+      std::cout << mesh_info_json(info).dump(2) << "\n";
+    else
+      std::cout << format_mesh_info(info);
+  });
+}
+
+}  // namespace smoothrt::cli
