@@ -6,11 +6,14 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <vector>
 
+#include <assimp/DefaultLogger.hpp>
 #include <assimp/Importer.hpp>
+#include <assimp/Logger.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -28,6 +31,38 @@ constexpr unsigned kReadFlags = aiProcess_ValidateDataStructure;
 // Then, once the coordinates are known to be finite (joining sorts vertices
 // by position, and a NaN there can merge a vertex away unseen).
 constexpr unsigned kJoinFlags = aiProcess_JoinIdenticalVertices;
+
+// Some readers report a bad index only to assimp's log and go on: the OFF
+// reader replaces an index out of range by the last vertex, which changes
+// the surface. So while a file is read the log is ours, and an error about
+// something "out of range" refuses the file. Other logged errors are about
+// what smoothrt ignores anyway (an FBX's normal layer, a material) and pass.
+class ErrorLog : public Assimp::Logger {
+ public:
+  explicit ErrorLog(std::string& first_error) : first_error_(first_error) {}
+  bool attachStream(Assimp::LogStream*, unsigned) override { return false; }
+  bool detachStream(Assimp::LogStream*, unsigned) override { return false; }
+
+ private:
+  void OnDebug(const char*) override {}
+  void OnVerboseDebug(const char*) override {}
+  void OnInfo(const char*) override {}
+  void OnWarn(const char*) override {}
+  void OnError(const char* message) override {
+    if (first_error_.empty() && std::strstr(message, "out of range")) first_error_ = message;
+  }
+  std::string& first_error_;
+};
+
+// assimp's logger is one global; loading is never concurrent here.
+class LogScope {
+ public:
+  LogScope() { Assimp::DefaultLogger::set(new ErrorLog(first_error)); }  // assimp owns it
+  ~LogScope() { Assimp::DefaultLogger::kill(); }
+  LogScope(const LogScope&) = delete;
+  LogScope& operator=(const LogScope&) = delete;
+  std::string first_error;
+};
 
 bool finite(const aiVector3D& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
@@ -126,11 +161,14 @@ template <typename Read>
 LoadedMesh load_scene(const std::string& bytes, const std::string& name,
                       const CleanupOptions& options, Read&& read) {
   if (bytes.empty()) throw InputError(name, 0, "the file is empty");
+  LogScope log;
   Assimp::Importer importer;
   const aiScene* scene = read(importer);
   if (!scene)
     throw InputError(name, 0,
                      "cannot read it as " + mesh_extension(name) + ": " + assimp_error(importer));
+  if (!log.first_error.empty())
+    throw InputError(name, 0, "assimp reports: " + log.first_error);
   if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode || scene->mNumMeshes == 0)
     throw InputError(name, 0, "no meshes in the file");
   check_coordinates(*scene, name);

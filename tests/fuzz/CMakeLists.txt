@@ -3,10 +3,11 @@
 #    and UBSan, to run for as long as one likes;
 #  - otherwise: <name>_fuzz_replay, the same LLVMFuzzerTestOneInput behind
 #    replay_main.cpp, which ctest runs over the committed corpus
-#    (fuzz_replay.obj, fuzz_replay.scene) in a few seconds.
-set(SMOOTHRT_FUZZ_TARGETS obj_pipeline scene)
+#    (fuzz_replay.obj, fuzz_replay.scene, fuzz_replay.assimp) in a few seconds.
+set(SMOOTHRT_FUZZ_TARGETS obj_pipeline scene assimp_import)
 set(SMOOTHRT_FUZZ_CORPUS_obj_pipeline obj)
 set(SMOOTHRT_FUZZ_CORPUS_scene scene)
+set(SMOOTHRT_FUZZ_CORPUS_assimp_import assimp)
 
 foreach(name IN LISTS SMOOTHRT_FUZZ_TARGETS)
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${SMOOTHRT_FUZZ_CORPUS_${name}})

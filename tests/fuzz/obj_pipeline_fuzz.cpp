@@ -2,73 +2,19 @@
 //
 // Bad input must end in an InputError; anything else escaping (another
 // exception, a crash, a sanitizer report, a hang) is a bug, and so is a
-// tessellation that breaks its own promises (triangle count, indices in
-// range, finite positions and unit normals).
-#include <cmath>
+// tessellation that breaks its own promises (pipeline_checks.h).
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 
-#include "mesh/obj_loader.h"
-#include "tessellate/surface_pipeline.h"
-#include "tessellate/tessellator.h"
-#include "util/errors.h"
-
-namespace {
-
-using namespace smoothrt;
-
-// Keeps every run well under a second: a mutated face line can ask for a
-// very large fan, which is valid input but not what the fuzzer is after.
-constexpr std::uint64_t kMaxTriangles = 200000;
-
-[[noreturn]] void broken(const char* what, std::size_t index) {
-  std::fprintf(stderr, "obj_pipeline_fuzz: %s (at %zu)\n", what, index);
-  std::abort();
-}
-
-void check_mesh(const TriMesh& out, std::uint64_t predicted) {
-  if (out.triangles.size() != predicted)
-    broken("triangle count differs from predicted_triangle_count", out.triangles.size());
-  if (out.normals.empty() && !out.triangles.empty()) broken("no normals", 0);
-  for (std::size_t t = 0; t < out.triangles.size(); ++t) {
-    const glm::uvec3 tri = out.triangles[t], nrm = out.normal_index(t);
-    for (int k = 0; k < 3; ++k) {
-      if (tri[k] >= out.positions.size()) broken("vertex index out of range", t);
-      if (nrm[k] >= out.normals.size()) broken("normal index out of range", t);
-    }
-  }
-  for (std::size_t v = 0; v < out.positions.size(); ++v)
-    for (int k = 0; k < 3; ++k)
-      if (!std::isfinite(out.positions[v][k])) broken("position is not finite", v);
-  for (std::size_t n = 0; n < out.normals.size(); ++n) {
-    const glm::vec3 normal = out.normals[n];
-    const float length = std::sqrt(normal.x * normal.x + normal.y * normal.y + normal.z * normal.z);
-    if (!(std::fabs(length - 1.0f) < 1e-3f)) broken("normal is not unit length", n);
-  }
-}
-
-}  // namespace
+#include "pipeline_checks.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace smoothrt;
   const std::string text(reinterpret_cast<const char*>(data), size);
-  // The mode and level come from the size, so every seed is tried in every
-  // mode as the fuzzer grows and shrinks it, and a replay is reproducible.
-  static constexpr SmoothingMode kModes[] = {SmoothingMode::Auto, SmoothingMode::Flat,
-                                             SmoothingMode::Bezier, SmoothingMode::Pn};
-  SurfaceOptions options;
-  options.smooth.mode = kModes[size % 4];
-  options.level = 1 + static_cast<std::uint32_t>(size / 4 % 3);
-  options.weld = size % 7 != 0;
+  const SurfaceOptions options = fuzz::options_for_size(size);
   try {
     LoadedMesh loaded = parse_obj(text, "fuzz.obj", ObjLoadOptions{options.weld});
-    const std::uint64_t predicted =
-        predicted_triangle_count(loaded.mesh, options.smooth.mode, options.level);
-    if (predicted > kMaxTriangles) return 0;
-    check_memory_budget(predicted, "fuzz.obj");
-    const TriMesh out = build_surface(loaded.mesh, options, loaded.diagnostics);
-    check_mesh(out, predicted);
+    fuzz::smooth_and_check(loaded, options, "fuzz.obj");
   } catch (const InputError&) {
     // Refused with a message: what bad input should get.
   }
