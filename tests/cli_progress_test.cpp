@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 
 #include "test_support.h"
 
@@ -74,6 +75,26 @@ TEST(CliProgress, OnATerminalEachStageIsShownAndTheSummaryHasItsOwnLine) {
   ASSERT_EQ(t.exit_code, 0) << t.output;
   EXPECT_TRUE(contains(t.output, "smoothrt: " + mesh + ": tessellating at level 4")) << t.output;
   EXPECT_TRUE(starts_a_line(t.output, mesh + ": 1002 faces")) << t.output;
+}
+
+// Issue 15: a turntable shows one bar across its frames, never starting over.
+TEST(CliProgress, ATurntableShowsOneBarAcrossItsFrames) {
+  test::TempDir dir("progress_frames");
+  const std::string mesh = test::mesh_path("catmark_cube.obj");
+  auto r = run_on_terminal("render " + mesh + " --frames 4 -o " + dir.file("f%d.png") +
+                           " --backend cpu --width 32 --height 24");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  int last = -1;
+  for (std::size_t at = r.output.find("render ["); at != std::string::npos;
+       at = r.output.find("render [", at + 1)) {
+    const int percent = std::atoi(r.output.c_str() + r.output.find(']', at) + 1);
+    EXPECT_GE(percent, last) << r.output;
+    last = percent;
+  }
+  for (const char* quarter : {"]  25%", "]  50%", "]  75%", "] 100%"})
+    EXPECT_TRUE(contains(r.output, quarter)) << quarter << "\n" << r.output;
+  EXPECT_TRUE(starts_a_line(r.output, "smoothrt: " + dir.file("f%d.png") + ": 4 frames of 32x24"))
+      << r.output;
 }
 
 TEST(CliProgress, WithoutATerminalOnlyTheSummaryLineIsPrinted) {
