@@ -263,8 +263,14 @@ TEST(MeshImport, HostileFilesAreRefusedWithExitTwoNamingTheFile) {
        "out of range"},
       {"bad_index.off", bad_off, "out of range"},
       {"truncated.ply", bin.substr(0, bin.size() - 30), "cannot read it as .ply"},
-      {"header_only.ply", header_only, "cannot read it as .ply"},
-      {"huge_count.ply", huge, "cannot read it as .ply"},
+      {"header_only.ply", header_only, "the header declares more data"},
+      // The fuzzer's first find: assimp allocates what the header declares.
+      {"huge_count.ply", huge, "the header declares more data than the file holds"},
+      {"huge_count.off", "OFF\n4000000000 1 0\n0 0 0\n", "the header declares more data"},
+      {"huge_ascii_count.ply",
+       ply.substr(0, ply.find("element vertex")) + "element vertex 99999999999999999999999" +
+           ply.substr(ply.find('\n', ply.find("element vertex"))),
+       "the header declares more data"},
       {"lines.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n2 1 2\n", "no faces"},
       {"header.glb", std::string("glTF\x02\0\0\0\x0c\0\0\0", 12), "cannot read it as .glb"},
       {"mesh.xyz", ply, "unknown"},

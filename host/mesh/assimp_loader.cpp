@@ -18,6 +18,7 @@
 #include <assimp/scene.h>
 
 #include "mesh/mesh_cleanup.h"
+#include "mesh/mesh_header_check.h"
 #include "mesh/mesh_import.h"
 #include "util/errors.h"
 #include "util/input_file.h"
@@ -161,6 +162,7 @@ template <typename Read>
 LoadedMesh load_scene(const std::string& bytes, const std::string& name,
                       const CleanupOptions& options, Read&& read) {
   if (bytes.empty()) throw InputError(name, 0, "the file is empty");
+  check_declared_counts(bytes, name, mesh_extension(name));
   LogScope log;
   Assimp::Importer importer;
   const aiScene* scene = read(importer);
