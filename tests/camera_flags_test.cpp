@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-
 #include <nlohmann/json.hpp>
 
 #include "image/image_io.h"
@@ -109,15 +108,16 @@ TEST(CameraFlags, AtEveryTurntableAngleTheBoundingSphereStaysInTheImage) {
             frame.width = w;
             frame.height = h;
             set_camera(frame, orbit_camera(b, float(w) / float(h), view));
-            const std::string where = "up " + std::to_string(int(up)) + ", " +
-                                      std::to_string(w) + "x" + std::to_string(h) + ", vfov " +
-                                      std::to_string(vfov) + ", frame " + std::to_string(k);
+            const std::string where = "up " + std::to_string(int(up)) + ", " + std::to_string(w) +
+                                      "x" + std::to_string(h) + ", vfov " + std::to_string(vfov) +
+                                      ", frame " + std::to_string(k);
             ASSERT_TRUE(std::isfinite(frame.cam_right.x) && std::isfinite(frame.cam_up.x)) << where;
             // Points all over the sphere (a Fibonacci spiral).
             for (int i = 0; i < 400; ++i) {
               const double zz = 1.0 - (i + 0.5) / 200.0, r = std::sqrt(1.0 - zz * zz);
               const double phi = i * 2.39996322972865332;
-              const glm::dvec3 p = center + radius * glm::dvec3(r * std::cos(phi), r * std::sin(phi), zz);
+              const glm::dvec3 p =
+                  center + radius * glm::dvec3(r * std::cos(phi), r * std::sin(phi), zz);
               double px = 0.0, py = 0.0;
               ASSERT_TRUE(project(frame, p, px, py)) << where;
               ASSERT_TRUE(px >= 0.0 && px <= w && py >= 0.0 && py <= h)
@@ -215,13 +215,15 @@ TEST(CameraFlags, ASceneCameraTurnsAboutItsTargetForFrames) {
   test::TempDir dir("turntable_scene");
   const std::string scene = dir.write(
       "s.json", R"({"camera": {"eye": [0, 2, 6], "target": [0, 0, 0], "up": [0, 1, 0], "vfov": 35},
-                    "objects": [{"mesh": ")" + test::mesh_path("catmark_pyramid.obj") + R"("}]})");
+                    "objects": [{"mesh": ")" +
+                    test::mesh_path("catmark_pyramid.obj") + R"("}]})");
   auto r = test::run_smoothrt("render " + scene + " --frames 2 --vfov 50 -o " +
                               dir.file("f%d.png") + kSmall);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(test::read_file(dir.file("f0.png")), test::read_file(dir.file("f1.png")));
   for (const char* flag : {"--up z", "--view 10,10"}) {
-    auto bad = test::run_smoothrt("render " + scene + " " + flag + " -o " + dir.file("x.png") + kSmall);
+    auto bad =
+        test::run_smoothrt("render " + scene + " " + flag + " -o " + dir.file("x.png") + kSmall);
     EXPECT_EQ(bad.exit_code, 2) << flag << ": " << bad.output;
     EXPECT_TRUE(contains(bad.output, scene)) << bad.output;
     EXPECT_TRUE(contains(bad.output, "its own camera")) << bad.output;
@@ -260,7 +262,8 @@ TEST(CameraFlags, UpZShowsAZUpMeshAsTheYUpOneIsShown) {
     std::size_t n = 0;
     for (std::size_t i = 0; i < y.values.size(); i += 3)
       n += std::abs(a.values[i] - y.values[i]) + std::abs(a.values[i + 1] - y.values[i + 1]) +
-               std::abs(a.values[i + 2] - y.values[i + 2]) > 0.03f;
+               std::abs(a.values[i + 2] - y.values[i + 2]) >
+           0.03f;
     return n;
   };
   const std::size_t pixels = y.values.size() / 3;

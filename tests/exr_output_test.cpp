@@ -1,6 +1,10 @@
 // OpenEXR output (issue 15, SPEC section 8): colour as linear half RGB, the
 // AOVs as float channels, --aov all as one file; read back with the OpenEXR
 // library and, where installed, exrheader and ImageMagick.
+#include <Imath/half.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,11 +12,6 @@
 #include <filesystem>
 #include <limits>
 #include <map>
-
-#include <Imath/half.h>
-#include <OpenEXR/ImfChannelList.h>
-#include <OpenEXR/ImfHeader.h>
-#include <OpenEXR/ImfInputFile.h>
 
 #include "image/exr_io.h"
 #include "image/image_io.h"
@@ -62,8 +61,8 @@ test::CommandResult run_shell(const std::string& command, const test::TempDir& d
 constexpr const char* kRender = " --backend cpu --width 40 --height 30 --spp 2 --level 2";
 
 TEST(ExrOutput, ChannelsRoundTripFloatBitsAndHalfRounding) {
-  const std::vector<float> f = {0.0f, -1.0f, 1e-8f, 3.25f, std::numeric_limits<float>::infinity(),
-                                65504.0f};
+  const std::vector<float> f = {
+      0.0f, -1.0f, 1e-8f, 3.25f, std::numeric_limits<float>::infinity(), 65504.0f};
   const std::string bytes = encode_exr(3, 2, {{"Z", false, f}, {"R", true, f}});
   const ExrImage image = decode_exr(bytes);
   EXPECT_EQ(image.width, 3u);
@@ -86,9 +85,9 @@ TEST(ExrOutput, AovAllHoldsEveryChannelWithThePfmAovsBitForBit) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
 
   const std::map<std::string, Imf::PixelType> want_types = {
-      {"R", Imf::HALF},    {"G", Imf::HALF},   {"B", Imf::HALF},      {"Z", Imf::FLOAT},
-      {"N.X", Imf::FLOAT}, {"N.Y", Imf::FLOAT}, {"N.Z", Imf::FLOAT},  {"primid", Imf::FLOAT},
-      {"objid", Imf::FLOAT}};
+      {"R", Imf::HALF},    {"G", Imf::HALF},       {"B", Imf::HALF},
+      {"Z", Imf::FLOAT},   {"N.X", Imf::FLOAT},    {"N.Y", Imf::FLOAT},
+      {"N.Z", Imf::FLOAT}, {"primid", Imf::FLOAT}, {"objid", Imf::FLOAT}};
   EXPECT_EQ(channel_types(exr), want_types);
 
   const ExrImage image = decode_exr(test::read_file(exr));
@@ -125,7 +124,7 @@ TEST(ExrOutput, AovAllHoldsEveryChannelWithThePfmAovsBitForBit) {
     if (std::string(s.aov) == "primid")
       for (float v : want.values) hits += v >= 0.0f;
   }
-  EXPECT_GT(hits, 100u);  // the bunny is in the picture
+  EXPECT_GT(hits, 100u);   // the bunny is in the picture
   EXPECT_LT(hits, 1200u);  // and so is the background
 }
 
@@ -157,18 +156,19 @@ TEST(ExrOutput, AovAllNamedPfmOrPngIsRefusedBeforeAnyWork) {
     EXPECT_FALSE(fs::exists(out));
   }
   // Without -o, --aov all writes out.exr.
-  auto r = test::run_smoothrt("render " + mesh + " --aov all" + kRender,
-                              "cd " + dir.file("") + " &&");
+  auto r =
+      test::run_smoothrt("render " + mesh + " --aov all" + kRender, "cd " + dir.file("") + " &&");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir.file("out.exr")));
 }
 
 TEST(ExrOutput, ExrheaderListsTheChannels) {
-  if (!have_tool("command -v exrheader")) GTEST_SKIP() << "exrheader (Debian openexr) is not installed";
+  if (!have_tool("command -v exrheader"))
+    GTEST_SKIP() << "exrheader (Debian openexr) is not installed";
   test::TempDir dir("exrheader");
   const std::string exr = dir.file("all.exr");
-  ASSERT_EQ(test::run_smoothrt("render " + test::mesh_path("catmark_cube.obj") +
-                               " --aov all -o " + exr + kRender)
+  ASSERT_EQ(test::run_smoothrt("render " + test::mesh_path("catmark_cube.obj") + " --aov all -o " +
+                               exr + kRender)
                 .exit_code,
             0);
   auto r = run_shell("exrheader " + exr, dir);
@@ -186,10 +186,10 @@ TEST(ExrOutput, ImageMagickOpensTheColourImage) {
     GTEST_SKIP() << "ImageMagick with its EXR coder (libmagickcore-6.q16-6-extra) is not installed";
   test::TempDir dir("exr_magick");
   const std::string exr = dir.file("c.exr");
-  ASSERT_EQ(test::run_smoothrt("render " + test::mesh_path("catmark_cube.obj") + " -o " + exr +
-                               kRender)
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      test::run_smoothrt("render " + test::mesh_path("catmark_cube.obj") + " -o " + exr + kRender)
+          .exit_code,
+      0);
   auto r = run_shell("identify " + exr, dir);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "EXR 40x30")) << r.output;

@@ -7,11 +7,10 @@
 
 #include <cstdint>
 #include <cstring>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "mesh/poly_mesh.h"
 
@@ -30,7 +29,8 @@ inline std::string ply_header(const PolyMesh& m, const char* format) {
   h << "ply\nformat " << format << " 1.0\ncomment written by smoothrt's tests\n"
     << "element vertex " << m.positions.size()
     << "\nproperty float x\nproperty float y\nproperty float z\n"
-    << "element face " << m.face_count() << "\nproperty list uchar int vertex_indices\nend_header\n";
+    << "element face " << m.face_count()
+    << "\nproperty list uchar int vertex_indices\nend_header\n";
   return h.str();
 }
 
@@ -146,21 +146,29 @@ inline nlohmann::json gltf_document(const PolyMesh& m, const std::string& buffer
     nodes.push_back({{"mesh", 0}, {"translation", {t.x, t.y, t.z}}});
     roots.push_back(i);
   }
-  return {
-      {"asset", {{"version", "2.0"}}},
-      {"scene", 0},
-      {"scenes", {{{"nodes", roots}}}},
-      {"nodes", nodes},
-      {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}, {"mode", 4}}}}}}},
-      {"buffers", {{{"byteLength", buffer.size()}}}},
-      {"bufferViews",
-       {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", position_bytes}},
-        {{"buffer", 0}, {"byteOffset", position_bytes}, {"byteLength", buffer.size() - position_bytes}}}},
-      {"accessors",
-       {{{"bufferView", 0}, {"componentType", 5126}, {"count", m.positions.size()},
-         {"type", "VEC3"}, {"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}},
-        {{"bufferView", 1}, {"componentType", 5125},
-         {"count", (buffer.size() - position_bytes) / 4}, {"type", "SCALAR"}}}}};
+  return {{"asset", {{"version", "2.0"}}},
+          {"scene", 0},
+          {"scenes", {{{"nodes", roots}}}},
+          {"nodes", nodes},
+          {"meshes",
+           {{{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}, {"mode", 4}}}}}}},
+          {"buffers", {{{"byteLength", buffer.size()}}}},
+          {"bufferViews",
+           {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", position_bytes}},
+            {{"buffer", 0},
+             {"byteOffset", position_bytes},
+             {"byteLength", buffer.size() - position_bytes}}}},
+          {"accessors",
+           {{{"bufferView", 0},
+             {"componentType", 5126},
+             {"count", m.positions.size()},
+             {"type", "VEC3"},
+             {"min", {lo.x, lo.y, lo.z}},
+             {"max", {hi.x, hi.y, hi.z}}},
+            {{"bufferView", 1},
+             {"componentType", 5125},
+             {"count", (buffer.size() - position_bytes) / 4},
+             {"type", "SCALAR"}}}}};
 }
 
 inline std::string gltf_buffer(const PolyMesh& m) {

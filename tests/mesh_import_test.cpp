@@ -2,6 +2,8 @@
 // from a file the test writes by the format's specification (or one
 // `assimp export` makes), polygons kept, meshes joined with their node
 // transforms, hostile files refused with exit 2 naming the file.
+#include "mesh/mesh_import.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +12,6 @@
 
 #include "bvh/aabb.h"
 #include "mesh/assimp_loader.h"
-#include "mesh/mesh_import.h"
 #include "mesh_file_writers.h"
 #include "test_support.h"
 
@@ -139,7 +140,8 @@ TEST(MeshImport, ColladaPolylistKeepsQuadsAndTurnsZUpToYUp) {
   EXPECT_EQ(y_up.diagnostics.quads, 1u);
   EXPECT_EQ(y_up.diagnostics.ngons, 1u);
   EXPECT_EQ(y_up.diagnostics.triangles, 1u);
-  expect_same_face_corners(y_up.mesh, want, [](glm::vec3 p) { return p; }, "Y_UP");
+  expect_same_face_corners(
+      y_up.mesh, want, [](glm::vec3 p) { return p; }, "Y_UP");
   // assimp turns a Z_UP document to Y-up through its root node: (x, y, z) -> (x, z, -y).
   const LoadedMesh z_up = parse_mesh(test::collada(want, "Z_UP"), "mixed.dae");
   expect_same_face_corners(
@@ -153,11 +155,13 @@ TEST(MeshImport, FbxMadeByAssimpExportKeepsItsQuads) {
   if (std::system("command -v assimp > /dev/null 2>&1") != 0)
     GTEST_SKIP() << "assimp (Debian assimp-utils) is not installed";
   test::TempDir dir("fbx_export");
-  const std::string obj = dir.write("mixed.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\n"
-                                                 "v 0 1 0\nv 1 2 0\nf 1 2 5 6\nf 2 3 4 7 5\n"
-                                                 "f 6 5 7\n");
+  const std::string obj = dir.write("mixed.obj",
+                                    "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\n"
+                                    "v 0 1 0\nv 1 2 0\nf 1 2 5 6\nf 2 3 4 7 5\n"
+                                    "f 6 5 7\n");
   const std::string fbx = dir.file("mixed.fbx");
-  ASSERT_EQ(std::system(("assimp export " + obj + " " + fbx + " -ffbxa > /dev/null 2>&1").c_str()), 0);
+  ASSERT_EQ(std::system(("assimp export " + obj + " " + fbx + " -ffbxa > /dev/null 2>&1").c_str()),
+            0);
   const LoadedMesh got = load_mesh(fbx);
   EXPECT_EQ(got.diagnostics.quads, 1u);
   EXPECT_EQ(got.diagnostics.ngons, 1u);
@@ -173,10 +177,10 @@ TEST(MeshImport, EveryFormatRendersFromTheCommandLineAndFromAScene) {
   test::TempDir dir("formats_render");
   const PolyMesh m = cube();
   const std::pair<const char*, std::string> files[] = {
-      {"c.ply", test::ply_ascii(m)},       {"cb.ply", test::ply_binary(m)},
-      {"c.stl", test::stl_ascii(m)},       {"cb.stl", test::stl_binary(m)},
-      {"c.off", test::off_text(m)},        {"c.gltf", test::gltf_embedded(m)},
-      {"c.glb", test::glb(m)},             {"c.dae", test::collada(m)}};
+      {"c.ply", test::ply_ascii(m)}, {"cb.ply", test::ply_binary(m)},
+      {"c.stl", test::stl_ascii(m)}, {"cb.stl", test::stl_binary(m)},
+      {"c.off", test::off_text(m)},  {"c.gltf", test::gltf_embedded(m)},
+      {"c.glb", test::glb(m)},       {"c.dae", test::collada(m)}};
   for (const auto& [name, bytes] : files) {
     const std::string path = dir.write(name, bytes), out = dir.file(std::string(name) + ".png");
     auto r = test::run_smoothrt("render " + path + " -o " + out +
@@ -187,9 +191,9 @@ TEST(MeshImport, EveryFormatRendersFromTheCommandLineAndFromAScene) {
   const std::string scene =
       dir.write("scene.json", R"({"objects": [{"mesh": "cb.ply"}, {"mesh": "c.glb",)"
                               R"( "transform": {"translate": [3, 0, 0]}}]})");
-  auto r = test::run_smoothrt("render " + scene + " -o " + dir.file("scene.png") +
-                              " --backend cpu --width 32 --height 24 --stats " +
-                              dir.file("s.json"));
+  auto r =
+      test::run_smoothrt("render " + scene + " -o " + dir.file("scene.png") +
+                         " --backend cpu --width 32 --height 24 --stats " + dir.file("s.json"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto stats = nlohmann::json::parse(test::read_file(dir.file("s.json")));
   EXPECT_EQ(stats["input_faces"].get<int>(), 6 + 12);
@@ -278,8 +282,8 @@ TEST(MeshImport, HostileFilesAreRefusedWithExitTwoNamingTheFile) {
   };
   for (const Case& c : cases) {
     const std::string path = dir.write(c.name, c.bytes), out = dir.file("out.png");
-    auto r = test::run_smoothrt("render " + path + " -o " + out + " --backend cpu --width 16 --height 12",
-                                "timeout 60");
+    auto r = test::run_smoothrt(
+        "render " + path + " -o " + out + " --backend cpu --width 16 --height 12", "timeout 60");
     EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.output;
     EXPECT_TRUE(contains(r.output, path)) << c.name << ": " << r.output;
     EXPECT_TRUE(contains(r.output, c.says)) << c.name << ": " << r.output;

@@ -39,7 +39,7 @@ TEST(MeshInfo, ReportsFacesByKindEdgesAndBoundsOfAPly) {
   // A quad, a pentagon and a triangle sharing three edges, and a fin of two
   // triangles on the quad's edge 1-4: that edge has three faces.
   PolyMesh m;
-  m.positions = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 1, 0},   {1, 1, 0},
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0},    {2, 1, 0},    {1, 1, 0},
                  {0, 1, 0}, {1, 2, 0}, {1, 0.5f, 1}, {1, 0.5f, -2}};
   const std::uint32_t quad[] = {0, 1, 4, 5}, pentagon[] = {1, 2, 3, 6, 4}, tri[] = {5, 4, 6},
                       fin[] = {1, 7, 4};
@@ -94,23 +94,25 @@ TEST(MeshInfo, GivesTheTrianglesAndMemoryOfEveryLevel) {
 
 TEST(MeshInfo, PrintsTheFiguresAsText) {
   test::TempDir dir("info_text");
-  const std::string obj = dir.write(
-      "t.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\ns 1\nf 1 2 3 4\ns 2\nf 1 2 5\n"
-               "t crease 2/1/0 0 1 2.0\n");
+  const std::string obj =
+      dir.write("t.obj",
+                "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\ns 1\nf 1 2 3 4\ns 2\nf 1 2 5\n"
+                "t crease 2/1/0 0 1 2.0\n");
   auto r = test::run_smoothrt("info " + obj + " --level 2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* line : {"faces             2: 1 triangles, 1 quads, 0 n-gons",
-                           "smoothing groups  2 (2 's' lines, 0 off)", "crease tags       1 (1 edges)",
-                           "edges             6: 5 boundary, 0 non-manifold",
-                           "min (0, 0, 0), max (1, 1, 1)", "render at level 2: 12 triangles"})
+  for (const char* line :
+       {"faces             2: 1 triangles, 1 quads, 0 n-gons",
+        "smoothing groups  2 (2 's' lines, 0 off)", "crease tags       1 (1 edges)",
+        "edges             6: 5 boundary, 0 non-manifold", "min (0, 0, 0), max (1, 1, 1)",
+        "render at level 2: 12 triangles"})
     EXPECT_TRUE(contains(r.output, line)) << line << "\n" << r.output;
 }
 
 TEST(MeshInfo, BadInputIsExitTwoNamingTheFile) {
   test::TempDir dir("info_bad");
-  for (const auto& [name, bytes] : {std::pair{"e.ply", std::string()},
-                                    std::pair{"b.obj", std::string("v 0 0 0\nf 1 2 3\n")},
-                                    std::pair{"x.xyz", std::string("x")}}) {
+  for (const auto& [name, bytes] :
+       {std::pair{"e.ply", std::string()}, std::pair{"b.obj", std::string("v 0 0 0\nf 1 2 3\n")},
+        std::pair{"x.xyz", std::string("x")}}) {
     const std::string path = dir.write(name, bytes);
     auto r = test::run_smoothrt("info " + path);
     EXPECT_EQ(r.exit_code, 2) << name << ": " << r.output;

@@ -2,11 +2,10 @@
 // and the view of each frame they make.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "render/packed_scene.h"
 #include "scene/camera_setup.h"

@@ -105,7 +105,8 @@ void add_render_command(CLI::App& app) {
       TraceOptions options;
       options.threads = args->threads;
       const double frames = views.count();
-      if (bar.enabled()) options.progress = [&bar, k, frames](double f) { bar.update((k + f) / frames); };
+      if (bar.enabled())
+        options.progress = [&bar, k, frames](double f) { bar.update((k + f) / frames); };
       TraceResult result = backend->trace(scene, options);
       if (overlay != OverlayKind::None) {
         const std::vector<glm::vec3> shown = draw_overlay(
@@ -132,7 +133,8 @@ void add_render_command(CLI::App& app) {
     if (!args->quiet)
       std::cerr << "smoothrt: " << output << ": "
                 << (views.turntable() ? std::to_string(views.count()) + " frames of " : "")
-                << result.width << "x" << result.height << " " << to_string(aov) << ", " << stats.triangles << " triangles, "
+                << result.width << "x" << result.height << " " << to_string(aov) << ", "
+                << stats.triangles << " triangles, "
                 << result.rays << " rays in " << result.trace_ms << " ms ("
                 << j["mrays_per_s"].get<double>() << " Mrays/s) on " << backend->name() << " ("
                 << backend->device_name() << ")\n";

@@ -20,7 +20,8 @@ void add_tessellate_command(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
       "tessellate", "write the smoothed, uniformly tessellated triangle mesh as OBJ with normals");
-  cmd->add_option("MESH", args->input, "input mesh (.obj)")->required();
+  cmd->add_option("MESH", args->input, "input mesh (.obj, .ply, .stl, .off, .gltf, .glb, .fbx, .dae)")
+      ->required();
   cmd->add_option("-o,--output", args->output, "output OBJ file")->required();
   add_surface_options(*cmd, args->surface);
   cmd->add_flag("--quiet", args->quiet, "print nothing but errors");

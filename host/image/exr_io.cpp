@@ -1,9 +1,5 @@
 #include "image/exr_io.h"
 
-#include <algorithm>
-#include <cstring>
-#include <exception>
-
 #include <Imath/half.h>
 #include <OpenEXR/Iex.h>
 #include <OpenEXR/ImfChannelList.h>
@@ -12,6 +8,10 @@
 #include <OpenEXR/ImfIO.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
+
+#include <algorithm>
+#include <cstring>
+#include <exception>
 
 #include "util/errors.h"
 
@@ -73,9 +73,10 @@ std::string encode_exr(std::uint32_t width, std::uint32_t height,
       frame.insert(c.name, Imf::Slice(type, reinterpret_cast<char*>(halves.back().data()),
                                       sizeof(Imath::half), sizeof(Imath::half) * width));
     } else {
-      frame.insert(c.name, Imf::Slice(type, const_cast<char*>(reinterpret_cast<const char*>(
-                                                c.values.data())),
-                                      sizeof(float), sizeof(float) * width));
+      frame.insert(
+          c.name,
+          Imf::Slice(type, const_cast<char*>(reinterpret_cast<const char*>(c.values.data())),
+                     sizeof(float), sizeof(float) * width));
     }
   }
   StringOStream stream;
@@ -106,7 +107,8 @@ ExrImage decode_exr(const std::string& bytes, const std::string& name) {
       char* base = reinterpret_cast<char*>(c.values.data()) -
                    (std::ptrdiff_t(window.min.x) + std::ptrdiff_t(window.min.y) * image.width) *
                        std::ptrdiff_t(sizeof(float));
-      frame.insert(c.name, Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * image.width));
+      frame.insert(c.name,
+                   Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * image.width));
     }
     file.setFrameBuffer(frame);
     file.readPixels(window.min.y, window.max.y);

@@ -4,18 +4,18 @@
 // the repairs of mesh_cleanup.
 #include "mesh/assimp_loader.h"
 
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/DefaultLogger.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/Logger.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <optional>
 #include <vector>
-
-#include <assimp/DefaultLogger.hpp>
-#include <assimp/Importer.hpp>
-#include <assimp/Logger.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 
 #include "mesh/mesh_cleanup.h"
 #include "mesh/mesh_header_check.h"
@@ -169,8 +169,7 @@ LoadedMesh load_scene(const std::string& bytes, const std::string& name,
   if (!scene)
     throw InputError(name, 0,
                      "cannot read it as " + mesh_extension(name) + ": " + assimp_error(importer));
-  if (!log.first_error.empty())
-    throw InputError(name, 0, "assimp reports: " + log.first_error);
+  if (!log.first_error.empty()) throw InputError(name, 0, "assimp reports: " + log.first_error);
   if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode || scene->mNumMeshes == 0)
     throw InputError(name, 0, "no meshes in the file");
   check_coordinates(*scene, name);
@@ -183,9 +182,9 @@ LoadedMesh load_scene(const std::string& bytes, const std::string& name,
     throw InputError(name, 0, "no faces (polygons of three or more vertices) in the file");
   clean_mesh(loaded.mesh, options, loaded.diagnostics);
   if (loaded.mesh.face_count() == 0)
-    throw InputError(name, 0,
-                     "every face is degenerate; the first " +
-                         loaded.diagnostics.first_degenerate_reason);
+    throw InputError(
+        name, 0,
+        "every face is degenerate; the first " + loaded.diagnostics.first_degenerate_reason);
   return loaded;
 }
 

@@ -12,7 +12,9 @@ namespace {
 std::uint64_t times(std::uint64_t a, std::uint64_t b) {
   return b != 0 && a > UINT64_MAX / b ? UINT64_MAX : a * b;
 }
-std::uint64_t plus(std::uint64_t a, std::uint64_t b) { return a > UINT64_MAX - b ? UINT64_MAX : a + b; }
+std::uint64_t plus(std::uint64_t a, std::uint64_t b) {
+  return a > UINT64_MAX - b ? UINT64_MAX : a + b;
+}
 
 std::uint64_t ply_type_size(const std::string& type) {
   if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
@@ -21,13 +23,16 @@ std::uint64_t ply_type_size(const std::string& type) {
   return 4;  // int, uint, float and their sized names
 }
 
+// The leading digits of the next word, as assimp reads a count (strtoul10:
+// "400000000'0" is 400000000); false when there are none.
 bool read_count(std::istringstream& words, std::uint64_t& count) {
   std::string token;
   words >> token;
-  if (token.empty() || token.find_first_not_of("0123456789") != std::string::npos) return false;
   count = 0;
-  for (char c : token) count = plus(times(count, 10), std::uint64_t(c - '0'));
-  return true;
+  std::size_t digits = 0;
+  for (; digits < token.size() && token[digits] >= '0' && token[digits] <= '9'; ++digits)
+    count = plus(times(count, 10), std::uint64_t(token[digits] - '0'));
+  return digits > 0;
 }
 
 void refuse(const std::string& name, std::uint64_t need, std::size_t have) {

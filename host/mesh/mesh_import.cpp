@@ -45,8 +45,7 @@ LoadedMesh parse_mesh(const std::string& bytes, const std::string& name,
                       const CleanupOptions& options) {
   const std::string ext = mesh_extension(name);
   check_known(name, ext);
-  return ext == ".obj" ? parse_obj(bytes, name, options)
-                       : parse_with_assimp(bytes, name, options);
+  return ext == ".obj" ? parse_obj(bytes, name, options) : parse_with_assimp(bytes, name, options);
 }
 
 }  // namespace smoothrt

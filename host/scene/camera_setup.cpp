@@ -63,7 +63,9 @@ ViewBasis view_basis(UpAxis up) {
   return {x, y, z};
 }
 
-double default_azimuth_degrees() { return glm::degrees(std::atan2(kDefaultView.x, kDefaultView.z)); }
+double default_azimuth_degrees() {
+  return glm::degrees(std::atan2(kDefaultView.x, kDefaultView.z));
+}
 
 double default_elevation_degrees() { return glm::degrees(std::asin(kDefaultView.y)); }
 

@@ -111,8 +111,10 @@ nlohmann::json mesh_info_json(const MeshInfo& info) {
   j["vertices"] = info.vertices;
   j["welded_vertices"] = d.welded_vertices;
   j["unreferenced_vertices"] = d.unreferenced_vertices;
-  j["faces"] = {{"total", info.faces},  {"triangles", d.triangles},
-                {"quads", d.quads},     {"ngons", d.ngons},
+  j["faces"] = {{"total", info.faces},
+                {"triangles", d.triangles},
+                {"quads", d.quads},
+                {"ngons", d.ngons},
                 {"degenerate_dropped", d.degenerate_faces_dropped},
                 {"duplicate_dropped", d.duplicate_faces_dropped}};
   j["edges"] = {{"total", info.edges},

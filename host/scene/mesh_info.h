@@ -4,11 +4,10 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "bvh/aabb.h"
 #include "mesh/obj_tag_count.h"
@@ -29,12 +28,12 @@ struct MeshInfo {
   std::size_t vertices = 0;  // after welding; unreferenced ones included
   std::size_t faces = 0;
   std::size_t edges = 0;
-  MeshDiagnostics diagnostics;         // face kinds, edge counts, repairs
-  std::optional<ObjTagCounts> tags;    // OBJ only
-  Aabb bounds;                         // of the vertices the faces use
+  MeshDiagnostics diagnostics;       // face kinds, edge counts, repairs
+  std::optional<ObjTagCounts> tags;  // OBJ only
+  Aabb bounds;                       // of the vertices the faces use
   SmoothingMode mode = SmoothingMode::Auto;
-  std::vector<LevelCost> levels;       // 1, 2, 4, ..., 64
-  LevelCost render;                    // at options.level: what `render` would need
+  std::vector<LevelCost> levels;  // 1, 2, 4, ..., 64
+  LevelCost render;               // at options.level: what `render` would need
 };
 
 inline constexpr std::uint32_t kInfoLevels[] = {1, 2, 4, 8, 16, 32, 64};

@@ -12,8 +12,9 @@ bool is_digit(char c) { return c >= '0' && c <= '9'; }
 FramePattern::FramePattern(const std::string& pattern) {
   auto fail = [&](const std::string& what) {
     throw InputError(pattern, 0,
-                     what + ": with --frames, -o names each frame with one printf-style "
-                            "integer such as %d or %04d (frame%04d.png)");
+                     what +
+                         ": with --frames, -o names each frame with one printf-style "
+                         "integer such as %d or %04d (frame%04d.png)");
   };
   bool found = false;
   std::string* out = &prefix_;

@@ -23,8 +23,8 @@ const char* format_name(const std::string& bytes) {
     const char* name;
   };
   static constexpr Signature kSignatures[] = {
-      {"ply", "fuzz.ply"},     {"OFF", "fuzz.off"},   {"solid", "fuzz.stl"},
-      {"glTF", "fuzz.glb"},    {"{", "fuzz.gltf"},    {"<?xml", "fuzz.dae"},
+      {"ply", "fuzz.ply"},      {"OFF", "fuzz.off"},   {"solid", "fuzz.stl"},
+      {"glTF", "fuzz.glb"},     {"{", "fuzz.gltf"},    {"<?xml", "fuzz.dae"},
       {"<COLLADA", "fuzz.dae"}, {"; FBX", "fuzz.fbx"}, {"Kaydara", "fuzz.fbx"}};
   for (const Signature& s : kSignatures)
     if (bytes.compare(0, std::strlen(s.prefix), s.prefix) == 0) return s.name;

@@ -61,8 +61,7 @@ inline SurfaceOptions options_for_size(std::size_t size) {
 
 // Smooths and tessellates an accepted mesh and checks the result; an
 // InputError on the way is a refusal, which is fine.
-inline void smooth_and_check(LoadedMesh& loaded, const SurfaceOptions& options,
-                             const char* name) {
+inline void smooth_and_check(LoadedMesh& loaded, const SurfaceOptions& options, const char* name) {
   try {
     const std::uint64_t predicted =
         predicted_triangle_count(loaded.mesh, options.smooth.mode, options.level);
