@@ -155,11 +155,16 @@ target_compile_definitions(smoothrt_tests PRIVATE
   SMOOTHRT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   SMOOTHRT_BINARY="$<TARGET_FILE:smoothrt>")
 add_dependencies(smoothrt_tests smoothrt)
-# The fuzz targets replayed over their corpus: fuzz_replay.obj, fuzz_replay.scene.
+# LeakSanitizer (the sanitizer build) is told of the leaks inside Debian's
+# uninstrumented libraries that the tests meet (tests/fuzz/lsan.supp);
+# without LeakSanitizer the variable does nothing.
+set(SMOOTHRT_LSAN_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/lsan.supp")
+# The fuzz targets replayed over their corpus: fuzz_replay.obj, fuzz_replay.scene,
+# fuzz_replay.assimp.
 add_subdirectory(tests/fuzz)
 include(GoogleTest)
 gtest_discover_tests(smoothrt_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-  DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "${SMOOTHRT_LSAN_ENV}")
 
 # Conformance on whatever Vulkan device the machine has (lavapipe in CI): the
 # whole suite, once plainly, once under the validation layer (which must

@@ -275,6 +275,13 @@ TEST(MeshImport, HostileFilesAreRefusedWithExitTwoNamingTheFile) {
        ply.substr(0, ply.find("element vertex")) + "element vertex 99999999999999999999999" +
            ply.substr(ply.find('\n', ply.find("element vertex"))),
        "the header declares more data"},
+      // The fuzzer's third find: assimp's PLY reader crashed on these headers.
+      {"no_end_header.ply", ply.substr(0, ply.find("end_header")) + "0 0 0\n",
+       "no end_header line"},
+      {"unknown_type.ply",
+       ply.substr(0, ply.find("property float y")) + "property foatl y" +
+           ply.substr(ply.find("property float y") + 16),
+       "unknown type"},
       {"lines.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n2 1 2\n", "no faces"},
       {"header.glb", std::string("glTF\x02\0\0\0\x0c\0\0\0", 12), "cannot read it as .glb"},
       {"mesh.xyz", ply, "unknown"},

@@ -79,8 +79,9 @@ void add_render_command(CLI::App& app) {
     if (!args->input.empty()) bar.stage("reading " + args->input);
     const SceneDesc desc = load_scene_input(args->input, args->quiet);
     const FrameViews views(args->camera, desc);
-    std::vector<NamedPath> written{{"--stats", args->stats}};
+    std::vector<NamedPath> written;
     for (const std::string& name : outputs) written.push_back({"-o", name});
+    written.push_back({"--stats", args->stats});
     check_outputs_distinct(scene_input_files(args->input, desc), written);
     output_format(outputs.front(), aov);
     bar.clear();  // the backend's notice, if any, on a line of its own

@@ -16,15 +16,18 @@ std::uint64_t plus(std::uint64_t a, std::uint64_t b) {
   return a > UINT64_MAX - b ? UINT64_MAX : a + b;
 }
 
+// The bytes of a PLY scalar type, 0 for a name that is none.
 std::uint64_t ply_type_size(const std::string& type) {
-  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
-  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
-  if (type == "double" || type == "float64") return 8;
-  return 4;  // int, uint, float and their sized names
+  static const std::pair<const char*, std::uint64_t> kTypes[] = {
+      {"char", 1},   {"uchar", 1},  {"int8", 1},    {"uint8", 1},   {"short", 2},
+      {"ushort", 2}, {"int16", 2},  {"uint16", 2},  {"int", 4},     {"uint", 4},
+      {"int32", 4},  {"uint32", 4}, {"float", 4},   {"float32", 4}, {"double", 8},
+      {"float64", 8}};
+  for (const auto& [name, size] : kTypes)
+    if (type == name) return size;
+  return 0;
 }
 
-// The leading digits of the next word, as assimp reads a count (strtoul10:
-// "400000000'0" is 400000000); false when there are none.
 bool read_count(std::istringstream& words, std::uint64_t& count) {
   std::string token;
   words >> token;
@@ -42,9 +45,13 @@ void refuse(const std::string& name, std::uint64_t need, std::size_t have) {
                        " bytes of data, the file has " + std::to_string(have) + ")");
 }
 
+// assimp 5.2.5's PLY reader crashes on a header without end_header or with
+// a property type it does not know (found by assimp_import_fuzz), so both
+// are refused here.
 void check_ply(const std::string& bytes, const std::string& name) {
   const std::size_t end = bytes.find("end_header");
-  if (end == std::string::npos) return;
+  if (bytes.compare(0, 3, "ply") != 0 && bytes.compare(0, 3, "PLY") != 0) return;
+  if (end == std::string::npos) throw InputError(name, 0, "the PLY header has no end_header line");
   const std::size_t body = bytes.find('\n', end);
   const std::size_t have = body == std::string::npos ? 0 : bytes.size() - body - 1;
   std::istringstream header(bytes.substr(0, end));
@@ -67,9 +74,13 @@ void check_ply(const std::string& bytes, const std::string& name) {
       if (!read_count(words, count)) return;
       per_element = 0;
     } else if (keyword == "property") {
-      std::string type;
+      std::string type, item;
       words >> type;
-      if (type == "list") words >> type;  // the count's type: a list may be empty
+      const bool list = type == "list";
+      if (list) words >> type >> item;  // the count's type (a list may be empty), the items'
+      if (ply_type_size(type) == 0 || (list && ply_type_size(item) == 0))
+        throw InputError(name, 0,
+                         "the PLY header has a property of unknown type: '" + line + "'");
       per_element += binary ? ply_type_size(type) : 2;
     }
   }

@@ -12,8 +12,10 @@ namespace smoothrt {
 // header's vertex and face counts) need more bytes than follow the header:
 // at least the sum of the property sizes per element in binary PLY, two
 // characters per property in ASCII PLY, "0 0 0\n" per OFF vertex and
-// "3 0 0 0\n" per OFF face. Other formats, and headers it cannot make out,
-// pass (assimp's reader then has its say).
+// "3 0 0 0\n" per OFF face; and a PLY header without end_header or with a
+// property type PLY does not have (assimp's reader crashes on both). Other
+// formats, and headers it cannot make out, pass (assimp's reader then has
+// its say).
 void check_declared_counts(const std::string& bytes, const std::string& name,
                            const std::string& extension);
 

@@ -98,8 +98,8 @@ std::string format_mesh_info(const MeshInfo& info) {
     out << row;
   }
   out << "  render at level " << info.render.level << ": " << info.render.triangles
-      << " triangles, about " << mib(info.render.host_bytes) << " of memory, "
-      << mib(info.render.device_bytes) << " of it in Vulkan device buffers\n";
+      << " triangles, about " << mib(info.render.host_bytes) << " of host memory and "
+      << mib(info.render.device_bytes) << " of Vulkan device memory\n";
   return out.str();
 }
 
