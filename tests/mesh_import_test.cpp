@@ -276,8 +276,12 @@ TEST(MeshImport, HostileFilesAreRefusedWithExitTwoNamingTheFile) {
            ply.substr(ply.find('\n', ply.find("element vertex"))),
        "the header declares more data"},
       // The fuzzer's third find: assimp's PLY reader crashed on these headers.
-      {"no_end_header.ply", ply.substr(0, ply.find("end_header")) + "0 0 0\n",
-       "no end_header line"},
+      // ... and looped for ever on an element line without a count.
+      {"no_end_header.ply", ply.substr(0, ply.find("end_header")), "no end_header line"},
+      {"element_without_count.ply",
+       ply.substr(0, ply.find("element face")) + "element face" +
+           ply.substr(ply.find('\n', ply.find("element face"))),
+       "an element without a count"},
       {"unknown_type.ply",
        ply.substr(0, ply.find("property float y")) + "property foatl y" +
            ply.substr(ply.find("property float y") + 16),

@@ -46,32 +46,46 @@ void refuse(const std::string& name, std::uint64_t need, std::size_t have) {
 }
 
 // assimp 5.2.5's PLY reader crashes on a header without end_header or with
-// a property type it does not know (found by assimp_import_fuzz), so both
-// are refused here.
+// a property type it does not know, and loops for ever on an element line
+// without a count (found by assimp_import_fuzz), so the header is held to
+// the format's grammar here: ply, format, element NAME COUNT, property TYPE
+// NAME (or list TYPE TYPE NAME), comment, obj_info, end_header.
 void check_ply(const std::string& bytes, const std::string& name) {
-  const std::size_t end = bytes.find("end_header");
   if (bytes.compare(0, 3, "ply") != 0 && bytes.compare(0, 3, "PLY") != 0) return;
-  if (end == std::string::npos) throw InputError(name, 0, "the PLY header has no end_header line");
-  const std::size_t body = bytes.find('\n', end);
-  const std::size_t have = body == std::string::npos ? 0 : bytes.size() - body - 1;
-  std::istringstream header(bytes.substr(0, end));
-  std::string line;
-  bool binary = false;
+  auto bad = [&](const std::string& what) { throw InputError(name, 0, "the PLY header " + what); };
+  bool binary = false, ended = false;
   std::uint64_t need = 0, count = 0, per_element = 0;
   auto close_element = [&] { need = plus(need, times(count, per_element)); };
-  while (std::getline(header, line)) {
+  std::size_t pos = bytes.find('\n') + 1;  // after "ply"
+  while (pos > 0 && pos < bytes.size() && !ended) {
+    std::size_t eol = bytes.find('\n', pos);
+    if (eol == std::string::npos) eol = bytes.size();
+    const std::string line = bytes.substr(pos, eol - pos);
+    pos = eol + 1;
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
-    if (keyword == "format") {
+    if (keyword == "comment" || keyword == "obj_info") continue;  // free text
+    for (char c : line)
+      if ((static_cast<unsigned char>(c) < 0x20 && c != '\r' && c != '\t') ||
+          static_cast<unsigned char>(c) >= 0x7f)
+        bad("holds binary data");
+    if (keyword == "end_header") {
+      ended = true;
+    } else if (keyword == "format") {
       std::string format;
       words >> format;
+      if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+        bad("names no format PLY has: '" + line + "'");
       binary = format != "ascii";
     } else if (keyword == "element") {
       close_element();
-      std::string element;
-      words >> element;
-      if (!read_count(words, count)) return;
+      std::string element, digits;
+      words >> element >> digits;
+      std::istringstream count_word(digits);
+      if (element.empty() || digits.find_first_not_of("0123456789") != std::string::npos ||
+          !read_count(count_word, count))
+        bad("has an element without a count: '" + line + "'");
       per_element = 0;
     } else if (keyword == "property") {
       std::string type, item;
@@ -79,12 +93,15 @@ void check_ply(const std::string& bytes, const std::string& name) {
       const bool list = type == "list";
       if (list) words >> type >> item;  // the count's type (a list may be empty), the items'
       if (ply_type_size(type) == 0 || (list && ply_type_size(item) == 0))
-        throw InputError(name, 0,
-                         "the PLY header has a property of unknown type: '" + line + "'");
+        bad("has a property of unknown type: '" + line + "'");
       per_element += binary ? ply_type_size(type) : 2;
+    } else if (!keyword.empty()) {
+      bad("has a line PLY does not define: '" + line + "'");
     }
   }
+  if (!ended) bad("has no end_header line");
   close_element();
+  const std::size_t have = pos < bytes.size() ? bytes.size() - pos : 0;
   if (need > have) refuse(name, need, have);
 }
 
