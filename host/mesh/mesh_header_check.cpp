@@ -1,5 +1,6 @@
 #include "mesh/mesh_header_check.h"
 
+#include <cctype>
 #include <cstdint>
 #include <sstream>
 
@@ -51,7 +52,6 @@ void refuse(const std::string& name, std::uint64_t need, std::size_t have) {
 // the format's grammar here: ply, format, element NAME COUNT, property TYPE
 // NAME (or list TYPE TYPE NAME), comment, obj_info, end_header.
 void check_ply(const std::string& bytes, const std::string& name) {
-  if (bytes.compare(0, 3, "ply") != 0 && bytes.compare(0, 3, "PLY") != 0) return;
   auto bad = [&](const std::string& what) { throw InputError(name, 0, "the PLY header " + what); };
   bool binary = false, ended = false;
   std::uint64_t need = 0, count = 0, per_element = 0;
@@ -127,12 +127,21 @@ void check_off(const std::string& bytes, const std::string& name) {
   if (need > bytes.size()) refuse(name, need, bytes.size());
 }
 
+// Whether the bytes start with `magic`, in any case: assimp picks its reader
+// by content too ("plY" is a PLY to it, whatever the file's name).
+bool starts_with_any_case(const std::string& bytes, const char* magic) {
+  for (std::size_t i = 0; magic[i]; ++i)
+    if (i >= bytes.size() || std::tolower(static_cast<unsigned char>(bytes[i])) != magic[i])
+      return false;
+  return true;
+}
+
 }  // namespace
 
 void check_declared_counts(const std::string& bytes, const std::string& name,
                            const std::string& extension) {
-  if (extension == ".ply") check_ply(bytes, name);
-  if (extension == ".off") check_off(bytes, name);
+  if (starts_with_any_case(bytes, "ply")) check_ply(bytes, name);
+  if (extension == ".off" || starts_with_any_case(bytes, "off")) check_off(bytes, name);
 }
 
 }  // namespace smoothrt

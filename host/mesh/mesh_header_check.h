@@ -8,7 +8,8 @@
 
 namespace smoothrt {
 
-// Throws InputError naming `name` when a PLY header's elements (or an OFF
+// Throws InputError naming `name` when a PLY header (recognised by its
+// content, "ply" in any case, as assimp does)'s elements (or an OFF
 // header's vertex and face counts) need more bytes than follow the header:
 // at least the sum of the property sizes per element in binary PLY, two
 // characters per property in ASCII PLY, "0 0 0\n" per OFF vertex and
