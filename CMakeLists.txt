@@ -20,6 +20,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
 find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
+# Mesh formats other than OBJ (Debian libassimp-dev 5.2) and .exr output
+# (Debian libopenexr-dev 3.1), both through their CMake configs.
+find_package(assimp 5 REQUIRED CONFIG)
+find_package(OpenEXR 3 REQUIRED CONFIG)
 
 # The same arithmetic on every backend: never fuse a*b+c, never fast-math.
 # The kernel needs it; the host gets it too so tessellation does not depend
@@ -65,6 +69,7 @@ target_compile_definitions(smoothrt_core PUBLIC SMOOTHRT_VERSION="${PROJECT_VERS
   GLM_FORCE_XYZW_ONLY)
 target_link_libraries(smoothrt_core PUBLIC glm::glm tinyobjloader::tinyobjloader
   nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(smoothrt_core PRIVATE assimp::assimp OpenEXR::OpenEXR)
 
 # Third-party single-header implementations live in their own target so our
 # warning flags do not apply to them.
@@ -140,7 +145,9 @@ if(NOT SMOOTHRT_VULKAN)
 endif()
 add_executable(smoothrt_tests ${SMOOTHRT_TEST_SOURCES})
 target_compile_options(smoothrt_tests PRIVATE ${SMOOTHRT_WARNINGS})
-target_link_libraries(smoothrt_tests PRIVATE smoothrt_core GTest::gtest GTest::gtest_main)
+# OpenEXR: the tests read the .exr files back with the library itself.
+target_link_libraries(smoothrt_tests PRIVATE smoothrt_core GTest::gtest GTest::gtest_main
+  OpenEXR::OpenEXR)
 if(SMOOTHRT_VULKAN)
   target_link_libraries(smoothrt_tests PRIVATE smoothrt_vulkan)
 endif()
@@ -148,11 +155,16 @@ target_compile_definitions(smoothrt_tests PRIVATE
   SMOOTHRT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   SMOOTHRT_BINARY="$<TARGET_FILE:smoothrt>")
 add_dependencies(smoothrt_tests smoothrt)
-# The fuzz targets replayed over their corpus: fuzz_replay.obj, fuzz_replay.scene.
+# LeakSanitizer (the sanitizer build) is told of the leaks inside Debian's
+# uninstrumented libraries that the tests meet (tests/fuzz/lsan.supp);
+# without LeakSanitizer the variable does nothing.
+set(SMOOTHRT_LSAN_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/lsan.supp")
+# The fuzz targets replayed over their corpus: fuzz_replay.obj, fuzz_replay.scene,
+# fuzz_replay.assimp.
 add_subdirectory(tests/fuzz)
 include(GoogleTest)
 gtest_discover_tests(smoothrt_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-  DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "${SMOOTHRT_LSAN_ENV}")
 
 # Conformance on whatever Vulkan device the machine has (lavapipe in CI): the
 # whole suite, once plainly, once under the validation layer (which must
