@@ -27,11 +27,10 @@ namespace smoothrt {
 namespace {
 
 // ---------------------------------------------------------------------------
-// THRESHOLDS: the lead tightens kMaxBlotchFraction to the issue's target,
-// 0.0005 (0.05 % of the lit-facing pixels), once the shadow-ray fix is in.
-// Today's kernel (Hanika's lift only) measures up to 1.4 % here (the pyramid,
-// light from the side), so the bar sits just above that meanwhile.
-constexpr double kMaxBlotchFraction = 0.02;  // TODO(lead, issue 14): 0.0005 after the fix
+// THRESHOLDS: the issue's targets. Hanika's lift alone measured up to 1.4 %
+// (the pyramid, light from the side); with the shadow-ray skip of
+// scene_builder.cpp every model and light here measures 0.
+constexpr double kMaxBlotchFraction = 0.0005;
 constexpr double kMinRealShadowsKept = 0.90;
 // ---------------------------------------------------------------------------
 

@@ -88,10 +88,11 @@ struct TriGeom {
   uint object;    // offset 44: index of the scene object (the floor: the object count)
 };                // total 48 bytes
 
-// Shading data, touched only once per hit: the three vertex normals.
+// Shading data, touched only once per hit: the three vertex normals and how
+// far the hit's shadow rays skip the surface's own wrinkles.
 struct TriShade {
-  vec3 n0;    // offset  0
-  float pad0; // offset 12
+  vec3 n0;           // offset  0
+  float shadow_skip; // offset 12: how far shadow rays ignore occluders (scene_builder.cpp)
   vec3 n1;    // offset 16
   float pad1; // offset 28
   vec3 n2;    // offset 32

@@ -38,7 +38,7 @@ struct WorldTriangles {
   Aabb object_bounds;  // of the objects only, not the floor
 
   void add(const glm::vec3 p[3], const glm::vec3 n[3], std::uint32_t prim_id,
-           std::uint32_t material, std::uint32_t object) {
+           std::uint32_t material, std::uint32_t object, float skip = 0.0f) {
     gpu::TriGeom g{};
     g.v0 = p[0];
     g.v1 = p[1];
@@ -51,9 +51,37 @@ struct WorldTriangles {
     s.n0 = n[0];
     s.n1 = n[1];
     s.n2 = n[2];
+    s.shadow_skip = skip;
     shade.push_back(s);
   }
 };
+
+// Issue 14: how far a shadow ray from this triangle ignores what is in its
+// way. The interpolated shading normals hide the wrinkles of the smooth patch
+// the triangle comes from, and a shadow ray the shading calls lit can be
+// blocked by them a short way off. How wrinkled the surface is here shows in
+// how far the vertex normals lean from the triangle's own normal (the sine of
+// the largest lean); times the triangle's longest edge that is the height the
+// normals claim over the triangle, and kShadowSkipScale of it covers the
+// wrinkles of every model in tests/self_shadow_test.cpp. A triangle whose
+// normals are its own (flat shading, the floor) skips nothing.
+constexpr double kShadowSkipScale = 4.0;
+
+float shadow_skip(const glm::vec3 p[3], const glm::vec3 n[3]) {
+  const glm::dvec3 a(p[0]), b(p[1]), c(p[2]);
+  const glm::dvec3 cross = glm::cross(b - a, c - a);
+  const double area2 = glm::length(cross);
+  if (!(area2 > 0.0)) return 0.0f;
+  const glm::dvec3 ng = cross / area2;
+  double lean = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const double len = glm::length(glm::dvec3(n[i]));
+    if (len > 0.0) lean = std::max(lean, glm::length(glm::cross(glm::dvec3(n[i]) / len, ng)));
+  }
+  const double edge = std::sqrt(
+      std::max({glm::dot(b - a, b - a), glm::dot(c - b, c - b), glm::dot(a - c, a - c)}));
+  return static_cast<float>(kShadowSkipScale * edge * lean);
+}
 
 void add_object(WorldTriangles& world, const TriMesh& mesh, const glm::mat4& transform,
                 std::uint32_t material, std::uint32_t object) {
@@ -75,7 +103,7 @@ void add_object(WorldTriangles& world, const TriMesh& mesh, const glm::mat4& tra
       n[c] = orient(mesh.normals[ni[c]]);
       world.object_bounds.grow(p[c]);
     }
-    world.add(p, n, static_cast<std::uint32_t>(t), material, object);
+    world.add(p, n, static_cast<std::uint32_t>(t), material, object, shadow_skip(p, n));
   }
 }
 

@@ -171,7 +171,13 @@ void next_light(KCTX_DECL INOUT(PixelState) st) {
     return;
   }
   st.light_radiance = ls.radiance;
-  start_walk(st, st.surface.shadow_origin, ls.to_light, ls.distance, kPhaseShadow);
+  // The shadow ray starts `shadow_skip` along the light: occluders nearer
+  // than that are the surface's own wrinkles (issue 14; the host's bound in
+  // scene_builder.cpp), not the shadows the smooth shading should show.
+  float skip = TRI_SHADE(st.surface.tri).shadow_skip;
+  precise vec3 origin = st.surface.shadow_origin + ls.to_light * skip;
+  float t_max = ls.distance >= kFar ? kFar : k_max(0.0f, ls.distance - skip);
+  start_walk(st, origin, ls.to_light, t_max, kPhaseShadow);
 }
 
 // Runs the pixel on until it is done or `budget` is spent (overrunning by
