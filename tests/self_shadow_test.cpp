@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <vector>
 
 #include "cpu_ref/cpu_backend.h"
 #include "reference_occlusion.h"
@@ -45,7 +46,8 @@ struct ShadowFigures {
 };
 
 // `light_travel`: the way the light travels, in the camera's axes (right, up, forward).
-ShadowFigures measure(const std::string& mesh_file, const glm::dvec3& light_travel) {
+ShadowFigures measure(const std::string& mesh_file, const glm::dvec3& light_travel,
+                      std::uint32_t level) {
   SceneDesc desc = default_scene_for_mesh(mesh_file);
   desc.image = {kWidth, kHeight, 1};
   desc.ambient = glm::vec3(0.0f);
@@ -53,7 +55,7 @@ ShadowFigures measure(const std::string& mesh_file, const glm::dvec3& light_trav
   desc.materials[0].diffuse = glm::vec3(1.0f);
   desc.materials[0].specular = glm::vec3(0.0f);
   SceneOverrides overrides;
-  overrides.level = kRenderLevel;
+  overrides.level = level;
   // The light is placed against the auto-framed camera: build once to know it.
   SceneStats stats;
   PackedScene scene = build_scene(desc, overrides, stats);
@@ -101,23 +103,21 @@ ShadowFigures measure(const std::string& mesh_file, const glm::dvec3& light_trav
   return out;
 }
 
-TEST(SelfShadow, LitFacingPixelsAreShadowedOnlyByRealOccluders) {
-  // The demo and hard-case bunnies, the mixed bunny and the closed OpenSubdiv
-  // shapes; the light from in front (above the camera's left shoulder) and
-  // from the side (grazing the silhouette's right half).
-  const char* models[] = {"catmark_pawn_creased.obj", "bunny_1k_quad.obj", "bunny_hybrid.obj",
-                          "catmark_pawn.obj",         "catmark_torus.obj", "catmark_cube.obj",
-                          "catmark_pyramid.obj",      "catmark_smoothtris0.obj"};
-  struct Light {
-    const char* name;
-    glm::dvec3 travel;
-  };
-  const Light lights[] = {{"front", {0.35, -0.5, 1.0}}, {"side", {-1.0, -0.35, 0.25}}};
-  std::printf("%-26s %-6s %10s %9s %8s %10s\n", "model", "light", "lit-facing", "blotches",
-              "blotch%", "real kept");
+struct Light {
+  const char* name;
+  glm::dvec3 travel;
+};
+// From in front (above the camera's left shoulder) and from the side (grazing
+// the silhouette's right half).
+constexpr Light kLights[] = {{"front", {0.35, -0.5, 1.0}}, {"side", {-1.0, -0.35, 0.25}}};
+
+// Measures, prints and checks every model under both lights at `level`.
+void check_models(const std::vector<const char*>& models, std::uint32_t level) {
+  std::printf("level %u\n%-26s %-6s %10s %9s %8s %10s\n", level, "model", "light", "lit-facing",
+              "blotches", "blotch%", "real kept");
   for (const char* model : models)
-    for (const Light& light : lights) {
-      const ShadowFigures s = measure(test::mesh_path(model), light.travel);
+    for (const Light& light : kLights) {
+      const ShadowFigures s = measure(test::mesh_path(model), light.travel, level);
       ASSERT_GT(s.lit_facing, 500u) << model << " " << light.name;
       const double blotch = double(s.blotches) / double(s.lit_facing);
       const double kept = s.real ? double(s.real_kept) / double(s.real) : 1.0;
@@ -128,6 +128,21 @@ TEST(SelfShadow, LitFacingPixelsAreShadowedOnlyByRealOccluders) {
         EXPECT_GE(kept, kMinRealShadowsKept) << model << ", light from the " << light.name;
       }
     }
+}
+
+TEST(SelfShadow, LitFacingPixelsAreShadowedOnlyByRealOccluders) {
+  // The demo and hard-case bunnies, the mixed bunny and the closed OpenSubdiv shapes.
+  check_models({"catmark_pawn_creased.obj", "bunny_1k_quad.obj", "bunny_hybrid.obj",
+                "catmark_pawn.obj", "catmark_torus.obj", "catmark_cube.obj",
+                "catmark_pyramid.obj", "catmark_smoothtris0.obj"},
+               kRenderLevel);
+}
+
+// The wrinkles belong to the patch: a finer level halves the triangles but
+// not the wrinkles. A skip sized by the triangle alone let the 1k-quad bunny's
+// blotches back at level 16 (0.03 % front, 0.14 % side).
+TEST(SelfShadow, AFinerTessellationKeepsTheBlotchesAway) {
+  check_models({"bunny_1k_quad.obj", "catmark_pyramid.obj"}, 2 * kRenderLevel);
 }
 
 }  // namespace

@@ -61,13 +61,15 @@ struct WorldTriangles {
 // the triangle comes from, and a shadow ray the shading calls lit can be
 // blocked by them a short way off. How wrinkled the surface is here shows in
 // how far the vertex normals lean from the triangle's own normal (the sine of
-// the largest lean); times the triangle's longest edge that is the height the
-// normals claim over the triangle, and kShadowSkipScale of it covers the
-// wrinkles of every model in tests/self_shadow_test.cpp. A triangle whose
-// normals are its own (flat shading, the floor) skips nothing.
-constexpr double kShadowSkipScale = 4.0;
+// the largest lean); times the size of the patch (the triangle's longest edge
+// times the tessellation level: the wrinkles belong to the patch, and do not
+// shrink as a finer level shrinks the triangles) that is the height the
+// normals claim over the patch, and kShadowSkipScale of it covers the wrinkles
+// of every model in tests/self_shadow_test.cpp. A triangle whose normals are
+// its own (flat shading, the floor) skips nothing.
+constexpr double kShadowSkipScale = 0.5;
 
-float shadow_skip(const glm::vec3 p[3], const glm::vec3 n[3]) {
+float shadow_skip(const glm::vec3 p[3], const glm::vec3 n[3], std::uint32_t level) {
   const glm::dvec3 a(p[0]), b(p[1]), c(p[2]);
   const glm::dvec3 cross = glm::cross(b - a, c - a);
   const double area2 = glm::length(cross);
@@ -80,11 +82,12 @@ float shadow_skip(const glm::vec3 p[3], const glm::vec3 n[3]) {
   }
   const double edge = std::sqrt(
       std::max({glm::dot(b - a, b - a), glm::dot(c - b, c - b), glm::dot(a - c, a - c)}));
-  return static_cast<float>(kShadowSkipScale * edge * lean);
+  const double patch_scale = kShadowSkipScale * double(std::max<std::uint32_t>(level, 1u));
+  return static_cast<float>(patch_scale * edge * lean);
 }
 
 void add_object(WorldTriangles& world, const TriMesh& mesh, const glm::mat4& transform,
-                std::uint32_t material, std::uint32_t object) {
+                std::uint32_t material, std::uint32_t object, std::uint32_t level) {
   const bool identity = transform == glm::mat4(1.0f);
   // In double: a scale of 1e-30 (bringing a huge mesh into range) has a
   // determinant of 1e-90 and would turn every normal into NaN in float.
@@ -103,7 +106,7 @@ void add_object(WorldTriangles& world, const TriMesh& mesh, const glm::mat4& tra
       n[c] = orient(mesh.normals[ni[c]]);
       world.object_bounds.grow(p[c]);
     }
-    world.add(p, n, static_cast<std::uint32_t>(t), material, object, shadow_skip(p, n));
+    world.add(p, n, static_cast<std::uint32_t>(t), material, object, shadow_skip(p, n, level));
   }
 }
 
@@ -278,7 +281,7 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
     stats.smooth_ms += surface.timings.smooth_ms;
     stats.tessellate_ms += surface.timings.tessellate_ms;
     add_object(world, surface.mesh, object.transform, object.material,
-               static_cast<std::uint32_t>(i));
+               static_cast<std::uint32_t>(i), options.level);
     if (options.keep_surface)
       add_overlay_lines(stats.overlay_lines, surface, overrides.overlay, options.level,
                         object.transform);
