@@ -7,7 +7,8 @@
 #   scripts/gallery.sh [path/to/smoothrt]        default: build/smoothrt
 #
 # Environment: BACKEND (default cpu), WIDTH (480), HEIGHT (360), SPP (4),
-# THREADS (default: all cores). Needs ImageMagick's `convert`; installs the
+# THREADS (default: all cores), BEFORE_SMOOTHRT (a smoothrt built before the
+# self-shadow fix, e.g. from 82f1917: adds the blotches before/after pair). Needs ImageMagick's `convert`; installs the
 # Debian package `imagemagick` when it is missing.
 set -euo pipefail
 
@@ -139,6 +140,26 @@ pair normals "**\`--normals geometric\`**: the smoothed cube shaded with the pap
 interpolated normals (left) and with each patch's true normal (right), which shows the seams \
 where neighbouring patches meet at up to 6.3° (METHOD.md)." \
   cube_sphere.json -- cube_sphere.json --normals geometric
+
+# Before/after of the self-shadow fix (issue 14): the same scene by a binary
+# from before it (left) and this one (right).
+if [ -n "${BEFORE_SMOOTHRT:-}" ]; then
+  after=$smoothrt
+  smoothrt=$BEFORE_SMOOTHRT render blotches.left blotch_side.json
+  smoothrt=$after render blotches.right blotch_side.json
+  convert "$work/blotches.left.png" "$work/blotches.right.png" +append -strip \
+    -define png:compression-level=9 "$images/blotches.png"
+  {
+    echo "![blotches](images/blotches.png)"
+    echo "**Self-shadow blotches, before and after the fix**: the 1k-quad bunny lit from the \
+side, by smoothrt before the shadow-ray skip (left: dark blotches where shadow rays hit the \
+surface's own wrinkles) and with it (right: most are gone; the measure of \
+tests/self_shadow_test.cpp, pixels facing the light with n·l > 0.3, is 0 on this model lit from \
+the front and from the side; spots remain where the light grazes). Left: $(summary blotches.left); right: $(summary blotches.right)."
+    echo
+  } >> "$work/gallery.md"
+  echo "gallery: docs/images/blotches.png"
+fi
 
 mv "$work/gallery.md" "$gallery"
 echo "gallery: docs/gallery.md ($(du -ch "$images"/*.png | tail -1 | cut -f1) of images)"
