@@ -58,23 +58,30 @@ SurfacePoint surface_point(KCTX_DECL IN(vec3) dir, IN(Hit) h) {
   // triangle's plane to within a few ulps of its own coordinates.
   precise vec3 p = g.v0 + e1 * h.u + e2 * h.v;
   sp.position = p;
-  vec3 ng = k_normalize(k_cross(e1, e2));
   precise vec3 interpolated = s.n0 * b0 + s.n1 * h.u + s.n2 * h.v;
   vec3 ns = k_normalize(interpolated);
   // Each normal faces the ray on its own: the winding (geometric side) of a
   // face can disagree with its vertex normals (faces wound against their
   // neighbours, a mirroring transform), and the terminator lift must follow
   // the normals, or it pushes the point into the surface.
-  float side = k_dot(ng, dir) > 0.0f ? -1.0f : 1.0f;
   float shading_side = k_dot(ns, dir) > 0.0f ? -1.0f : 1.0f;
-  ng = ng * side;
-  sp.geometric_normal = ng;
   sp.shading_normal = ns * shading_side;
-  vec3 lift = terminator_lift(p, g, s.n0 * shading_side, s.n1 * shading_side,
-                              s.n2 * shading_side, b0, h.u, h.v);
-  precise vec3 lifted = p - lift;
-  precise vec3 error = triangle_error(g) + k_abs3(lift) * kSpawnUlps;
-  sp.shadow_origin = spawn_point(lifted, ng, error);
+  sp.geometric_normal = vec3(0.0f);
+  sp.shadow_origin = p;
+  // The geometric normal and where rays leave the surface matter only to
+  // shading: a primary-ray (AOV) render skips them, a root and three
+  // divisions a hit (a specialization constant folds this away in GLSL).
+  if (FRAME_MODE == kModeColor) {
+    vec3 ng = k_normalize(k_cross(e1, e2));
+    float side = k_dot(ng, dir) > 0.0f ? -1.0f : 1.0f;
+    ng = ng * side;
+    sp.geometric_normal = ng;
+    vec3 lift = terminator_lift(p, g, s.n0 * shading_side, s.n1 * shading_side,
+                                s.n2 * shading_side, b0, h.u, h.v);
+    precise vec3 lifted = p - lift;
+    precise vec3 error = triangle_error(g) + k_abs3(lift) * kSpawnUlps;
+    sp.shadow_origin = spawn_point(lifted, ng, error);
+  }
   sp.material = g.material;
   sp.prim_id = g.prim_id;
   sp.object = g.object;
