@@ -66,9 +66,9 @@ inline void prefetch_children(const KernelContext& ctx, const WideNode& node, st
     const std::uint32_t child = node.child[(order >> (2 * p)) & 3u];
     const char* at;
     std::uint32_t bytes;
-    if (child & kChildLeaf) {
-      at = reinterpret_cast<const char*>(ctx.tri_geom + (child & kLeafFirstMask));
-      bytes = (((child >> kLeafCountShift) & 3u) + 1u) * sizeof(TriGeom);
+    if (is_leaf_child(child)) {
+      at = reinterpret_cast<const char*>(ctx.tri_geom + leaf_first(child));
+      bytes = leaf_count(child) * std::uint32_t(sizeof(TriGeom));
     } else {
       at = reinterpret_cast<const char*>(ctx.nodes + child);
       bytes = sizeof(WideNode);

@@ -113,11 +113,9 @@ Aabb child_box(const gpu::WideNode& n, std::uint32_t slot) {
               glm::vec3(n.hi_x[slot], n.hi_y[slot], n.hi_z[slot]));
 }
 
-bool is_leaf(std::uint32_t child) { return (child & gpu::kChildLeaf) != 0; }
-std::uint32_t leaf_first(std::uint32_t child) { return child & gpu::kLeafFirstMask; }
-std::uint32_t leaf_count(std::uint32_t child) {
-  return ((child >> gpu::kLeafCountShift) & 3u) + 1u;
-}
+using gpu::is_leaf_child;
+using gpu::leaf_count;
+using gpu::leaf_first;
 
 FlatBvh flatten(const BvhTree& tree, std::uint32_t width = gpu::kBvhWidth) {
   return flatten_wide(collapse_bvh(tree, width));
@@ -150,7 +148,7 @@ void expect_valid_flat(const FlatBvh& flat, std::uint32_t width = gpu::kBvhWidth
     }
     for (std::uint32_t s = 0; s < node.child_count; ++s) {
       const std::uint32_t c = node.child[s];
-      if (is_leaf(c)) {
+      if (is_leaf_child(c)) {
         EXPECT_EQ(leaf_first(c), next_prim) << "node " << i << " slot " << s;
         EXPECT_LE(leaf_count(c), gpu::kMaxLeafSize);
         next_prim += leaf_count(c);
@@ -250,7 +248,7 @@ void trace_wide(const FlatBvh& flat, std::uint32_t i, const std::vector<Tri>& re
   for (std::uint32_t s = 0; s < node.child_count; ++s) {
     if (!slab_hit(r, child_box(node, s), hit.t)) continue;
     const std::uint32_t c = node.child[s];
-    if (!is_leaf(c)) {
+    if (!is_leaf_child(c)) {
       trace_wide(flat, c, reordered, r, hit);
       continue;
     }

@@ -145,7 +145,7 @@ FlatBvh flatten_wide(const WideTree& tree) {
         throw InputError("scene has more than " + std::to_string(gpu::kLeafFirstMask) +
                          " triangles, more than a BVH leaf can address");
       }
-      out.child[s] = gpu::kChildLeaf | (child.count - 1) << gpu::kLeafCountShift | first;
+      out.child[s] = gpu::leaf_child(first, child.count);
       flat.prim_order.insert(flat.prim_order.end(), tree.prim_order.begin() + child.first,
                              tree.prim_order.begin() + child.first + child.count);
     }

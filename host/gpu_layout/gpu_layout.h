@@ -19,8 +19,10 @@ using glm::vec2;
 using glm::vec3;
 using glm::vec4;
 #define SMOOTHRT_CONST inline constexpr
+#define SMOOTHRT_FN inline constexpr
 #else
 #define SMOOTHRT_CONST const
+#define SMOOTHRT_FN
 #endif
 
 // Workgroup shape of trace.comp; the host's dispatch arithmetic uses the same numbers.
@@ -35,6 +37,14 @@ SMOOTHRT_CONST uint kMaxLeafSize = 4u;     // triangles per leaf, at most
 SMOOTHRT_CONST uint kChildLeaf = 0x80000000u;
 SMOOTHRT_CONST uint kLeafCountShift = 29u;
 SMOOTHRT_CONST uint kLeafFirstMask = 0x1FFFFFFFu;  // 2^29 triangles
+// The one encoding and decoding of a leaf child word, for the builder, the
+// walk (both languages) and the tests.
+SMOOTHRT_FN uint leaf_child(uint first, uint count) {
+  return kChildLeaf | ((count - 1u) << kLeafCountShift) | first;
+}
+SMOOTHRT_FN bool is_leaf_child(uint child) { return (child & kChildLeaf) != 0u; }
+SMOOTHRT_FN uint leaf_count(uint child) { return ((child >> kLeafCountShift) & 3u) + 1u; }
+SMOOTHRT_FN uint leaf_first(uint child) { return child & kLeafFirstMask; }
 // WideNode::up: parent << kUpParentShift | slot in the parent's child[];
 // the root's is kNoParent.
 SMOOTHRT_CONST uint kUpParentShift = 2u;
@@ -265,4 +275,5 @@ static_assert(sizeof(PixelState) == 256 && offsetof(PixelState, surface) == 48 &
 #endif
 
 #undef SMOOTHRT_CONST
+#undef SMOOTHRT_FN
 #endif  // SMOOTHRT_GPU_LAYOUT_H

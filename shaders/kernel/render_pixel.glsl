@@ -193,7 +193,7 @@ void advance_pixel(KCTX_DECL INOUT(PixelState) st, int budget_in) {
     }
     if (st.phase == kPhaseClosest || st.phase == kPhaseShadow) {
       walk_bvh(KCTX st.walk, st.phase == kPhaseShadow, budget);
-      if (!walk_over(KCTX st.walk)) {
+      if (!walk_over(st.walk)) {
         if (budget > 0) {
           st.phase = kPhaseCut;
         }

@@ -232,15 +232,15 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget) {
       todo = todo & ~(1u << position);
       uint slot = (order >> (2u * position)) & 3u;
       uint child = node.child[slot];
-      if ((child & kChildLeaf) != 0u) {
+      if (is_leaf_child(child)) {
         leaf = child;
         at = node_index | ((slot + 1u) << kWalkResumeShift);
         break;
       }
       at = child;
     }
-    uint count = leaf == 0u ? 0u : ((leaf >> kLeafCountShift) & 3u) + 1u;
-    uint first = leaf & kLeafFirstMask;
+    uint count = leaf == 0u ? 0u : leaf_count(leaf);
+    uint first = leaf_first(leaf);
     budget = budget - int(count);
     for (uint k = 0u; k < count; ++k) {
       if (intersect_triangle(r, TRI_GEOM(first + k), first + k, hit) && any_hit) {
@@ -256,9 +256,9 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget) {
   w.hit_v = hit.v;
 }
 
-bool walk_over(KCTX_DECL IN(WalkState) w) {
-  return w.next_node == kWalkDone || FRAME.node_count == 0u;
-}
+// Whether the walk has ended (walk_bvh sets kWalkDone at once for a scene
+// without nodes).
+bool walk_over(IN(WalkState) w) { return w.next_node == kWalkDone; }
 
 // A whole walk at once, for tests and tools that trace single rays.
 Hit trace_ray(KCTX_DECL IN(Ray) r, float t_max, bool any_hit) {
