@@ -54,7 +54,7 @@ endif()
 
 # --- core library: everything before "trace", plus the CPU reference -------
 file(GLOB SMOOTHRT_CORE_SOURCES CONFIGURE_DEPENDS
-  host/mesh/*.cpp host/smooth/*.cpp host/tessellate/*.cpp host/bvh/*.cpp
+  host/mesh/*.cpp host/smooth/*.cpp host/tessellate/*.cpp host/bvh/*.cpp host/patch/*.cpp
   host/scene/*.cpp host/image/*.cpp host/render/*.cpp host/util/*.cpp cpu_ref/*.cpp)
 # The demo scene's mesh is compiled into the program (`smoothrt render` with
 # no input needs no files).

@@ -46,10 +46,7 @@ TraceResult CpuBackend::trace(const PackedScene& scene, const TraceOptions& opti
   result.height = frame.height;
   resize_on_huge_pages(result.pixels, std::size_t(frame.width) * frame.height);
 
-  const kernel::KernelContext ctx{scene.nodes.data(),     scene.tri_geom.data(),
-                                  scene.tri_shade.data(), scene.materials.data(),
-                                  scene.lights.data(),    scene.samples.data(),
-                                  frame};
+  const kernel::KernelContext ctx = kernel::kernel_context(scene);
   const std::uint32_t tile = options.tile_size > 0 ? options.tile_size : 32;
   const std::uint32_t tiles_x = (frame.width + tile - 1) / tile;
   const std::uint32_t tiles_y = (frame.height + tile - 1) / tile;

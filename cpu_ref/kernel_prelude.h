@@ -11,6 +11,7 @@
 #include <immintrin.h>
 
 #include "gpu_layout/gpu_layout.h"
+#include "render/packed_scene.h"
 
 namespace smoothrt::kernel {
 
@@ -50,11 +51,20 @@ struct KernelContext {
   const WideNode* nodes;
   const TriGeom* tri_geom;
   const TriShade* tri_shade;
+  const PatchGeom* patches;
+  const SubPatch* sub_patches;
   const Material* materials;
   const Light* lights;
   const vec2* samples;
   FrameParams frame;
 };
+
+// The kernel's view of a packed scene, read in place.
+inline KernelContext kernel_context(const PackedScene& s) {
+  return KernelContext{s.nodes.data(),     s.tri_geom.data(), s.tri_shade.data(),
+                       s.patches.data(),   s.sub_patches.data(), s.materials.data(),
+                       s.lights.data(),    s.samples.data(),  s.frame};
+}
 
 // Asks for the nodes and leaf triangles of the children in `todo` (positions
 // of `order`, as in traverse.glsl) to be read into the cache: a hint, with
@@ -66,7 +76,10 @@ inline void prefetch_children(const KernelContext& ctx, const WideNode& node, st
     const std::uint32_t child = node.child[(order >> (2 * p)) & 3u];
     const char* at;
     std::uint32_t bytes;
-    if (is_leaf_child(child)) {
+    if (is_sub_patch_leaf(child)) {
+      at = reinterpret_cast<const char*>(ctx.sub_patches + leaf_first(child));
+      bytes = leaf_count(child) * std::uint32_t(sizeof(SubPatch));
+    } else if (is_leaf_child(child)) {
       at = reinterpret_cast<const char*>(ctx.tri_geom + leaf_first(child));
       bytes = leaf_count(child) * std::uint32_t(sizeof(TriGeom));
     } else {
@@ -88,6 +101,10 @@ inline void prefetch_children(const KernelContext& ctx, const WideNode& node, st
 #define NODE(i) ctx.nodes[i]
 #define TRI_GEOM(i) ctx.tri_geom[i]
 #define TRI_SHADE(i) ctx.tri_shade[i]
+#define SUB_PATCH(i) ctx.sub_patches[i]
+#define PATCH_HEADER(i) ctx.patches[i].header
+#define PATCH_POINTS(i) ctx.patches[i].points
+#define PATCH_NORMALS(i) ctx.patches[i].normals
 #define MATERIAL(i) ctx.materials[i]
 #define LIGHT(i) ctx.lights[i]
 #define SAMPLE(i) ctx.samples[i]
@@ -122,6 +139,10 @@ namespace {
 #undef NODE
 #undef TRI_GEOM
 #undef TRI_SHADE
+#undef SUB_PATCH
+#undef PATCH_HEADER
+#undef PATCH_POINTS
+#undef PATCH_NORMALS
 #undef MATERIAL
 #undef LIGHT
 #undef SAMPLE

@@ -27,6 +27,8 @@ layout(std430, set = 0, binding = kBindingFrame) readonly buffer FrameBlock {
 layout(set = 0, binding = kBindingNodes) uniform usamplerBuffer node_texels[kMaxChunks];
 layout(set = 0, binding = kBindingTriGeom) uniform usamplerBuffer tri_geom_texels[kMaxChunks];
 layout(set = 0, binding = kBindingTriShade) uniform usamplerBuffer tri_shade_texels[kMaxChunks];
+layout(set = 0, binding = kBindingPatches) uniform usamplerBuffer patch_texels[kMaxChunks];
+layout(set = 0, binding = kBindingSubPatches) uniform usamplerBuffer sub_patch_texels[kMaxChunks];
 layout(std430, set = 0, binding = kBindingMaterials) readonly buffer MaterialBlock {
   Material materials[];
 };
@@ -71,6 +73,8 @@ layout(push_constant) uniform TileBlock {
 SMOOTHRT_CHUNKED_FETCH(fetch_node, node_texels, kNodeTexels)
 SMOOTHRT_CHUNKED_FETCH(fetch_tri_geom, tri_geom_texels, kTriGeomTexels)
 SMOOTHRT_CHUNKED_FETCH(fetch_tri_shade, tri_shade_texels, kTriShadeTexels)
+SMOOTHRT_CHUNKED_FETCH(fetch_patch_texel, patch_texels, 1u)
+SMOOTHRT_CHUNKED_FETCH(fetch_sub_patch, sub_patch_texels, kSubPatchTexels)
 #undef SMOOTHRT_CHUNKED_FETCH
 
 // The structs of gpu_layout.h rebuilt from their texels, bit for bit.
@@ -105,6 +109,41 @@ TriShade read_tri_shade(uint i) {
                   uintBitsToFloat(b.w), uintBitsToFloat(c.xyz), uintBitsToFloat(c.w));
 }
 
+SubPatch read_sub_patch(uint i) {
+  uvec4 a = fetch_sub_patch(i, 0u);
+  uvec4 b = fetch_sub_patch(i, 1u);
+  uvec4 c = fetch_sub_patch(i, 2u);
+  uvec4 d = fetch_sub_patch(i, 3u);
+  return SubPatch(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b.xyz), uintBitsToFloat(b.w),
+                  uintBitsToFloat(c.xyz), uintBitsToFloat(c.w), uintBitsToFloat(d.xyz),
+                  uintBitsToFloat(d.w));
+}
+// Texel k of patch p's PatchGeom: the header is texels 0-1, the points 2-17,
+// the normals 18-23.
+vec4 patch_texel(uint p, uint k) {
+  return uintBitsToFloat(fetch_patch_texel(p * kPatchTexels + k, 0u));
+}
+PatchHeader read_patch_header(uint p) {
+  uvec4 a = fetch_patch_texel(p * kPatchTexels, 0u);
+  uvec4 b = fetch_patch_texel(p * kPatchTexels + 1u, 0u);
+  return PatchHeader(a.x, a.y, a.z, a.w, uintBitsToFloat(b.x), uintBitsToFloat(b.y),
+                     uintBitsToFloat(b.z), b.w);
+}
+PatchPoints read_patch_points(uint p) {
+  PatchPoints q;
+  for (uint k = 0u; k < 16u; ++k) {
+    q.p[k] = patch_texel(p, 2u + k);
+  }
+  return q;
+}
+PatchNormals read_patch_normals(uint p) {
+  PatchNormals n;
+  for (uint k = 0u; k < 6u; ++k) {
+    n.n[k] = patch_texel(p, 18u + k);
+  }
+  return n;
+}
+
 // The kernel's vocabulary (cpu_ref/kernel_prelude.h is the C++ twin). GLSL
 // has `precise` itself; the kernel context is the global bindings above.
 #define IN(T) in T
@@ -117,6 +156,10 @@ TriShade read_tri_shade(uint i) {
 #define NODE(i) read_node(i)
 #define TRI_GEOM(i) read_tri_geom(i)
 #define TRI_SHADE(i) read_tri_shade(i)
+#define SUB_PATCH(i) read_sub_patch(i)
+#define PATCH_HEADER(i) read_patch_header(i)
+#define PATCH_POINTS(i) read_patch_points(i)
+#define PATCH_NORMALS(i) read_patch_normals(i)
 #define MATERIAL(i) materials[i]
 #define LIGHT(i) lights[i]
 #define SAMPLE(i) sample_offsets[i]

@@ -37,8 +37,7 @@ PackedScene scene_of(const std::vector<Tri>& tris) {
 }
 
 kernel::KernelContext context_of(const PackedScene& s) {
-  return {s.nodes.data(), s.tri_geom.data(), s.tri_shade.data(), s.materials.data(),
-          s.lights.data(), s.samples.data(), s.frame};
+  return kernel::kernel_context(s);
 }
 
 kernel::Hit closest(const PackedScene& s, glm::vec3 origin, glm::vec3 dir) {
@@ -47,13 +46,13 @@ kernel::Hit closest(const PackedScene& s, glm::vec3 origin, glm::vec3 dir) {
 }
 
 std::uint32_t hit_prim(const PackedScene& s, const kernel::Hit& h) {
-  return h.tri == gpu::kNoPrim ? gpu::kNoPrim : s.tri_geom[h.tri].prim_id;
+  return h.prim == gpu::kNoPrim ? gpu::kNoPrim : s.tri_geom[h.prim].prim_id;
 }
 
 TEST(Kernel, RayAtAUnitTriangleHitsAtTheHandComputedDistance) {
   const PackedScene s = scene_of({Tri{glm::vec3(0, 0, 0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)}});
   const kernel::Hit h = closest(s, {0.25f, 0.25f, 2.0f}, {0, 0, -1});
-  ASSERT_NE(h.tri, gpu::kNoPrim);
+  ASSERT_NE(h.prim, gpu::kNoPrim);
   EXPECT_FLOAT_EQ(h.t, 2.0f);
   EXPECT_FLOAT_EQ(h.u, 0.25f);
   EXPECT_FLOAT_EQ(h.v, 0.25f);
@@ -61,8 +60,8 @@ TEST(Kernel, RayAtAUnitTriangleHitsAtTheHandComputedDistance) {
   const kernel::Hit slant = closest(s, {0.25f, 0.25f, 2.0f}, {0.25f, 0.0f, -2.0f});
   EXPECT_NEAR(slant.t, std::sqrt(0.0625f + 4.0f), 1e-6f);
   EXPECT_NEAR(slant.u, 0.5f, 1e-6f);
-  EXPECT_EQ(closest(s, {0.75f, 0.75f, 2.0f}, {0, 0, -1}).tri, gpu::kNoPrim);  // beyond the hypotenuse
-  EXPECT_EQ(closest(s, {0.25f, 0.25f, 2.0f}, {0, 0, 1}).tri, gpu::kNoPrim);   // pointing away
+  EXPECT_EQ(closest(s, {0.75f, 0.75f, 2.0f}, {0, 0, -1}).prim, gpu::kNoPrim);  // beyond the hypotenuse
+  EXPECT_EQ(closest(s, {0.25f, 0.25f, 2.0f}, {0, 0, 1}).prim, gpu::kNoPrim);   // pointing away
 }
 
 TEST(Kernel, AQuadSplitInTwoIsHitOnTheRightHalf) {
@@ -71,7 +70,7 @@ TEST(Kernel, AQuadSplitInTwoIsHitOnTheRightHalf) {
   EXPECT_EQ(hit_prim(s, closest(s, {1.5f, 0.5f, 1.0f}, {0, 0, -1})), 0u);
   EXPECT_EQ(hit_prim(s, closest(s, {0.5f, 1.5f, 1.0f}, {0, 0, -1})), 1u);
   // Exactly on the shared diagonal: one of the two, never a miss.
-  EXPECT_NE(closest(s, {1.0f, 1.0f, 1.0f}, {0, 0, -1}).tri, gpu::kNoPrim);
+  EXPECT_NE(closest(s, {1.0f, 1.0f, 1.0f}, {0, 0, -1}).prim, gpu::kNoPrim);
 }
 
 TEST(Kernel, RaysThroughSharedEdgesNeverLeak) {
@@ -92,7 +91,7 @@ TEST(Kernel, RaysThroughSharedEdgesNeverLeak) {
     const Tri& t = fan[i];
     const glm::vec3 on_spoke = t[1] * r01(rng);  // the edge shared with the previous triangle
     const glm::vec3 origin = on_spoke + glm::vec3(0.013f, -0.021f, 3.0f);
-    EXPECT_NE(closest(s, origin, on_spoke - origin).tri, gpu::kNoPrim) << "ray " << k;
+    EXPECT_NE(closest(s, origin, on_spoke - origin).prim, gpu::kNoPrim) << "ray " << k;
   }
 }
 
@@ -100,7 +99,7 @@ TEST(Kernel, AGrazingRayAlongAnEdgeGivesNoNaN) {
   const PackedScene s = scene_of({Tri{glm::vec3(0, 0, 0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)}});
   // In the triangle's plane, along its edge: parallel, so det == 0 -> miss.
   const kernel::Hit h = closest(s, {-1.0f, 0.0f, 0.0f}, {1, 0, 0});
-  EXPECT_EQ(h.tri, gpu::kNoPrim);
+  EXPECT_EQ(h.prim, gpu::kNoPrim);
   EXPECT_FALSE(std::isnan(h.t));
   // Axis-aligned directions (zero components) hit as expected.
   EXPECT_FLOAT_EQ(closest(s, {0.1f, 0.1f, -3.0f}, {0, 0, 1}).t, 3.0f);
@@ -146,8 +145,8 @@ TEST(Kernel, ClosestHitAgreesWithBruteForceOnRandomRays) {
     for (std::uint32_t t = 0; t < s.tri_geom.size(); ++t)
       kernel::intersect_triangle(ray, s.tri_geom[t], t, brute);
     const kernel::Hit fast = kernel::trace_closest(context_of(s), ray, 3e38f);
-    ASSERT_EQ(fast.tri, brute.tri) << "ray " << k;
-    if (fast.tri != gpu::kNoPrim) {
+    ASSERT_EQ(fast.prim, brute.prim) << "ray " << k;
+    if (fast.prim != gpu::kNoPrim) {
       EXPECT_EQ(fast.t, brute.t);
       ++hits;
     }

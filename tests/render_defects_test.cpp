@@ -294,10 +294,7 @@ TEST(RenderDefects, RaysAimedAtTheSpokesOfAHighValenceFanAllHit) {
   flat.smoothing = SmoothingMode::Flat;
   SceneStats stats;
   const PackedScene scene = build_scene(desc, flat, stats);
-  const kernel::KernelContext ctx{scene.nodes.data(),     scene.tri_geom.data(),
-                                  scene.tri_shade.data(), scene.materials.data(),
-                                  scene.lights.data(),    scene.samples.data(),
-                                  scene.frame};
+  const kernel::KernelContext ctx = kernel::kernel_context(scene);
   std::mt19937 rng(18);
   std::uniform_real_distribution<float> along(0.02f, 0.98f), side(-0.7f, 0.7f), up(0.5f, 4.0f);
   std::uniform_int_distribution<int> spoke(0, kRing - 1);
@@ -306,7 +303,7 @@ TEST(RenderDefects, RaysAimedAtTheSpokesOfAHighValenceFanAllHit) {
     const glm::vec3 target = ring[spoke(rng)] * along(rng);
     const glm::vec3 origin = target + glm::vec3(side(rng), up(rng), side(rng));
     const kernel::Ray ray = kernel::make_ray(origin, kernel::k_normalize(target - origin));
-    if (kernel::trace_closest(ctx, ray, 3e38f).tri == gpu::kNoPrim) ++misses;
+    if (kernel::trace_closest(ctx, ray, 3e38f).prim == gpu::kNoPrim) ++misses;
   }
   EXPECT_EQ(misses, 0);
 }

@@ -79,10 +79,7 @@ EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, 
 
   // Our primary rays, from the kernel itself.
   const gpu::FrameParams& frame = scene.frame;
-  const kernel::KernelContext ctx{scene.nodes.data(),     scene.tri_geom.data(),
-                                  scene.tri_shade.data(), scene.materials.data(),
-                                  scene.lights.data(),    scene.samples.data(),
-                                  frame};
+  const kernel::KernelContext ctx = kernel::kernel_context(scene);
   const std::size_t pixels = std::size_t(frame.width) * frame.height;
   std::vector<kernel::Ray> rays(pixels);
   std::vector<std::uint32_t> ours(pixels), theirs(pixels);
@@ -96,7 +93,7 @@ EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, 
   // Both on the same rays, threads and batches: our kernel's closest hit
   // (the ray generation and shading of a render left out, as for Embree)...
   figures.our_kernel_trace_ms = best_parallel_ms(pixels, n_threads, repeat, [&](std::size_t i) {
-    ours[i] = kernel::trace_closest(ctx, rays[i], kernel::kFar).tri;
+    ours[i] = kernel::trace_closest(ctx, rays[i], kernel::kFar).prim;
   });
   // ... and rtcIntersect1 (a context per call: Embree may write into it).
   figures.trace_ms = best_parallel_ms(pixels, n_threads, repeat, [&](std::size_t i) {

@@ -69,6 +69,10 @@ void add_scene_options(CLI::App& cmd, SceneCliOptions& o) {
   cmd.add_option("--bvh", o.bvh,
                  "wide (4 children per node, the default) | binary (2, the reference)")
       ->check(CLI::IsMember({"wide", "binary"}));
+  cmd.add_option("--geometry", o.geometry,
+                 "triangles (tessellate at --level, the default) | patches (intersect the "
+                 "smooth patches themselves; --level has no effect), for every object")
+      ->check(CLI::IsMember({"triangles", "patches"}));
   add_sharp_edge_options(cmd, o.sharp);
 }
 
@@ -84,6 +88,7 @@ SceneOverrides SceneCliOptions::overrides(bool primary_only) const {
   out.keep_duplicates = keep_duplicates;
   out.primary_only = primary_only;
   if (bvh) out.bvh_width = *bvh == "binary" ? 2u : gpu::kBvhWidth;
+  if (geometry) out.geometry = parse_geometry_kind(*geometry);
   sharp.apply(out);
   return out;
 }

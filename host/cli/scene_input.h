@@ -25,10 +25,11 @@ SceneDesc load_scene_input(const std::string& input, bool quiet = false);
 std::vector<NamedPath> scene_input_files(const std::string& input, const SceneDesc& desc);
 
 // --width --height --spp --level --smoothing --normal-weighting --no-weld
-// --keep-duplicates --bvh
+// --keep-duplicates --bvh --geometry
 struct SceneCliOptions {
   std::optional<std::uint32_t> width, height, spp, level;
   std::optional<std::string> smoothing;
+  std::optional<std::string> geometry;
   std::string normal_weighting = "uniform";
   std::optional<std::string> bvh;
   bool no_weld = false;

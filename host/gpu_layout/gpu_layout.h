@@ -32,19 +32,32 @@ SMOOTHRT_CONST uint kWorkgroupSizeY = 8u;
 // The 4-wide BVH (kernel/traverse.glsl walks it, bvh/bvh_flatten.h writes it).
 SMOOTHRT_CONST uint kBvhWidth = 4u;        // children per node, at most
 SMOOTHRT_CONST uint kMaxLeafSize = 4u;     // triangles per leaf, at most
-// WideNode::child: a leaf is kChildLeaf | (count - 1) << kLeafCountShift | first
-// triangle; anything else is the index of an interior node.
+// WideNode::child: a leaf is kChildLeaf | (count - 1) << kLeafCountShift |
+// kind | first primitive; anything else is the index of an interior node. The
+// kind bit says which array the leaf's primitives are in: TriGeom, or (with
+// kLeafSubPatches) SubPatch. A leaf holds one kind only.
 SMOOTHRT_CONST uint kChildLeaf = 0x80000000u;
 SMOOTHRT_CONST uint kLeafCountShift = 29u;
-SMOOTHRT_CONST uint kLeafFirstMask = 0x1FFFFFFFu;  // 2^29 triangles
+SMOOTHRT_CONST uint kLeafSubPatches = 0x10000000u;
+SMOOTHRT_CONST uint kLeafFirstMask = 0x0FFFFFFFu;  // 2^28 primitives of each kind
 // The one encoding and decoding of a leaf child word, for the builder, the
 // walk (both languages) and the tests.
 SMOOTHRT_FN uint leaf_child(uint first, uint count) {
   return kChildLeaf | ((count - 1u) << kLeafCountShift) | first;
 }
+SMOOTHRT_FN uint sub_patch_leaf_child(uint first, uint count) {
+  return leaf_child(first, count) | kLeafSubPatches;
+}
 SMOOTHRT_FN bool is_leaf_child(uint child) { return (child & kChildLeaf) != 0u; }
+SMOOTHRT_FN bool is_sub_patch_leaf(uint child) { return (child & kLeafSubPatches) != 0u; }
 SMOOTHRT_FN uint leaf_count(uint child) { return ((child >> kLeafCountShift) & 3u) + 1u; }
 SMOOTHRT_FN uint leaf_first(uint child) { return child & kLeafFirstMask; }
+// Hit::prim and SurfacePoint::prim: a triangle's index, or kHitPatch | the
+// index of the patch (not the sub-patch) a ray met.
+SMOOTHRT_CONST uint kHitPatch = 0x40000000u;
+SMOOTHRT_FN uint patch_hit(uint patch_index) { return kHitPatch | patch_index; }
+SMOOTHRT_FN bool is_patch_hit(uint prim) { return (prim & kHitPatch) != 0u; }
+SMOOTHRT_FN uint hit_patch(uint prim) { return prim & (kHitPatch - 1u); }
 // WideNode::up: parent << kUpParentShift | slot in the parent's child[];
 // the root's is kNoParent.
 SMOOTHRT_CONST uint kUpParentShift = 2u;
@@ -109,6 +122,58 @@ struct TriShade {
   float pad2; // offset 44
 };            // total 48 bytes
 
+// PatchHeader::kind
+SMOOTHRT_CONST uint kPatchQuad = 0u;      // bicubic Bezier, PatchPoints p[4 * i + j] = c[i][j]
+SMOOTHRT_CONST uint kPatchTriangle = 1u;  // cubic PN triangle, p[0..9] = b300 b030 b003 b210
+                                          // b120 b021 b012 b102 b201 b111
+// PatchHeader::normals
+SMOOTHRT_CONST uint kPatchNormalsBlended = 0u;    // quads: bilinear corner normals; PN: quadratic
+SMOOTHRT_CONST uint kPatchNormalsGeometric = 1u;  // the patch's own (--normals geometric)
+
+// A smooth patch traced as it is (issue 13, `--geometry patches`): what the
+// Newton iteration and the shading read. World space; one record per patch
+// of every patch-mode object, in no particular order (SubPatch::patch_index).
+struct PatchHeader {
+  uint kind;          // offset  0: kPatchQuad / kPatchTriangle
+  uint material;      // offset  4
+  uint object;        // offset  8
+  uint prim_id;       // offset 12: the patch's index in its object (SPEC section 8)
+  float tolerance;    // offset 16: how near the ray must pass the surface: a hit (kernel/patch_intersect.glsl)
+  float spawn_error;  // offset 20: how far rays leaving the surface start off it
+  float shadow_skip;  // offset 24: as TriShade::shadow_skip, for the whole patch
+  uint normals;       // offset 28: kPatchNormals*
+};                    // total 32 bytes
+struct PatchPoints {
+  vec4 p[16];         // xyz: the control points (kPatchQuad / kPatchTriangle order); w: 0
+};                    // total 256 bytes
+struct PatchNormals {
+  vec4 n[6];          // xyz: quads corners 0-3 (s, t) = (0,0) (1,0) (1,1) (0,1);
+                      // PN: n200 n020 n002 n110 n011 n101; w: 0
+};                    // total 96 bytes
+struct PatchGeom {
+  PatchHeader header;     // offset   0
+  PatchPoints points;     // offset  32
+  PatchNormals normals;   // offset 288
+};                        // total 384 bytes
+
+// A piece of a patch, the BVH's primitive in patch mode: the patch split 4^k
+// times over its domain so each piece is nearly flat. Its domain is
+// (u0, v0) + size * (s, t) for s, t in [0, 1] (quads) or s, t >= 0,
+// s + t <= 1 (triangles, whose parameters are the barycentric weights of
+// corners 0 and 1; a negative size is an upside-down piece of the 1 -> 4
+// split). The corner points are the surface at the domain's corners, where
+// the intersection starts its search.
+struct SubPatch {
+  vec3 c00;    // offset  0: surface at (s, t) = (0, 0)
+  uint patch_index;  // offset 12: index into the PatchGeom array
+  vec3 c10;    // offset 16: at (1, 0)
+  float u0;    // offset 28
+  vec3 c11;    // offset 32: at (1, 1) (quads; a triangle repeats c10)
+  float v0;    // offset 44
+  vec3 c01;    // offset 48: at (0, 1)
+  float size;  // offset 60
+};             // total 64 bytes
+
 struct Material {
   vec3 diffuse;             // offset  0: linear RGB albedo
   uint specular_exponent;   // offset 12: integer Blinn-Phong exponent (built by squaring)
@@ -144,7 +209,7 @@ struct FrameParams {
   float aspect;          // offset 100: width / height
   uint node_count;       // offset 104: WideNodes in the BVH
   uint tri_count;        // offset 108
-  uint pad0;             // offset 112
+  uint sub_patch_count;  // offset 112
   uint bvh_width;        // offset 116: 2 or 4, children per node at most (the kernel walks both alike)
   uint pad1;             // offset 120
   uint pad2;             // offset 124
@@ -197,7 +262,7 @@ struct SurfacePoint {
   vec3 shading_normal;    // offset 32: unit, interpolated vertex normals, facing the ray
   uint object;            // offset 44
   vec3 shadow_origin;     // offset 48: where shadow rays start (kernel/surface.glsl)
-  uint tri;               // offset 60: the hit triangle (BVH order)
+  uint prim;              // offset 60: the hit primitive (Hit::prim)
 };                        // total 64 bytes
 
 // Everything a pixel's work needs to stop after any BVH walk step and go on
@@ -240,6 +305,14 @@ static_assert(sizeof(TriGeom) == 48 && offsetof(TriGeom, prim_id) == 12 &&
               offsetof(TriGeom, v2) == 32 && offsetof(TriGeom, object) == 44);
 static_assert(sizeof(TriShade) == 48 && offsetof(TriShade, n1) == 16 &&
               offsetof(TriShade, n2) == 32);
+static_assert(sizeof(PatchHeader) == 32 && offsetof(PatchHeader, tolerance) == 16 &&
+              offsetof(PatchHeader, normals) == 28);
+static_assert(sizeof(PatchPoints) == 256 && sizeof(PatchNormals) == 96);
+static_assert(sizeof(PatchGeom) == 384 && offsetof(PatchGeom, points) == 32 &&
+              offsetof(PatchGeom, normals) == 288);
+static_assert(sizeof(SubPatch) == 64 && offsetof(SubPatch, patch_index) == 12 &&
+              offsetof(SubPatch, u0) == 28 && offsetof(SubPatch, v0) == 44 &&
+              offsetof(SubPatch, size) == 60);
 static_assert(sizeof(Material) == 48 && offsetof(Material, specular_exponent) == 12 &&
               offsetof(Material, specular) == 16 && offsetof(Material, mirror) == 28 &&
               offsetof(Material, checker_color) == 32 && offsetof(Material, checker_scale) == 44);

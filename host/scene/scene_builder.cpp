@@ -9,9 +9,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "bvh/bvh_builder.h"
-#include "bvh/bvh_flatten.h"
 #include "bvh/bvh_collapse.h"
 #include "bvh/bvh_flatten.h"
+#include "bvh/bvh_kinds.h"
 #include "bvh/bvh_sah.h"
 #include "util/huge_pages.h"
 #include "scene/camera_setup.h"
@@ -31,10 +31,11 @@ double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-// World-space triangles of every object, before the BVH reorders them.
+// World-space triangles and patches of every object, before the BVH reorders them.
 struct WorldTriangles {
   std::vector<gpu::TriGeom> geom;
   std::vector<gpu::TriShade> shade;
+  PatchPieces pieces;
   Aabb object_bounds;  // of the objects only, not the floor
 
   void add(const glm::vec3 p[3], const glm::vec3 n[3], std::uint32_t prim_id,
@@ -193,6 +194,12 @@ LightDesc default_key_light() {
 void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
                    std::vector<gpu::TriShade> shade, SceneStats& stats,
                    std::uint32_t bvh_width) {
+  pack_geometry(scene, std::move(geom), std::move(shade), PatchPieces{}, stats, bvh_width);
+}
+
+void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
+                   std::vector<gpu::TriShade> shade, PatchPieces pieces, SceneStats& stats,
+                   std::uint32_t bvh_width) {
   auto start = Clock::now();
   std::vector<Aabb> bounds;
   resize_on_huge_pages(bounds, geom.size());
@@ -202,18 +209,31 @@ void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
     bounds[t].grow(g.v1);
     bounds[t].grow(g.v2);
   }
-  const WideTree tree = collapse_bvh(build_bvh(bounds), bvh_width);
+  // Triangles and patch pieces get a tree each, joined at the root, so no
+  // leaf holds both kinds.
+  const auto triangle_count = static_cast<std::uint32_t>(geom.size());
+  BvhTree binary = build_bvh(bounds);
+  if (!pieces.pieces.empty()) binary = join_bvh(binary, build_bvh(pieces.bounds), triangle_count);
+  const WideTree tree = collapse_bvh(binary, bvh_width);
   FlatBvh flat = flatten_wide(tree);
+  const KindOrders orders = split_leaf_kinds(flat, triangle_count);
   scene.frame.bvh_width = bvh_width;
   stats.bvh_build_ms = ms_since(start);
   stats.sah_cost = sah_cost(tree);
   scene.nodes = std::move(flat.nodes);
   scene.tri_geom.resize(geom.size());
   scene.tri_shade.resize(shade.size());
-  for (std::size_t k = 0; k < flat.prim_order.size(); ++k) {
-    scene.tri_geom[k] = geom[flat.prim_order[k]];
-    scene.tri_shade[k] = shade[flat.prim_order[k]];
+  for (std::size_t k = 0; k < orders.triangles.size(); ++k) {
+    scene.tri_geom[k] = geom[orders.triangles[k]];
+    scene.tri_shade[k] = shade[orders.triangles[k]];
   }
+  scene.sub_patches.resize(pieces.pieces.size());
+  for (std::size_t k = 0; k < orders.pieces.size(); ++k)
+    scene.sub_patches[k] = pieces.pieces[orders.pieces[k]];
+  scene.patches = std::move(pieces.patches);
+  stats.patches = scene.patches.size();
+  stats.sub_patches = scene.sub_patches.size();
+  scene.frame.sub_patch_count = static_cast<std::uint32_t>(scene.sub_patches.size());
   stats.triangles = scene.tri_geom.size();
   stats.bvh_nodes = scene.nodes.size();
   scene.frame.node_count = static_cast<std::uint32_t>(scene.nodes.size());
@@ -250,6 +270,8 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
         object.smoothing_groups && !overrides.no_smoothing_groups;
     options.normals = overrides.normals.value_or(object.normals.value_or(NormalsMode::Interpolated));
     options.keep_surface = overrides.overlay != OverlayKind::None;
+    options.geometry =
+        overrides.geometry.value_or(object.geometry.value_or(GeometryKind::Triangles));
     options.stage = overrides.stage;
     if (overrides.check_size)
       options.before_tessellating = [&](std::uint64_t triangles) {
@@ -279,8 +301,19 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
     stats.load_ms += surface.timings.load_ms;
     stats.smooth_ms += surface.timings.smooth_ms;
     stats.tessellate_ms += surface.timings.tessellate_ms;
-    add_object(world, surface.mesh, object.transform, object.material,
-               static_cast<std::uint32_t>(i), options.level);
+    if (options.patches()) {
+      PatchPlacement placement;
+      placement.transform = object.transform;
+      placement.material = object.material;
+      placement.object = static_cast<std::uint32_t>(i);
+      placement.normals = options.normals;
+      add_patch_pieces(world.pieces, *surface.surface, placement);
+      world.object_bounds.grow(world.pieces.object_bounds);
+      stats.geometry = GeometryKind::Patches;
+    } else {
+      add_object(world, surface.mesh, object.transform, object.material,
+                 static_cast<std::uint32_t>(i), options.level);
+    }
     if (options.keep_surface)
       add_overlay_lines(stats.overlay_lines, surface, overrides.overlay, options.level,
                         object.transform);
@@ -292,9 +325,12 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
               stats.warnings, desc.source);
 
   report_stage(overrides.stage,
-               "building the BVH over " + std::to_string(world.geom.size()) + " triangles");
-  pack_geometry(scene, std::move(world.geom), std::move(world.shade), stats,
-                overrides.bvh_width);
+               "building the BVH over " + std::to_string(world.geom.size()) + " triangles" +
+                   (world.pieces.pieces.empty()
+                        ? std::string()
+                        : " and " + std::to_string(world.pieces.pieces.size()) + " patch pieces"));
+  pack_geometry(scene, std::move(world.geom), std::move(world.shade), std::move(world.pieces),
+                stats, overrides.bvh_width);
 
   // Materials, lights, camera and samples.
   for (const MaterialDesc& m : desc.materials) scene.materials.push_back(pack_material(m));

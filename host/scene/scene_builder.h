@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bvh/aabb.h"
+#include "patch/patch_pieces.h"
 #include "render/overlay.h"
 #include "render/packed_scene.h"
 #include "scene/scene_desc.h"
@@ -29,6 +30,7 @@ struct SceneOverrides {
   std::optional<double> crease_angle;  // degrees, for every object
   bool no_smoothing_groups = false;    // ignore `s` statements in every object
   std::optional<NormalsMode> normals;  // for every object
+  std::optional<GeometryKind> geometry;  // for every object (--geometry)
   bool primary_only = false;  // AOV renders: primary rays only
   // Children per BVH node: 4 (the default) or 2 (the binary tree, as a
   // reference: `--bvh binary`).
@@ -43,6 +45,8 @@ struct SceneOverrides {
 
 struct SceneStats {
   std::size_t input_faces = 0;
+  std::size_t patches = 0, sub_patches = 0;  // of the patch-mode objects
+  GeometryKind geometry = GeometryKind::Triangles;  // Patches if any object is traced as patches
   std::size_t duplicate_faces_dropped = 0;  // over all objects
   std::size_t triangles = 0;
   std::size_t bvh_nodes = 0;
@@ -59,6 +63,10 @@ struct SceneStats {
 // order: the last step of build_scene, open to tests.
 void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
                    std::vector<gpu::TriShade> shade, SceneStats& stats,
+                   std::uint32_t bvh_width = gpu::kBvhWidth);
+// The same with patch pieces beside the triangles (issue 13).
+void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
+                   std::vector<gpu::TriShade> shade, PatchPieces pieces, SceneStats& stats,
                    std::uint32_t bvh_width = gpu::kBvhWidth);
 
 PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,

@@ -50,6 +50,7 @@ struct ObjectDesc {
   std::optional<double> crease_angle;  // degrees; edges whose faces meet above it are sharp
   bool smoothing_groups = true;        // honour the OBJ's `s` statements
   std::optional<NormalsMode> normals;  // default interpolated
+  std::optional<GeometryKind> geometry;  // default triangles
 };
 
 struct LightDesc {

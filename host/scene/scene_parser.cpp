@@ -307,7 +307,8 @@ class SceneReader {
   ObjectDesc read_object(const Json& value, const JsonPointer& p) {
     expect_object(value, p);
     check_keys(value, p, {"mesh", "smoothing", "level", "material", "weld", "keep_duplicates",
-                          "transform", "crease_angle", "smoothing_groups", "normals"});
+                          "transform", "crease_angle", "smoothing_groups", "normals",
+                          "geometry"});
     ObjectDesc object;
     object.mesh_path = mesh_path(require(value, p, "mesh"), p / "mesh");
     if (const Json* v = find(value, "smoothing")) {
@@ -345,6 +346,12 @@ class SceneReader {
       if (!object.normals)
         fail(p / "normals",
              "unknown normals '" + name + "' (expected interpolated or geometric)");
+    }
+    if (const Json* v = find(value, "geometry")) {
+      const std::string name = string(*v, p / "geometry");
+      object.geometry = parse_geometry_kind(name);
+      if (!object.geometry)
+        fail(p / "geometry", "unknown geometry '" + name + "' (expected triangles or patches)");
     }
   }
 

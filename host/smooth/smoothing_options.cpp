@@ -23,6 +23,16 @@ std::optional<NormalsMode> parse_normals_mode(const std::string& name) {
   return std::nullopt;
 }
 
+std::optional<GeometryKind> parse_geometry_kind(const std::string& name) {
+  if (name == "triangles") return GeometryKind::Triangles;
+  if (name == "patches") return GeometryKind::Patches;
+  return std::nullopt;
+}
+
+const char* to_string(GeometryKind kind) {
+  return kind == GeometryKind::Patches ? "patches" : "triangles";
+}
+
 const char* to_string(NormalsMode mode) {
   return mode == NormalsMode::Geometric ? "geometric" : "interpolated";
 }

@@ -37,6 +37,12 @@ enum class NormalsMode { Interpolated, Geometric };
 std::optional<NormalsMode> parse_normals_mode(const std::string& name);
 const char* to_string(NormalsMode mode);
 
+// What the tracer intersects (SPEC section 8): the tessellated triangles, or
+// the smooth patches themselves (issue 13). Flat smoothing is triangles either way.
+enum class GeometryKind { Triangles, Patches };
+std::optional<GeometryKind> parse_geometry_kind(const std::string& name);
+const char* to_string(GeometryKind kind);
+
 std::optional<SmoothingMode> parse_smoothing_mode(const std::string& name);
 std::optional<NormalWeighting> parse_normal_weighting(const std::string& name);
 const char* to_string(SmoothingMode mode);

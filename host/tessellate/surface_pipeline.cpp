@@ -75,9 +75,11 @@ TriMesh build_surface(const PolyMesh& mesh, const SurfaceOptions& options,
     SmoothSurface surface =
         build_smooth_surface(mesh, std::move(topology), options.smooth, &diagnostics);
     if (timings) timings->smooth_ms = ms_since(start);
-    report_stage(options.stage, "tessellating at level " + std::to_string(options.level));
     start = Clock::now();
-    out = tessellate(surface, options.level, options.normals);
+    if (!options.patches()) {
+      report_stage(options.stage, "tessellating at level " + std::to_string(options.level));
+      out = tessellate(surface, options.level, options.normals);
+    }
     if (surface_out) *surface_out = std::move(surface);
   }
   if (timings) timings->tessellate_ms = ms_since(start);
@@ -107,12 +109,14 @@ SurfaceResult build_surface_with(const std::string& path, const SurfaceOptions& 
   result.diagnostics = loaded.diagnostics;
   result.input_faces = loaded.mesh.face_count();
   const std::uint64_t predicted =
-      predicted_triangle_count(loaded.mesh, options.smooth.mode, options.level);
+      options.patches() ? 0
+                        : predicted_triangle_count(loaded.mesh, options.smooth.mode, options.level);
   check_memory_budget(predicted, path);
   if (options.before_tessellating) options.before_tessellating(predicted);
   try {
     result.mesh = build_surface(loaded.mesh, named, result.diagnostics, &result.timings,
-                                options.keep_surface ? &result.surface : nullptr);
+                                options.keep_surface || options.patches() ? &result.surface
+                                                                          : nullptr);
   } catch (const InputError& e) {
     throw InputError(path, 0, e.what());  // name the file
   }

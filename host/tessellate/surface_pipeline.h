@@ -23,6 +23,12 @@ struct SurfaceOptions {
   bool weld = true;
   bool keep_duplicates = false;  // keep faces with the same corners as an earlier one
   bool keep_surface = false;  // also return the input mesh and the smooth surface (overlays)
+  // Patches: smooth only, no tessellation (the surface is returned, the
+  // mesh left empty), unless the mode is flat, which is triangles either way.
+  GeometryKind geometry = GeometryKind::Triangles;
+  bool patches() const {
+    return geometry == GeometryKind::Patches && smooth.mode != SmoothingMode::Flat;
+  }
   StageCallback stage;        // told as loading, smoothing and tessellating begin
   // Called with the predicted output triangles once the mesh is loaded and
   // before it is smoothed and tessellated; may throw to stop there.
@@ -38,7 +44,8 @@ struct SurfaceResult {
   MeshDiagnostics diagnostics;
   std::size_t input_faces = 0;
   SurfaceTimings timings;
-  // Only with SurfaceOptions::keep_surface; `surface` stays empty in flat mode.
+  // Only with SurfaceOptions::keep_surface (`surface` also in patch mode);
+  // `surface` stays empty in flat mode.
   PolyMesh input;
   std::optional<SmoothSurface> surface;
 };

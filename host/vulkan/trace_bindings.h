@@ -33,7 +33,12 @@ SMOOTHRT_START_BINDINGS(TraceBinding)
   kBindingSamples = 6,    // storage buffer: vec2[] sub-pixel offsets
   kBindingPixels = 7,     // dynamic storage buffer: PixelOut[] of one tile
   kBindingStates = 8,     // dynamic storage buffer: PixelState[] of one tile
-  kBindingStatus = 9      // storage buffer: unfinished and broken pixel counts
+  kBindingStatus = 9,     // storage buffer: unfinished and broken pixel counts
+  // Patch mode (issue 13): PatchGeom records as texels, one element a texel
+  // (the records are 24 texels, larger than any chunked element, and would
+  // shrink every array's chunks), and the SubPatch pieces.
+  kBindingPatches = 10,    // uniform texel buffer[kMaxChunks]: PatchGeom texels
+  kBindingSubPatches = 11  // uniform texel buffer[kMaxChunks]: SubPatch chunks
 SMOOTHRT_END_BINDINGS()
 
 // Each big array is bound as up to kMaxChunks texel buffers of 2^kChunkShift
@@ -43,6 +48,8 @@ SMOOTHRT_CONST kMaxChunks = 8u;
 SMOOTHRT_CONST kNodeTexels = 8u;
 SMOOTHRT_CONST kTriGeomTexels = 3u;
 SMOOTHRT_CONST kTriShadeTexels = 3u;
+SMOOTHRT_CONST kPatchTexels = 24u;  // texels of one PatchGeom in the kBindingPatches array
+SMOOTHRT_CONST kSubPatchTexels = 4u;
 // Specialization constant ids: the chunk shift, and how many chunks the
 // current scene uses. The count lets the compiler drop the unused chunks'
 // branches: llvmpipe runs every branch of an if-chain under a mask, and

@@ -20,7 +20,7 @@ struct BindingShape {
 
 constexpr VkDescriptorType kTexels = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
 
-constexpr std::array<BindingShape, 10> kBindings = {{
+constexpr std::array<BindingShape, 12> kBindings = {{
     {kBindingFrame, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
     {kBindingNodes, kTexels, kMaxChunks},
     {kBindingTriGeom, kTexels, kMaxChunks},
@@ -31,6 +31,8 @@ constexpr std::array<BindingShape, 10> kBindings = {{
     {kBindingPixels, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, 1},
     {kBindingStates, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, 1},
     {kBindingStatus, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
+    {kBindingPatches, kTexels, kMaxChunks},
+    {kBindingSubPatches, kTexels, kMaxChunks},
 }};
 
 }  // namespace
@@ -225,6 +227,8 @@ void TracePipeline::write(const TraceDescriptors& d) const {
   add_texels(kBindingNodes, d.nodes);
   add_texels(kBindingTriGeom, d.tri_geom);
   add_texels(kBindingTriShade, d.tri_shade);
+  add_texels(kBindingPatches, d.patches);
+  add_texels(kBindingSubPatches, d.sub_patches);
   vkUpdateDescriptorSets(device_.handle(), std::uint32_t(writes.size()), writes.data(), 0,
                          nullptr);
 }

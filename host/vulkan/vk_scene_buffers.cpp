@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <span>
 #include <stdexcept>
 
 namespace smoothrt::vk {
@@ -11,8 +12,16 @@ constexpr VkDeviceSize kTexelBytes = 16;  // RGBA32UI
 static_assert(sizeof(gpu::WideNode) == kNodeTexels * kTexelBytes);
 static_assert(sizeof(gpu::TriGeom) == kTriGeomTexels * kTexelBytes);
 static_assert(sizeof(gpu::TriShade) == kTriShadeTexels * kTexelBytes);
-constexpr VkDeviceSize kLargestChunkedElement =
-    std::max({sizeof(gpu::WideNode), sizeof(gpu::TriGeom), sizeof(gpu::TriShade)});
+static_assert(sizeof(gpu::PatchGeom) == kPatchTexels * kTexelBytes);
+static_assert(sizeof(gpu::SubPatch) == kSubPatchTexels * kTexelBytes);
+// Patches are chunked texel by texel, so they are not among the elements.
+constexpr VkDeviceSize kLargestChunkedElement = std::max(
+    {sizeof(gpu::WideNode), sizeof(gpu::TriGeom), sizeof(gpu::TriShade), sizeof(gpu::SubPatch)});
+
+// The patch records as the texels the shader fetches one by one.
+std::span<const glm::uvec4> patch_texels(const std::vector<gpu::PatchGeom>& patches) {
+  return {reinterpret_cast<const glm::uvec4*>(patches.data()), patches.size() * kPatchTexels};
+}
 // 1 << shift must stay a valid uint in GLSL; the int cap of max_chunk_shift
 // binds first today (at 29), this guards the loop if that cap ever goes.
 constexpr std::uint32_t kMaxChunkShift = 30;
@@ -41,7 +50,8 @@ VkDeviceSize device_local_heap_size(const Device& device) {
 
 VkDeviceSize scene_upload_bytes(const PackedScene& s) {
   auto bytes = [](const auto& v) { return VkDeviceSize(v.size() * sizeof(v[0])); };
-  return bytes(s.nodes) + bytes(s.tri_geom) + bytes(s.tri_shade) + bytes(s.materials) +
+  return bytes(s.nodes) + bytes(s.tri_geom) + bytes(s.tri_shade) + bytes(s.patches) +
+         bytes(s.sub_patches) + bytes(s.materials) +
          bytes(s.lights) + bytes(s.samples) + sizeof(gpu::FrameParams);
 }
 
@@ -79,7 +89,14 @@ void check_scene_consistency(const PackedScene& s) {
   if (s.samples.size() < samples)
     fail(std::to_string(samples) + " samples per pixel but " + std::to_string(s.samples.size()) +
          " sample offsets");
-  if (s.materials.empty() && !s.tri_geom.empty()) fail("no materials");
+  if (std::size_t(f.sub_patch_count) != s.sub_patches.size())
+    fail("frame.sub_patch_count " + std::to_string(f.sub_patch_count) + " but " +
+         std::to_string(s.sub_patches.size()) + " sub-patches");
+  for (const gpu::SubPatch& piece : s.sub_patches)
+    if (piece.patch_index >= s.patches.size())
+      fail("a sub-patch of patch " + std::to_string(piece.patch_index) + " but " +
+           std::to_string(s.patches.size()) + " patches");
+  if (s.materials.empty() && (!s.tri_geom.empty() || !s.patches.empty())) fail("no materials");
 }
 
 SceneFootprint scene_footprint(const PackedScene& scene, const Device& device,
@@ -101,6 +118,8 @@ SceneFootprint scene_footprint(const PackedScene& scene, const Device& device,
   check_array(scene.nodes.size(), sizeof(gpu::WideNode), "BVH nodes");
   check_array(scene.tri_geom.size(), sizeof(gpu::TriGeom), "triangles (TriGeom)");
   check_array(scene.tri_shade.size(), sizeof(gpu::TriShade), "triangles (TriShade)");
+  check_array(scene.patches.size() * kPatchTexels, kTexelBytes, "patch texels");
+  check_array(scene.sub_patches.size(), sizeof(gpu::SubPatch), "sub-patches");
 
   const VkDeviceSize heap = device_local_heap_size(device);
   if (footprint.problem.empty() && footprint.device_bytes > heap)
@@ -159,6 +178,8 @@ void SceneBuffers::upload(const PackedScene& scene, Buffer& staging) {
   upload_chunked(uploader, nodes_, scene.nodes, "BVH node");
   upload_chunked(uploader, tri_geom_, scene.tri_geom, "TriGeom");
   upload_chunked(uploader, tri_shade_, scene.tri_shade, "TriShade");
+  upload_chunked(uploader, patches_, patch_texels(scene.patches), "PatchGeom");
+  upload_chunked(uploader, sub_patches_, scene.sub_patches, "SubPatch");
   uploader.finish();
 }
 
@@ -179,6 +200,8 @@ void SceneBuffers::fill(TraceDescriptors& d, VkBuffer dummy, VkBufferView dummy_
   views(nodes_, d.nodes);
   views(tri_geom_, d.tri_geom);
   views(tri_shade_, d.tri_shade);
+  views(patches_, d.patches);
+  views(sub_patches_, d.sub_patches);
 }
 
 }  // namespace smoothrt::vk

@@ -1,4 +1,5 @@
-// The PackedScene on the device: the big arrays (nodes, tri_geom, tri_shade)
+// The PackedScene on the device: the big arrays (nodes, tri_geom, tri_shade,
+// the patches as texels and their pieces)
 // as texel buffers split into chunks of 2^chunk_shift elements so that no
 // view exceeds maxTexelBufferElements, the small ones and FrameParams whole
 // as storage buffers.
@@ -71,7 +72,7 @@ class SceneBuffers {
   std::uint32_t chunk_shift_;
   std::uint32_t chunk_count_ = 1;
   Buffer frame_, materials_, lights_, samples_;
-  Chunks nodes_, tri_geom_, tri_shade_;
+  Chunks nodes_, tri_geom_, tri_shade_, patches_, sub_patches_;
   // Bytes of each buffer the current scene uses (0: bind the dummy).
   VkDeviceSize materials_used_ = 0, lights_used_ = 0, samples_used_ = 0;
 };

@@ -23,9 +23,9 @@ struct Ray {
 
 struct Hit {
   float t;
-  uint tri;  // index into the triangle arrays (BVH order), kNoPrim on a miss
-  float u;   // barycentric weight of v1
-  float v;   // barycentric weight of v2
+  uint prim;  // a triangle (BVH order) or patch_hit(patch); kNoPrim on a miss
+  float u;   // triangles: barycentric weight of v1; patches: the patch parameter u
+  float v;   // triangles: weight of v2; patches: v
 };
 
 // A zero direction component would give 0 * inf = NaN in the slab test; a
@@ -76,7 +76,7 @@ Ray make_ray(IN(vec3) origin, IN(vec3) dir) {
 Hit no_hit(float t_max) {
   Hit h;
   h.t = t_max;
-  h.tri = kNoPrim;
+  h.prim = kNoPrim;
   h.u = 0.0f;
   h.v = 0.0f;
   return h;

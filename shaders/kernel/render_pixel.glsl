@@ -32,7 +32,7 @@ SurfacePoint no_surface() {
   sp.shading_normal = vec3(0.0f);
   sp.object = kNoPrim;
   sp.shadow_origin = vec3(0.0f);
-  sp.tri = kNoPrim;
+  sp.prim = kNoPrim;
   return sp;
 }
 
@@ -97,7 +97,7 @@ void start_sample(KCTX_DECL INOUT(PixelState) st) {
 // add the sky on a miss, or start shading the hit.
 void end_closest_walk(KCTX_DECL INOUT(PixelState) st) {
   Hit h = walk_hit(st.walk);
-  if (h.tri == kNoPrim) {
+  if (h.prim == kNoPrim) {
     precise vec3 sky = st.throughput * FRAME.background;
     st.radiance = st.radiance + sky;
     finish_sample(KCTX st);
@@ -153,8 +153,8 @@ void end_shading(KCTX_DECL INOUT(PixelState) st) {
   }
   st.throughput = st.throughput * m.mirror;
   vec3 dir = reflect_dir(st.path_dir, st.surface);
-  TriGeom g = TRI_GEOM(st.surface.tri);
-  vec3 origin = spawn_point(st.surface.position, st.surface.geometric_normal, triangle_error(g));
+  vec3 origin = spawn_point(st.surface.position, st.surface.geometric_normal,
+                            spawn_error_at(KCTX st.surface.prim));
   st.bounce = st.bounce + 1u;
   start_walk(st, origin, dir, kFar, kPhaseClosest);
 }
@@ -174,14 +174,14 @@ void next_light(KCTX_DECL INOUT(PixelState) st) {
   // The shadow ray starts `shadow_skip` along the light: occluders nearer
   // than that are the surface's own wrinkles (issue 14; the host's bound in
   // scene_builder.cpp), not the shadows the smooth shading should show.
-  float skip = TRI_SHADE(st.surface.tri).shadow_skip;
+  float skip = shadow_skip_at(KCTX st.surface.prim);
   precise vec3 origin = st.surface.shadow_origin + ls.to_light * skip;
   float t_max = ls.distance >= kFar ? kFar : k_max(0.0f, ls.distance - skip);
   start_walk(st, origin, ls.to_light, t_max, kPhaseShadow);
 }
 
 // Runs the pixel on until it is done or `budget` is spent (overrunning by
-// less than kStepCost + kMaxLeafSize). Sets kPhaseCut if a loop stopped
+// less than kStepCost + kMaxLeafSize * kSubPatchCost). Sets kPhaseCut if a loop stopped
 // without the kernel's say: a device limit broke the invocation.
 void advance_pixel(KCTX_DECL INOUT(PixelState) st, int budget_in) {
   int budget = budget_in;

@@ -2,6 +2,7 @@
 #ifndef SMOOTHRT_KERNEL_SURFACE_GLSL
 #define SMOOTHRT_KERNEL_SURFACE_GLSL
 
+#include "patch_eval.glsl"
 #include "traverse.glsl"
 
 // Relative rounding bound of a hit point and of the walk's t for the ray
@@ -47,9 +48,9 @@ vec3 triangle_error(IN(TriGeom) g) {
   return e;
 }
 
-SurfacePoint surface_point(KCTX_DECL IN(vec3) dir, IN(Hit) h) {
-  TriGeom g = TRI_GEOM(h.tri);
-  TriShade s = TRI_SHADE(h.tri);
+SurfacePoint triangle_surface_point(KCTX_DECL IN(vec3) dir, IN(Hit) h) {
+  TriGeom g = TRI_GEOM(h.prim);
+  TriShade s = TRI_SHADE(h.prim);
   precise float b0 = 1.0f - h.u - h.v;
   precise vec3 e1 = g.v1 - g.v0;
   precise vec3 e2 = g.v2 - g.v0;
@@ -85,8 +86,67 @@ SurfacePoint surface_point(KCTX_DECL IN(vec3) dir, IN(Hit) h) {
   sp.material = g.material;
   sp.prim_id = g.prim_id;
   sp.object = g.object;
-  sp.tri = h.tri;
+  sp.prim = h.prim;
   return sp;
+}
+
+// The surface point of a patch hit, at the patch parameters the Newton
+// iteration found: the point and the true normal from the patch itself, the
+// shading normal as the tessellated path interpolates it (so the images meet
+// as the level grows), or the true normal with --normals geometric.
+SurfacePoint patch_surface_point(KCTX_DECL IN(vec3) dir, IN(Hit) h) {
+  uint index = hit_patch(h.prim);
+  PatchHeader header = PATCH_HEADER(index);
+  PatchFrame f = eval_patch(header.kind, PATCH_POINTS(index), h.u, h.v);
+  vec3 cross_uv = k_cross(f.du, f.dv);
+  // Where the partials are parallel (a degenerate corner) there is no true
+  // normal: the blended one stands in.
+  bool has_normal = k_dot(cross_uv, cross_uv) > 0.0f;
+  vec3 blended = blended_patch_normal(header.kind, PATCH_NORMALS(index), h.u, h.v);
+  bool geometric = header.normals == kPatchNormalsGeometric && has_normal;
+  vec3 ns = k_normalize(geometric ? cross_uv : blended);
+  float shading_side = k_dot(ns, dir) > 0.0f ? -1.0f : 1.0f;
+  SurfacePoint sp;
+  sp.position = f.p;
+  sp.shading_normal = ns * shading_side;
+  sp.geometric_normal = vec3(0.0f);
+  sp.shadow_origin = f.p;
+  if (FRAME_MODE == kModeColor) {
+    vec3 ng = has_normal ? k_normalize(cross_uv) : ns;
+    float side = k_dot(ng, dir) > 0.0f ? -1.0f : 1.0f;
+    ng = ng * side;
+    sp.geometric_normal = ng;
+    sp.shadow_origin = spawn_point(f.p, ng, vec3(header.spawn_error));
+  }
+  sp.material = header.material;
+  sp.prim_id = header.prim_id;
+  sp.object = header.object;
+  sp.prim = h.prim;
+  return sp;
+}
+
+SurfacePoint surface_point(KCTX_DECL IN(vec3) dir, IN(Hit) h) {
+  if (is_patch_hit(h.prim)) {
+    return patch_surface_point(KCTX dir, h);
+  }
+  return triangle_surface_point(KCTX dir, h);
+}
+
+// The rounding bound of the surface point of primitive `prim` (Hit::prim),
+// for rays leaving it.
+vec3 spawn_error_at(KCTX_DECL uint prim) {
+  if (is_patch_hit(prim)) {
+    return vec3(PATCH_HEADER(hit_patch(prim)).spawn_error);
+  }
+  return triangle_error(TRI_GEOM(prim));
+}
+
+// How far a shadow ray from primitive `prim` ignores occluders (issue 14).
+float shadow_skip_at(KCTX_DECL uint prim) {
+  if (is_patch_hit(prim)) {
+    return PATCH_HEADER(hit_patch(prim)).shadow_skip;
+  }
+  return TRI_SHADE(prim).shadow_skip;
 }
 
 #endif

@@ -1,9 +1,11 @@
 // Stackless traversal of the 4-wide BVH with the Kay-Kajiya slab test on
-// four boxes at once, and the watertight ray/triangle test.
+// four boxes at once; leaves hold triangles (tri_intersect.glsl) or pieces of
+// smooth patches (patch_intersect.glsl).
 #ifndef SMOOTHRT_KERNEL_TRAVERSE_GLSL
 #define SMOOTHRT_KERNEL_TRAVERSE_GLSL
 
-#include "ray.glsl"
+#include "patch_intersect.glsl"
+#include "tri_intersect.glsl"
 
 // Which of the node's children's boxes the ray meets within [0, t_max]: bit
 // s for slot s; t_near gets each box's entry distance. The near plane on each axis is picked by the direction's sign
@@ -25,68 +27,6 @@ uint child_hits(IN(Ray) r, IN(WideNode) n, float t_max, OUT(vec4) t_near) {
   vec4 t_far = K_MIN4(K_MIN4(far_x, far_y), K_MIN4(far_z, vec4(t_max)));
   uint hits = K_LE_MASK4(t_near, t_far);
   return hits & ((1u << n.child_count) - 1u);
-}
-
-// A vertex in the ray's sheared frame: the ray runs along +z from (0, 0, 0).
-// It depends on the vertex and the ray only, so every triangle sharing the
-// vertex sees the same three floats.
-vec3 sheared_vertex(IN(Ray) r, IN(vec3) p) {
-  precise vec3 a = p - r.origin;
-  return vec3(k_dot(a, r.shear_x), k_dot(a, r.shear_y), k_dot(a, r.shear_z));
-}
-
-// Twice the signed area of (0, 0), a, b in the sheared xy plane: which side
-// of the edge a-b the ray passes. Swapping a and b negates it exactly (the
-// products commute and a - b = -(b - a) in floating point), so the two
-// triangles of a shared edge always disagree in sign, or both see zero.
-float edge_function(IN(vec3) a, IN(vec3) b) {
-  precise float e = a.x * b.y - a.y * b.x;
-  return e;
-}
-
-// The watertight test of Woop, Benthin & Wald (JCGT 2013). Moller-Trumbore's
-// barycentric numerators are the same three edge functions, but computed
-// from v0-relative edges, so the two triangles of a shared edge round them
-// differently and a ray can slip between them: slivers in a fan of 30,000
-// triangles showed holes. Here a ray on an edge is accepted by both
-// triangles, never by neither. Updates `hit` when this triangle is nearer;
-// returns whether it was hit at all before t_max.
-bool intersect_triangle(IN(Ray) r, IN(TriGeom) g, uint tri, INOUT(Hit) hit) {
-  vec3 a = sheared_vertex(r, g.v0);
-  vec3 b = sheared_vertex(r, g.v1);
-  vec3 c = sheared_vertex(r, g.v2);
-  float w0 = edge_function(b, c);  // weight of v0
-  float w1 = edge_function(c, a);  // weight of v1
-  float w2 = edge_function(a, b);  // weight of v2
-  bool any_negative = w0 < 0.0f || w1 < 0.0f || w2 < 0.0f;
-  bool any_positive = w0 > 0.0f || w1 > 0.0f || w2 > 0.0f;
-  if (any_negative && any_positive) {
-    return false;
-  }
-  precise float det = w0 + w1 + w2;
-  if (det == 0.0f) {
-    return false;
-  }
-  // t * det, compared before dividing: only a nearer hit pays the division.
-  precise float t_scaled = w0 * a.z + w1 * b.z + w2 * c.z;
-  bool in_front = det > 0.0f ? (t_scaled > 0.0f && t_scaled < hit.t * det)
-                             : (t_scaled < 0.0f && t_scaled > hit.t * det);
-  if (!in_front) {
-    return false;
-  }
-  // One division for t, u and v.
-  float inv_det = k_div(1.0f, det);
-  precise float t = t_scaled * inv_det;
-  if (t <= 0.0f || t >= hit.t) {
-    return false;
-  }
-  precise float u = w1 * inv_det;
-  precise float v = w2 * inv_det;
-  hit.t = t;
-  hit.tri = tri;
-  hit.u = u;
-  hit.v = v;
-  return true;
 }
 
 // The ray's octant: bit 0 for dir.x < 0, bit 1 for y, bit 2 for z (the
@@ -140,7 +80,7 @@ WalkState begin_walk(IN(vec3) origin, IN(vec3) dir, float t_max) {
 Hit walk_hit(IN(WalkState) w) {
   Hit h;
   h.t = w.hit_t;
-  h.tri = w.hit_prim;
+  h.prim = w.hit_prim;
   h.u = w.hit_u;
   h.v = w.hit_v;
   return h;
@@ -181,9 +121,9 @@ WideNode no_node() {
 // min(exit, t) for t <= t_old), so a walk stopped by its budget and resumed
 // from next_node alone makes the same choices.
 //
-// Each node visited and each triangle tested costs one unit of `budget`;
-// the walk stops when it is spent (a leaf is finished first, so by at most
-// kMaxLeafSize more). With any_hit the first intersection ends the walk.
+// Each node visited and each triangle tested costs one unit of `budget`, a
+// patch piece kSubPatchCost; the walk stops when it is spent (a leaf is
+// finished first, so by at most kMaxLeafSize * kSubPatchCost more). With any_hit the first intersection ends the walk.
 //
 // Written as two loops (Aila & Laine 2009, "while-while"): the inner one
 // walks nodes until the next hit leaf, the outer one tests that leaf's
@@ -241,9 +181,12 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget) {
     }
     uint count = leaf == 0u ? 0u : leaf_count(leaf);
     uint first = leaf_first(leaf);
-    budget = budget - int(count);
+    bool pieces = is_sub_patch_leaf(leaf);
+    budget = budget - int(count) * (pieces ? kSubPatchCost : 1);
     for (uint k = 0u; k < count; ++k) {
-      if (intersect_triangle(r, TRI_GEOM(first + k), first + k, hit) && any_hit) {
+      bool met = pieces ? intersect_sub_patch(KCTX r, first + k, hit)
+                        : intersect_triangle(r, TRI_GEOM(first + k), first + k, hit);
+      if (met && any_hit) {
         at = kWalkDone;
         break;
       }
@@ -251,7 +194,7 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget) {
   }
   w.next_node = at;
   w.hit_t = hit.t;
-  w.hit_prim = hit.tri;
+  w.hit_prim = hit.prim;
   w.hit_u = hit.u;
   w.hit_v = hit.v;
 }
@@ -275,7 +218,7 @@ Hit trace_closest(KCTX_DECL IN(Ray) r, float t_max) {
 
 // Any hit in (0, t_max): shadow rays stop at the first blocker.
 bool trace_any(KCTX_DECL IN(Ray) r, float t_max) {
-  return trace_ray(KCTX r, t_max, true).tri != kNoPrim;
+  return trace_ray(KCTX r, t_max, true).prim != kNoPrim;
 }
 
 #endif

@@ -41,12 +41,10 @@ const RaySet& ray_set(std::uint32_t level, std::uint32_t width) {
 void BM_TraceClosestPrimaryRays(benchmark::State& state) {
   const RaySet& set = ray_set(std::uint32_t(state.range(0)), std::uint32_t(state.range(1)));
   const PackedScene& s = set.scene;
-  const kernel::KernelContext ctx{s.nodes.data(),     s.tri_geom.data(), s.tri_shade.data(),
-                                  s.materials.data(), s.lights.data(),   s.samples.data(),
-                                  s.frame};
+  const kernel::KernelContext ctx = kernel::kernel_context(s);
   std::uint64_t hits = 0;
   for (auto _ : state) {
-    for (const kernel::Ray& r : set.rays) hits += kernel::trace_closest(ctx, r, kernel::kFar).tri != gpu::kNoPrim;
+    for (const kernel::Ray& r : set.rays) hits += kernel::trace_closest(ctx, r, kernel::kFar).prim != gpu::kNoPrim;
   }
   benchmark::DoNotOptimize(hits);
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(set.rays.size()));

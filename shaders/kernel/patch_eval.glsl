@@ -1,0 +1,123 @@
+// The smooth patches evaluated where the kernel needs them: the point and
+// its two partial derivatives (the Newton iteration of patch_intersect.glsl,
+// the geometric normal), and the shading normal. The same polynomials as
+// host/smooth/control_nets.cpp evaluates in double for the tessellator, here
+// in float with every operation spelled out, so C++ and GLSL round alike.
+#ifndef SMOOTHRT_KERNEL_PATCH_EVAL_GLSL
+#define SMOOTHRT_KERNEL_PATCH_EVAL_GLSL
+
+#include "math.glsl"
+
+// A point of a patch and the partial derivatives there, in the patch's own
+// parameters (s, t for quads; the weights of corners 0 and 1 for triangles).
+struct PatchFrame {
+  vec3 p;
+  vec3 du;
+  vec3 dv;
+};
+
+// The cubic Bernstein weights at x and their derivatives.
+void bernstein3_weights(float x, OUT(vec4) b, OUT(vec4) d) {
+  precise float y = 1.0f - x;
+  precise float yy = y * y;
+  precise float xx = x * x;
+  precise float xy = x * y;
+  b = vec4(yy * y, 3.0f * (x * yy), 3.0f * (xx * y), xx * x);
+  precise float d1 = 3.0f * (yy - 2.0f * xy);
+  precise float d2 = 3.0f * (2.0f * xy - xx);
+  d = vec4(-3.0f * yy, d1, d2, 3.0f * xx);
+}
+
+// a * w.x + b * w.y + c * w.z + d * w.w, in that order.
+vec3 blend4(IN(vec3) a, IN(vec3) b, IN(vec3) c, IN(vec3) d, IN(vec4) w) {
+  precise vec3 r = a * w.x + b * w.y + c * w.z + d * w.w;
+  return r;
+}
+
+// Bicubic Bezier patch: four columns along t first (and their t
+// derivatives), then along s.
+PatchFrame eval_quad_patch(IN(PatchPoints) q, float s, float t) {
+  vec4 bs;
+  vec4 ds;
+  vec4 bt;
+  vec4 dt;
+  bernstein3_weights(s, bs, ds);
+  bernstein3_weights(t, bt, dt);
+  vec3 col0 = blend4(vec3(q.p[0]), vec3(q.p[1]), vec3(q.p[2]), vec3(q.p[3]), bt);
+  vec3 col1 = blend4(vec3(q.p[4]), vec3(q.p[5]), vec3(q.p[6]), vec3(q.p[7]), bt);
+  vec3 col2 = blend4(vec3(q.p[8]), vec3(q.p[9]), vec3(q.p[10]), vec3(q.p[11]), bt);
+  vec3 col3 = blend4(vec3(q.p[12]), vec3(q.p[13]), vec3(q.p[14]), vec3(q.p[15]), bt);
+  vec3 dcol0 = blend4(vec3(q.p[0]), vec3(q.p[1]), vec3(q.p[2]), vec3(q.p[3]), dt);
+  vec3 dcol1 = blend4(vec3(q.p[4]), vec3(q.p[5]), vec3(q.p[6]), vec3(q.p[7]), dt);
+  vec3 dcol2 = blend4(vec3(q.p[8]), vec3(q.p[9]), vec3(q.p[10]), vec3(q.p[11]), dt);
+  vec3 dcol3 = blend4(vec3(q.p[12]), vec3(q.p[13]), vec3(q.p[14]), vec3(q.p[15]), dt);
+  PatchFrame f;
+  f.p = blend4(col0, col1, col2, col3, bs);
+  f.du = blend4(col0, col1, col2, col3, ds);
+  f.dv = blend4(dcol0, dcol1, dcol2, dcol3, bs);
+  return f;
+}
+
+// Cubic triangular Bezier (the Curved PN triangle) at weights a0, a1 of
+// corners 0 and 1 (a2 = 1 - a0 - a1), with the derivatives in a0 and a1
+// (a2 moving against them): 3 times the quadratic forms of the differences
+// toward corner 0 (or 1) and away from corner 2.
+PatchFrame eval_tri_patch(IN(PatchPoints) q, float a0, float a1) {
+  vec3 b300 = vec3(q.p[0]);
+  vec3 b030 = vec3(q.p[1]);
+  vec3 b003 = vec3(q.p[2]);
+  vec3 b210 = vec3(q.p[3]);
+  vec3 b120 = vec3(q.p[4]);
+  vec3 b021 = vec3(q.p[5]);
+  vec3 b012 = vec3(q.p[6]);
+  vec3 b102 = vec3(q.p[7]);
+  vec3 b201 = vec3(q.p[8]);
+  vec3 b111 = vec3(q.p[9]);
+  precise float a2 = 1.0f - a0 - a1;
+  precise float w00 = a0 * a0;
+  precise float w11 = a1 * a1;
+  precise float w22 = a2 * a2;
+  precise float w01 = 2.0f * (a0 * a1);
+  precise float w12 = 2.0f * (a1 * a2);
+  precise float w02 = 2.0f * (a0 * a2);
+  PatchFrame f;
+  precise vec3 p = b300 * (w00 * a0) + b030 * (w11 * a1) + b003 * (w22 * a2) +
+                   b210 * (3.0f * (w00 * a1)) + b120 * (3.0f * (w11 * a0)) +
+                   b021 * (3.0f * (w11 * a2)) + b012 * (3.0f * (w22 * a1)) +
+                   b102 * (3.0f * (w22 * a0)) + b201 * (3.0f * (w00 * a2)) +
+                   b111 * (3.0f * (w01 * a2));
+  precise vec3 du = (b300 - b201) * w00 + (b120 - b021) * w11 + (b102 - b003) * w22 +
+                    (b210 - b111) * w01 + (b111 - b012) * w12 + (b201 - b102) * w02;
+  precise vec3 dv = (b210 - b201) * w00 + (b030 - b021) * w11 + (b012 - b003) * w22 +
+                    (b120 - b111) * w01 + (b021 - b012) * w12 + (b111 - b102) * w02;
+  f.p = p;
+  f.du = du * 3.0f;
+  f.dv = dv * 3.0f;
+  return f;
+}
+
+PatchFrame eval_patch(uint kind, IN(PatchPoints) q, float u, float v) {
+  if (kind == kPatchQuad) {
+    return eval_quad_patch(q, u, v);
+  }
+  return eval_tri_patch(q, u, v);
+}
+
+// The shading normal the tessellated surface interpolates (unnormalised):
+// the bilinear blend of the corner normals for quads (the paper, 3.1), the
+// quadratic normal of Vlachos et al. for PN triangles.
+vec3 blended_patch_normal(uint kind, IN(PatchNormals) n, float u, float v) {
+  if (kind == kPatchQuad) {
+    precise float s1 = 1.0f - u;
+    precise float t1 = 1.0f - v;
+    precise vec3 r = vec3(n.n[0]) * (s1 * t1) + vec3(n.n[1]) * (u * t1) + vec3(n.n[2]) * (u * v) +
+                     vec3(n.n[3]) * (s1 * v);
+    return r;
+  }
+  precise float a2 = 1.0f - u - v;
+  precise vec3 r = vec3(n.n[0]) * (u * u) + vec3(n.n[1]) * (v * v) + vec3(n.n[2]) * (a2 * a2) +
+                   vec3(n.n[3]) * (u * v) + vec3(n.n[4]) * (v * a2) + vec3(n.n[5]) * (u * a2);
+  return r;
+}
+
+#endif

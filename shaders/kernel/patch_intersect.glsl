@@ -1,0 +1,157 @@
+// Ray / smooth patch intersection without tessellation (issue 13,
+// `--geometry patches`). The BVH's primitives are nearly flat pieces of the
+// patches (gpu::SubPatch, host/patch/patch_pieces.cpp); a piece is
+// intersected in three steps:
+//  1. a start: where the ray crosses the flat triangles through the piece's
+//     corner points (the watertight test's edge functions in the ray's
+//     sheared frame, without its inside test), clamped to the domain;
+//  2. Newton's method on the ray written as two planes (Martin et al. 2000;
+//     Geimer & Abert 2005): the sheared frame's x and y are the two plane
+//     distances, so the residual of (s, t) is the piece's point in that
+//     frame, and the 2x2 Jacobian its sheared partial derivatives;
+//  3. acceptance: the residual within the patch's tolerance (scaled to the
+//     patch's extent and to the distance along the ray, as Embree's curve
+//     intersectors bound theirs), (s, t) inside the domain with a small
+//     margin, and t in (0, nearest hit).
+// Every loop is bounded (kNewtonSteps) and every operation is + - * / or a
+// comparison, so the C++ and GLSL kernels take the same steps bit for bit.
+#ifndef SMOOTHRT_KERNEL_PATCH_INTERSECT_GLSL
+#define SMOOTHRT_KERNEL_PATCH_INTERSECT_GLSL
+
+#include "patch_eval.glsl"
+#include "tri_intersect.glsl"
+
+// Evaluations of the patch per piece tested, at most. From the corner start
+// the iteration converges in 2-4 on the pieces the host's flatness bound
+// makes; the rest are rays that graze a piece and miss.
+const uint kNewtonSteps = 8u;
+// How far beyond its domain a piece takes a hit, in its own parameters:
+// neighbouring pieces and patches evaluate their shared edge with different
+// roundings, and the overlap leaves no gap between them for a ray to pass.
+const float kDomainMargin = 1.0f / 4096.0f;
+// The residual allowed per unit of distance along the ray (32 float ulps):
+// the sheared coordinates of a point round in proportion to how far it is
+// from the ray's origin.
+const float kResidualPerDistance = 32.0f * 5.96046448e-8f;
+// Budget units (kernel/traverse.glsl) one piece costs: about what its
+// Newton steps cost against a triangle test.
+const int kSubPatchCost = 8;
+
+// A direction in the ray's sheared frame (sheared_vertex without the origin).
+vec3 sheared_direction(IN(Ray) r, IN(vec3) d) {
+  return vec3(k_dot(d, r.shear_x), k_dot(d, r.shear_y), k_dot(d, r.shear_z));
+}
+
+// Where the ray (the sheared frame's z axis) crosses the plane of the sheared
+// points a, b, c, as the weights of b and c, inside the triangle or not;
+// false when the triangle is seen edge-on.
+bool plane_weights(IN(vec3) a, IN(vec3) b, IN(vec3) c, OUT(vec2) weights) {
+  float w0 = edge_function(b, c);
+  float w1 = edge_function(c, a);
+  float w2 = edge_function(a, b);
+  precise float det = w0 + w1 + w2;
+  weights = vec2(0.0f);
+  if (det == 0.0f) {
+    return false;
+  }
+  float inv_det = k_div(1.0f, det);
+  precise float wb = w1 * inv_det;
+  precise float wc = w2 * inv_det;
+  weights = vec2(wb, wc);
+  return true;
+}
+
+float k_clamp01(float x) { return k_min(k_max(x, 0.0f), 1.0f); }
+
+// Step 1: the start (s, t) in the piece's domain.
+vec2 sub_patch_start(IN(Ray) r, IN(SubPatch) piece, bool quad) {
+  vec3 a = sheared_vertex(r, piece.c00);
+  vec3 b = sheared_vertex(r, piece.c10);
+  vec3 d = sheared_vertex(r, piece.c01);
+  vec2 w;
+  if (!quad) {
+    vec2 st = plane_weights(a, b, d, w) ? w : vec2(0.25f);
+    float s = k_clamp01(st.x);
+    return vec2(s, k_min(k_clamp01(st.y), 1.0f - s));
+  }
+  // The quad as two triangles, c00 c10 c11 (where t <= s) and c00 c11 c01.
+  vec3 c = sheared_vertex(r, piece.c11);
+  vec2 st = vec2(0.5f);
+  if (plane_weights(a, b, c, w)) {
+    precise float s_lower = w.x + w.y;
+    st = vec2(s_lower, w.y);
+  }
+  if (!(st.y <= st.x) && plane_weights(a, c, d, w)) {
+    precise float t_upper = w.x + w.y;
+    st = vec2(w.x, t_upper);
+  }
+  return vec2(k_clamp01(st.x), k_clamp01(st.y));
+}
+
+// Whether (s, t) is in the piece's domain, give or take kDomainMargin.
+bool in_sub_patch_domain(float s, float t, bool quad) {
+  float lo = -kDomainMargin;
+  float hi = 1.0f + kDomainMargin;
+  if (quad) {
+    return s >= lo && s <= hi && t >= lo && t <= hi;
+  }
+  precise float sum = s + t;
+  return s >= lo && t >= lo && sum <= hi;
+}
+
+// Tests piece `index` and updates `hit` (prim: patch_hit of its patch, u and
+// v: the patch's own parameters) when it is met nearer than hit.t.
+bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
+  SubPatch piece = SUB_PATCH(index);
+  PatchHeader header = PATCH_HEADER(piece.patch_index);
+  PatchPoints points = PATCH_POINTS(piece.patch_index);
+  bool quad = header.kind == kPatchQuad;
+  vec2 start = sub_patch_start(r, piece, quad);
+  float s = start.x;
+  float t = start.y;
+  float u = 0.0f;
+  float v = 0.0f;
+  vec3 q = vec3(0.0f);
+  bool converged = false;
+  for (uint k = 0u; k < kNewtonSteps; ++k) {
+    precise float pu = piece.u0 + piece.size * s;
+    precise float pv = piece.v0 + piece.size * t;
+    u = pu;
+    v = pv;
+    PatchFrame f = eval_patch(header.kind, points, u, v);
+    q = sheared_vertex(r, f.p);
+    precise float tolerance = header.tolerance + kResidualPerDistance * k_abs(q.z);
+    if (k_abs(q.x) <= tolerance && k_abs(q.y) <= tolerance) {
+      converged = true;
+      break;
+    }
+    // Solve J (ds, dt) = -(q.x, q.y), J = size * [ju jv] (sheared partials).
+    vec3 ju = sheared_direction(r, f.du);
+    vec3 jv = sheared_direction(r, f.dv);
+    precise float det = (ju.x * jv.y - ju.y * jv.x) * piece.size;
+    if (det == 0.0f) {
+      break;
+    }
+    float inv_det = k_div(1.0f, det);
+    precise float ds = (q.y * jv.x - q.x * jv.y) * inv_det;
+    precise float dt = (q.x * ju.y - q.y * ju.x) * inv_det;
+    precise float s_next = s + ds;
+    precise float t_next = t + dt;
+    s = s_next;
+    t = t_next;
+    // Far outside the piece (or NaN): its neighbours own that part.
+    if (!(k_abs(s - 0.5f) <= 1.5f && k_abs(t - 0.5f) <= 1.5f)) {
+      break;
+    }
+  }
+  if (!converged || !in_sub_patch_domain(s, t, quad) || !(q.z > 0.0f) || !(q.z < hit.t)) {
+    return false;
+  }
+  hit.t = q.z;
+  hit.prim = patch_hit(piece.patch_index);
+  hit.u = u;
+  hit.v = v;
+  return true;
+}
+
+#endif
