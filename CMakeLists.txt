@@ -181,6 +181,26 @@ if(SMOOTHRT_VULKAN)
   set_tests_properties(conformance.validation_layer PROPERTIES
     ENVIRONMENT "SMOOTHRT_VALIDATION=1"
     FAIL_REGULAR_EXPRESSION "smoothrt: Vulkan |VUID")
+  # Patch mode (issue 13): every scene again with the patches intersected
+  # directly, plainly, under the validation layer and on the imprecise device.
+  add_test(NAME conformance.patches
+    COMMAND smoothrt conform ${SMOOTHRT_CONFORMANCE_SCENES} --quiet --geometry patches
+            --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-patches)
+  add_test(NAME conformance.patches_validation_layer
+    COMMAND smoothrt conform ${SMOOTHRT_CONFORMANCE_SCENES} --quiet --geometry patches
+            --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-patches-validation)
+  set_tests_properties(conformance.patches_validation_layer PROPERTIES
+    ENVIRONMENT "SMOOTHRT_VALIDATION=1"
+    FAIL_REGULAR_EXPRESSION "smoothrt: Vulkan |VUID")
+  add_test(NAME conformance.patches_imprecise_device
+    COMMAND smoothrt conform ${SMOOTHRT_CONFORMANCE_SCENES} --quiet --bit-identical
+            --geometry patches --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-patches-imprecise)
+  set_tests_properties(conformance.patches_imprecise_device PROPERTIES
+    ENVIRONMENT "SMOOTHRT_VK_IMPRECISE=2")
+  add_test(NAME conformance.patches_split_buffers
+    COMMAND smoothrt conform ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/mixed_auto.json --quiet
+            --geometry patches --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-patches-split)
+  set_tests_properties(conformance.patches_split_buffers PROPERTIES ENVIRONMENT "SMOOTHRT_VK_CHUNK_SHIFT=6")
   add_test(NAME conformance.split_buffers
     COMMAND smoothrt conform ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/quad_auto.json
             ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/spp4_shadows_two_bounces.json --quiet

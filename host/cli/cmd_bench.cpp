@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cli/backend_factory.h"
+#include "cli/bench_geometry.h"
 #include "cli/commands.h"
 #include "cli/common_options.h"
 #include "cli/scene_input.h"
@@ -103,7 +104,8 @@ void add_bench_command(CLI::App& app) {
       const SceneDesc desc = load_scene_input(input);
       check_outputs_distinct(scene_input_files(input, desc), {{"--json", args->json}});
       SceneStats stats;
-      const PackedScene scene = build_scene(desc, args->scene.overrides(false), stats);
+      const SceneOverrides overrides = args->scene.overrides(false);
+      const PackedScene scene = build_scene(desc, overrides, stats);
       const double prep_ms = ms_since(start);
       PackedScene primary = scene;
       primary.frame.mode = gpu::kModePrimary;
@@ -131,8 +133,19 @@ void add_bench_command(CLI::App& app) {
                     j["primary_mrays_per_s"].get<double>(), j["mrays_per_s"].get<double>(),
                     j["peak_rss_mb"].get<double>());
         std::fflush(stdout);
+        if (stats.geometry == GeometryKind::Patches) {
+          std::printf("  patches %zu, sub-patches %zu, device bytes %zu (%.0f per patch)\n",
+                      stats.patches, stats.sub_patches, scene_device_bytes(scene),
+                      double(scene_device_bytes(scene)) / double(std::max<std::size_t>(stats.patches, 1)));
+          j["versus_triangles"] = compare_with_tessellation(
+              desc, overrides, prim, scene_device_bytes(scene), [&](const PackedScene& s) {
+                backend->trace(s, options);  // warm-up, as above
+                return best_of(*backend, s, options, args->repeat);
+              });
+        }
 #ifdef SMOOTHRT_HAVE_EMBREE
-        if (backend->name() == "cpu") {
+        // Embree traces triangles: with patches it would see the floor only.
+        if (backend->name() == "cpu" && stats.geometry == GeometryKind::Triangles) {
           const EmbreeFigures e = run_embree_comparison(primary, threads, args->repeat);
           report_embree_figures(e, stats.bvh_build_ms, j["primary_mrays_per_s"].get<double>(), j);
         }

@@ -22,4 +22,13 @@ struct PackedScene {
   gpu::FrameParams frame{};
 };
 
+// Bytes of every buffer the scene puts on the device (FrameParams included),
+// both geometry kinds: `bench --json`'s "device_bytes".
+inline std::size_t scene_device_bytes(const PackedScene& s) {
+  auto bytes = [](const auto& v) { return v.size() * sizeof(v[0]); };
+  return bytes(s.nodes) + bytes(s.tri_geom) + bytes(s.tri_shade) + bytes(s.patches) +
+         bytes(s.sub_patches) + bytes(s.materials) + bytes(s.lights) + bytes(s.samples) +
+         sizeof(gpu::FrameParams);
+}
+
 }  // namespace smoothrt

@@ -37,6 +37,10 @@ nlohmann::json make_stats_json(const std::string& backend, const std::string& de
   j["input_faces"] = stats.input_faces;
   j["duplicate_faces_dropped"] = stats.duplicate_faces_dropped;
   j["triangles"] = stats.triangles;
+  j["geometry"] = to_string(stats.geometry);
+  j["patches"] = stats.patches;
+  j["sub_patches"] = stats.sub_patches;
+  j["device_bytes"] = scene_device_bytes(scene);
   j["bvh_nodes"] = stats.bvh_nodes;
   j["sah_cost"] = stats.sah_cost;
   j["width"] = scene.frame.width;

@@ -49,10 +49,7 @@ VkDeviceSize device_local_heap_size(const Device& device) {
 }
 
 VkDeviceSize scene_upload_bytes(const PackedScene& s) {
-  auto bytes = [](const auto& v) { return VkDeviceSize(v.size() * sizeof(v[0])); };
-  return bytes(s.nodes) + bytes(s.tri_geom) + bytes(s.tri_shade) + bytes(s.patches) +
-         bytes(s.sub_patches) + bytes(s.materials) +
-         bytes(s.lights) + bytes(s.samples) + sizeof(gpu::FrameParams);
+  return VkDeviceSize(scene_device_bytes(s));
 }
 
 std::uint32_t max_chunk_shift(std::uint32_t max_texel_buffer_elements,

@@ -24,7 +24,7 @@
 // Evaluations of the patch per piece tested, at most. From the corner start
 // the iteration converges in 2-4 on the pieces the host's flatness bound
 // makes; the rest are rays that graze a piece and miss.
-const uint kNewtonSteps = 8u;
+const uint kNewtonSteps = 12u;
 // How far beyond its domain a piece takes a hit, in its own parameters:
 // neighbouring pieces and patches evaluate their shared edge with different
 // roundings, and the overlap leaves no gap between them for a ray to pass.
@@ -112,7 +112,15 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
   float u = 0.0f;
   float v = 0.0f;
   vec3 q = vec3(0.0f);
+  // Once the residual is within tolerance, one more step (Newton converges
+  // quadratically there, so it reaches the rounding floor) and the better of
+  // the two points is the hit.
   bool converged = false;
+  float best_u = 0.0f;
+  float best_v = 0.0f;
+  float best_s = 0.0f;
+  float best_t = 0.0f;
+  vec3 best_q = vec3(0.0f);
   for (uint k = 0u; k < kNewtonSteps; ++k) {
     precise float pu = piece.u0 + piece.size * s;
     precise float pv = piece.v0 + piece.size * t;
@@ -120,10 +128,25 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
     v = pv;
     PatchFrame f = eval_patch(header.kind, points, u, v);
     q = sheared_vertex(r, f.p);
-    precise float tolerance = header.tolerance + kResidualPerDistance * k_abs(q.z);
-    if (k_abs(q.x) <= tolerance && k_abs(q.y) <= tolerance) {
-      converged = true;
+    precise float residual = k_max(k_abs(q.x), k_abs(q.y));
+    if (converged) {
+      if (residual < k_max(k_abs(best_q.x), k_abs(best_q.y))) {
+        best_u = u;
+        best_v = v;
+        best_s = s;
+        best_t = t;
+        best_q = q;
+      }
       break;
+    }
+    precise float tolerance = header.tolerance + kResidualPerDistance * k_abs(q.z);
+    if (residual <= tolerance) {
+      converged = true;
+      best_u = u;
+      best_v = v;
+      best_s = s;
+      best_t = t;
+      best_q = q;
     }
     // Solve J (ds, dt) = -(q.x, q.y), J = size * [ju jv] (sheared partials).
     vec3 ju = sheared_direction(r, f.du);
@@ -137,16 +160,22 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
     precise float dt = (q.x * ju.y - q.y * ju.x) * inv_det;
     precise float s_next = s + ds;
     precise float t_next = t + dt;
-    s = s_next;
-    t = t_next;
-    // Far outside the piece (or NaN): its neighbours own that part.
-    if (!(k_abs(s - 0.5f) <= 1.5f && k_abs(t - 0.5f) <= 1.5f)) {
+    // A step far outside the piece (a grazing ray, where the Jacobian is
+    // nearly singular) is cut back to the domain's edge: the root may still
+    // be inside; NaN ends the search.
+    if (!(k_abs(s_next - 0.5f) <= 4.0f && k_abs(t_next - 0.5f) <= 4.0f)) {
       break;
     }
+    s = k_min(k_max(s_next, -0.25f), 1.25f);
+    t = k_min(k_max(t_next, -0.25f), 1.25f);
   }
-  if (!converged || !in_sub_patch_domain(s, t, quad) || !(q.z > 0.0f) || !(q.z < hit.t)) {
+  q = best_q;
+  if (!converged || !in_sub_patch_domain(best_s, best_t, quad) || !(q.z > 0.0f) ||
+      !(q.z < hit.t)) {
     return false;
   }
+  u = best_u;
+  v = best_v;
   hit.t = q.z;
   hit.prim = patch_hit(piece.patch_index);
   hit.u = u;
