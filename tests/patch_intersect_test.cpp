@@ -163,7 +163,7 @@ TEST(PatchIntersect, BunnyHasNoHolesAtEdgesOrCorners) {
   // same or the next patch a little farther on: where the surface folds
   // within one piece, two crossings share a piece and the Newton iteration
   // finds only one (a known limit, README "Patches").
-  expect_watertight(patch_scene_from_file(test::mesh_path("bunny_1k_quad.obj")), 3, 3);
+  expect_watertight(patch_scene_from_file(test::mesh_path("bunny_1k_quad.obj")), 3, 0);
 }
 
 TEST(PatchIntersect, EveryLeafHoldsOneKindAndEveryPieceOnce) {
@@ -180,16 +180,28 @@ TEST(PatchIntersect, EveryLeafHoldsOneKindAndEveryPieceOnce) {
   for (std::size_t k = 0; k < seen.size(); ++k) EXPECT_EQ(seen[k], 1) << "piece " << k;
 }
 
-TEST(PatchIntersect, PiecesAreSplitByTheChordErrorBound) {
-  // A flat quad needs fewer pieces than a sphere-like one, and the bound
-  // quarters with each split (Filip et al.).
-  const PatchScene flat = patch_scene_from_obj(kUnitQuad, SmoothingMode::Bezier);
+TEST(PatchIntersect, PiecesAreSplitByTheChordErrorBoundAndTheNormalCone) {
+  // A flat triangle's PN net is evenly spaced: no chord error, one normal,
+  // one piece.
+  const PatchScene flat =
+      patch_scene_from_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", SmoothingMode::Pn);
+  ASSERT_EQ(flat.surface.nets.triangles.size(), 1u);
+  EXPECT_EQ(chord_error_bound(flat.surface.nets.triangles[0], 0), 0.0);
+  EXPECT_EQ(flat.scene.sub_patches.size(), 1u);
+  // The bound quarters with each split (Filip et al.), and each patch of the
+  // cube-sphere gets 4^depth pieces, its depth the first at which both
+  // criteria hold.
   const PatchScene cube = patch_scene_from_file(test::mesh_path("catmark_cube.obj"));
   const QuadPatch& q = cube.surface.nets.quads[0];
   EXPECT_GT(chord_error_bound(q, 0), 0.0);
   EXPECT_DOUBLE_EQ(chord_error_bound(q, 1), chord_error_bound(q, 0) / 4.0);
-  EXPECT_GE(cube.scene.sub_patches.size() / cube.scene.patches.size(), flat.scene.sub_patches.size());
-  EXPECT_EQ(cube.scene.sub_patches.size() % cube.scene.patches.size(), 0u);  // 4^k per patch
+  std::size_t expected = 0;
+  for (const QuadPatch& patch : cube.surface.nets.quads) {
+    const std::uint32_t depth = piece_depth(patch);
+    EXPECT_GT(depth, 0u);  // a sixth of a sphere is not flat
+    expected += std::size_t(1) << (2 * depth);
+  }
+  EXPECT_EQ(cube.scene.sub_patches.size(), expected);
 }
 
 }  // namespace

@@ -183,13 +183,46 @@ glm::vec4 texel(const glm::dvec3& v) { return glm::vec4(glm::vec3(v), 0.0f); }
 
 // --- per patch ----------------------------------------------------------------
 
-// The piece depth: the fewest splits that bring the chord error below
-// kPieceFlatness of the patch's size.
-template <class Patch>
-std::uint32_t piece_depth(const Patch& p, double size) {
+// Whether every piece of the split at `depth` has its true normals (sampled
+// at the corners, edge midpoints and centre of its domain) within
+// kPieceConeDegrees of the normal at its centre.
+template <class TrueNormal>
+bool narrow_normal_cones(bool quad, std::uint32_t depth, TrueNormal&& normal_at) {
+  const double min_cos = std::cos(kPieceConeDegrees * 3.14159265358979323846 / 180.0);
+  static constexpr double kQuadSamples[9][2] = {{0, 0}, {0.5, 0}, {1, 0},   {0, 0.5}, {1, 0.5},
+                                                {0, 1}, {0.5, 1}, {1, 1}, {0.5, 0.5}};
+  static constexpr double kTriSamples[7][2] = {{0, 0},   {0.5, 0},   {1, 0}, {0, 0.5},
+                                               {0.5, 0.5}, {0, 1}, {1.0 / 3.0, 1.0 / 3.0}};
+  for (const Domain& d : split_domain(quad, depth)) {
+    auto at = [&](double s, double t) {
+      const glm::dvec3 n = normal_at(d.u0 + d.size * s, d.v0 + d.size * t);
+      const double len = glm::length(n);
+      return len > 0.0 ? n / len : n;
+    };
+    const glm::dvec3 centre = quad ? at(0.5, 0.5) : at(1.0 / 3.0, 1.0 / 3.0);
+    const int count = quad ? 9 : 7;
+    for (int k = 0; k < count; ++k) {
+      const double* st = quad ? kQuadSamples[k] : kTriSamples[k];
+      if (glm::dot(at(st[0], st[1]), centre) < min_cos) return false;
+    }
+  }
+  return true;
+}
+
+template <class Patch, class TrueNormal>
+std::uint32_t depth_for(const Patch& p, bool quad, double size, TrueNormal&& normal_at) {
   std::uint32_t depth = 0;
-  while (depth < kMaxPieceDepth && chord_error_bound(p, depth) > kPieceFlatness * size) ++depth;
+  while (depth < kMaxPieceDepth && (chord_error_bound(p, depth) > kPieceFlatness * size ||
+                                    !narrow_normal_cones(quad, depth, normal_at)))
+    ++depth;
   return depth;
+}
+
+template <class Points>
+double size_of(const Points& points) {
+  Aabb box;
+  for (const glm::dvec3& p : points) box.grow(glm::vec3(p));
+  return glm::length(glm::dvec3(box.extent()));
 }
 
 // Issue 14's shadow skip for a whole patch: half its size times how far its
@@ -291,6 +324,21 @@ double chord_error_bound(const TriPatch& p, std::uint32_t depth) {
   return bound_at_depth(6.0 * m_uu, 6.0 * m_uv, 6.0 * m_vv, depth);
 }
 
+std::uint32_t piece_depth(const QuadPatch& q) {
+  std::vector<glm::dvec3> points;
+  for (const auto& row : q.c) points.insert(points.end(), row, row + 4);
+  return depth_for(q, true, size_of(points),
+                   [&](double s, double t) { return evaluate_geometric_normal(q, s, t); });
+}
+
+std::uint32_t piece_depth(const TriPatch& p) {
+  const std::vector<glm::dvec3> points = {p.b300, p.b030, p.b003, p.b210, p.b120,
+                                          p.b021, p.b012, p.b102, p.b201, p.b111};
+  return depth_for(p, false, size_of(points), [&](double a0, double a1) {
+    return evaluate_geometric_normal(p, a0, a1, 1.0 - a0 - a1);
+  });
+}
+
 void add_patch_pieces(PatchPieces& out, const SmoothSurface& surface,
                       const PatchPlacement& placement) {
   const WorldMap world{glm::dmat4(placement.transform),
@@ -313,7 +361,7 @@ void add_patch_pieces(PatchPieces& out, const SmoothSurface& surface,
       g.header = header_for(placement, gpu::kPatchQuad, std::uint32_t(f), e.reach, skip, geometric);
       for (int k = 0; k < 16; ++k) g.points.p[k] = texel(points[k]);
       for (int k = 0; k < 4; ++k) g.normals.n[k] = texel(q.corner_normals[k]);
-      add_pieces(out, index, true, piece_depth(q, e.size), 4.0f * g.header.tolerance,
+      add_pieces(out, index, true, piece_depth(q), 4.0f * g.header.tolerance,
                  [&](double s, double t) { return evaluate_position(q, s, t); },
                  [&](const Domain& d) { return quad_piece_box(q, d); });
     } else {
@@ -331,7 +379,7 @@ void add_patch_pieces(PatchPieces& out, const SmoothSurface& surface,
       for (int k = 0; k < 10; ++k) g.points.p[k] = texel(points[k]);
       const glm::dvec3 normals[6] = {p.n200, p.n020, p.n002, p.n110, p.n011, p.n101};
       for (int k = 0; k < 6; ++k) g.normals.n[k] = texel(normals[k]);
-      add_pieces(out, index, false, piece_depth(p, e.size), 4.0f * g.header.tolerance,
+      add_pieces(out, index, false, piece_depth(p), 4.0f * g.header.tolerance,
                  [&](double a0, double a1) { return evaluate_position(p, a0, a1, 1.0 - a0 - a1); },
                  [&](const Domain& d) { return tri_piece_box(p, d); });
     }

@@ -34,12 +34,20 @@ struct PatchPlacement {
 // The chord-error bound of Filip, Magedson & Markot (1986) for a patch split
 // `depth` times (4^depth pieces): (M_uu + 2 M_uv + M_vv) / 8 * 4^-depth, the
 // second derivatives bounded by the control points' second differences.
-// add_patch_pieces splits each patch until it is below kPieceFlatness of the
-// patch's size, at most kMaxPieceDepth times.
+// add_patch_pieces splits each patch until the bound is below kPieceFlatness
+// of the patch's size and every piece's true normals stay within
+// kPieceConeDegrees of the one at its centre (a narrow normal cone: a ray
+// then crosses a piece at most once, and Newton's start is close), at most
+// kMaxPieceDepth times.
 double chord_error_bound(const QuadPatch& q, std::uint32_t depth);
 double chord_error_bound(const TriPatch& p, std::uint32_t depth);
-inline constexpr double kPieceFlatness = 1.0 / 64.0;
-inline constexpr std::uint32_t kMaxPieceDepth = 3;
+inline constexpr double kPieceFlatness = 1.0 / 16.0;
+inline constexpr double kPieceConeDegrees = 30.0;
+inline constexpr std::uint32_t kMaxPieceDepth = 4;
+
+// The depth add_patch_pieces gives a patch (exposed for tests).
+std::uint32_t piece_depth(const QuadPatch& q);
+std::uint32_t piece_depth(const TriPatch& p);
 
 // How far the kernel lets a ray pass from the surface and still call it a
 // hit, relative to the patch's reach (largest control point coordinate plus

@@ -93,7 +93,8 @@ class VulkanBackend final : public TraceBackend {
     descriptors.frame = descriptors.materials = descriptors.lights = descriptors.samples = {
         dummy_.handle(), VK_WHOLE_SIZE};
     descriptors.nodes.fill(dummy_texels_.handle());
-    descriptors.tri_geom = descriptors.tri_shade = descriptors.nodes;
+    descriptors.tri_geom = descriptors.tri_shade = descriptors.patches = descriptors.sub_patches =
+        descriptors.nodes;
     dispatcher_.fill(descriptors);
     pipeline_.write(descriptors);
     dispatcher_.warm_up();

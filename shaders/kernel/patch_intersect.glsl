@@ -28,7 +28,7 @@ const uint kNewtonSteps = 12u;
 // How far beyond its domain a piece takes a hit, in its own parameters:
 // neighbouring pieces and patches evaluate their shared edge with different
 // roundings, and the overlap leaves no gap between them for a ray to pass.
-const float kDomainMargin = 1.0f / 4096.0f;
+const float kDomainMargin = 2.44140625e-4f;  // 2^-12
 // The residual allowed per unit of distance along the ray (32 float ulps):
 // the sheared coordinates of a point round in proportion to how far it is
 // from the ray's origin.
@@ -88,10 +88,10 @@ vec2 sub_patch_start(IN(Ray) r, IN(SubPatch) piece, bool quad) {
   return vec2(k_clamp01(st.x), k_clamp01(st.y));
 }
 
-// Whether (s, t) is in the piece's domain, give or take kDomainMargin.
-bool in_sub_patch_domain(float s, float t, bool quad) {
-  float lo = -kDomainMargin;
-  float hi = 1.0f + kDomainMargin;
+// Whether (s, t) is in the piece's domain, give or take `margin`.
+bool in_sub_patch_domain(float s, float t, bool quad, float margin) {
+  float lo = -margin;
+  float hi = 1.0f + margin;
   if (quad) {
     return s >= lo && s <= hi && t >= lo && t <= hi;
   }
@@ -170,8 +170,17 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
     t = k_min(k_max(t_next, -0.25f), 1.25f);
   }
   q = best_q;
-  if (!converged || !in_sub_patch_domain(best_s, best_t, quad) || !(q.z > 0.0f) ||
-      !(q.z < hit.t)) {
+  if (!converged || !(q.z > 0.0f) || !(q.z < hit.t)) {
+    return false;
+  }
+  // The margin also covers how far the ray may miss what it was aimed at (its
+  // own rounding, the residual tolerance) in the piece's parameters: near a
+  // shared edge the ray's root can sit that far outside both neighbours.
+  precise float extent = k_dot(k_abs3(piece.c10 - piece.c00), vec3(1.0f)) +
+                         k_dot(k_abs3(piece.c01 - piece.c00), vec3(1.0f));
+  precise float miss = header.tolerance + kResidualPerDistance * q.z;
+  float margin = kDomainMargin + (extent > 0.0f ? k_div(4.0f * miss, extent) : 0.0f);
+  if (!in_sub_patch_domain(best_s, best_t, quad, margin)) {
     return false;
   }
   u = best_u;
