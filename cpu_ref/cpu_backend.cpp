@@ -41,10 +41,12 @@ std::string CpuBackend::device_name() const {
 
 TraceResult CpuBackend::trace(const PackedScene& scene, const TraceOptions& options) {
   const gpu::FrameParams& frame = scene.frame;
+  const RowBand band = traced_rows(options, frame.height);
   TraceResult result;
   result.width = frame.width;
-  result.height = frame.height;
-  resize_on_huge_pages(result.pixels, std::size_t(frame.width) * frame.height);
+  result.height = band.rows();
+  result.y0 = band.y0;
+  resize_on_huge_pages(result.pixels, std::size_t(frame.width) * band.rows());
 
   const kernel::KernelContext ctx{scene.nodes.data(),     scene.tri_geom.data(),
                                   scene.tri_shade.data(), scene.materials.data(),
@@ -52,7 +54,7 @@ TraceResult CpuBackend::trace(const PackedScene& scene, const TraceOptions& opti
                                   frame};
   const std::uint32_t tile = options.tile_size > 0 ? options.tile_size : 32;
   const std::uint32_t tiles_x = (frame.width + tile - 1) / tile;
-  const std::uint32_t tiles_y = (frame.height + tile - 1) / tile;
+  const std::uint32_t tiles_y = (band.rows() + tile - 1) / tile;
   const std::uint32_t tile_count = tiles_x * tiles_y;
   std::atomic<std::uint32_t> next_tile{0}, done_tiles{0};
   std::atomic<std::uint64_t> rays{0};
@@ -63,13 +65,13 @@ TraceResult CpuBackend::trace(const PackedScene& scene, const TraceOptions& opti
   auto worker = [&] {
     std::uint64_t local_rays = 0;
     for (std::uint32_t t = next_tile++; t < tile_count; t = next_tile++) {
-      const std::uint32_t x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
+      const std::uint32_t x0 = (t % tiles_x) * tile, y0 = band.y0 + (t / tiles_x) * tile;
       const std::uint32_t x1 = std::min(x0 + tile, frame.width);
-      const std::uint32_t y1 = std::min(y0 + tile, frame.height);
+      const std::uint32_t y1 = std::min(y0 + tile, band.y1);
       for (std::uint32_t y = y0; y < y1; ++y)
         for (std::uint32_t x = x0; x < x1; ++x) {
           const gpu::PixelOut out = render_pixel(ctx, x, y, budget);
-          result.pixels[std::size_t(y) * frame.width + x] = out;
+          result.pixels[std::size_t(y - band.y0) * frame.width + x] = out;
           local_rays += out.rays;
         }
       ++done_tiles;
@@ -99,7 +101,7 @@ TraceResult CpuBackend::trace(const PackedScene& scene, const TraceOptions& opti
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   result.rays = rays.load();
   const std::uint64_t samples = frame.mode == gpu::kModePrimary ? 1 : frame.spp;
-  result.primary_rays = std::uint64_t(frame.width) * frame.height * samples;
+  result.primary_rays = std::uint64_t(frame.width) * band.rows() * samples;
   return result;
 }
 

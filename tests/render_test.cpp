@@ -89,10 +89,10 @@ TEST(Render, TheSameBytesForEveryThreadCountAndTileSize) {
   SceneDesc desc = sphere_scene(37, 29);
   desc.image.spp = 3;
   desc.floor = FloorDesc{-2.0f, 20.0f, 0, std::nullopt};
-  const TraceResult reference = render(desc, {}, TraceOptions{1, 32, {}, {}});
+  const TraceResult reference = render(desc, {}, TraceOptions{1, 32, {}, {}, {}});
   for (unsigned threads : {2u, 3u, 8u})
     for (std::uint32_t tile : {1u, 7u, 16u, 64u}) {
-      const TraceResult r = render(desc, {}, TraceOptions{threads, tile, {}, {}});
+      const TraceResult r = render(desc, {}, TraceOptions{threads, tile, {}, {}, {}});
       ASSERT_EQ(r.pixels.size(), reference.pixels.size());
       EXPECT_EQ(std::memcmp(r.pixels.data(), reference.pixels.data(),
                             r.pixels.size() * sizeof(gpu::PixelOut)),
@@ -113,9 +113,9 @@ TEST(Render, TheSameBytesForEveryLoopBudget) {
   MaterialDesc shiny;
   shiny.mirror = 0.5f;
   desc.materials = {shiny};
-  const TraceResult reference = render(desc, {}, TraceOptions{2, 32, {}, {}});
+  const TraceResult reference = render(desc, {}, TraceOptions{2, 32, {}, {}, {}});
   for (int budget : {1, 2, 7, 41, 300}) {
-    const TraceResult r = render(desc, {}, TraceOptions{2, 32, {}, budget});
+    const TraceResult r = render(desc, {}, TraceOptions{2, 32, {}, budget, {}});
     ASSERT_EQ(r.pixels.size(), reference.pixels.size());
     EXPECT_EQ(std::memcmp(r.pixels.data(), reference.pixels.data(),
                           r.pixels.size() * sizeof(gpu::PixelOut)),

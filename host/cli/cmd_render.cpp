@@ -7,12 +7,15 @@
 #include "cli/camera_options.h"
 #include "cli/commands.h"
 #include "cli/common_options.h"
+#include "cli/part_identity.h"
 #include "cli/progress.h"
 #include "cli/scene_input.h"
+#include "image/part_record.h"
 #include "render/aov.h"
 #include "render/output_format.h"
 #include "render/overlay.h"
 #include "render/render_stats.h"
+#include "render/tiling.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
 #include "util/file_overlap.h"
@@ -20,11 +23,36 @@
 
 namespace smoothrt::cli {
 
+namespace {
+
+// The overlay over a band (--tile): drawn on the band placed in an empty
+// frame, so that every pixel of the band gets what it gets in the whole
+// frame (a line sample writes only its own pixel, tested against that
+// pixel's depth).
+std::vector<glm::vec3> overlay_colors(const TraceResult& band, const gpu::FrameParams& frame,
+                                      std::span<const Segment> lines, OverlayKind kind) {
+  const OverlayStyle style = default_overlay_style(kind);
+  if (band.y0 == 0 && band.height == frame.height)
+    return draw_overlay(band, frame, lines, style);
+  TraceResult whole = band;
+  whole.y0 = 0;
+  whole.height = frame.height;
+  whole.pixels.assign(std::size_t(frame.width) * frame.height, gpu::PixelOut{});
+  std::copy(band.pixels.begin(), band.pixels.end(),
+            whole.pixels.begin() + std::ptrdiff_t(band.y0) * frame.width);
+  const std::vector<glm::vec3> shown = draw_overlay(whole, frame, lines, style);
+  const auto first = shown.begin() + std::ptrdiff_t(band.y0) * frame.width;
+  return {first, first + std::ptrdiff_t(band.pixels.size())};
+}
+
+}  // namespace
+
 void add_render_command(CLI::App& app) {
   struct Args {
     std::string input, output, backend = "auto", aov = "color", stats;
     std::string overlay = "none";
-    std::optional<std::uint32_t> device;
+    std::optional<std::string> tile;
+    std::optional<std::uint32_t> device, frame;
     unsigned threads = 0;
     SceneCliOptions scene;
     GpuMathCliOption gpu_math;
@@ -56,8 +84,12 @@ void add_render_command(CLI::App& app) {
   add_scene_options(*cmd, args->scene);
   add_gpu_math_option(*cmd, args->gpu_math);
   add_camera_options(*cmd, args->camera);
+  cmd->add_option("--tile", args->tile,
+                  "K/N: render only the K-th (from 0, the top) of N horizontal bands of rows, "
+                  "with its placement in OUTPUT.json, for `smoothrt stitch`");
+  cmd->add_option("--frame", args->frame, "with --frames: render only frame K (from 0)");
   cmd->add_flag("--quiet", args->quiet, "print nothing but errors");
-  cmd->callback([args] {
+  cmd->callback([args, cmd] {
     const auto start = std::chrono::steady_clock::now();
     const Aov aov = *parse_aov(args->aov);
     const OverlayKind overlay = *parse_overlay(args->overlay);
@@ -68,24 +100,44 @@ void add_render_command(CLI::App& app) {
                                : aov == Aov::Color   ? "out.png"
                                : aov == Aov::All     ? "out.exr"
                                                      : "out.pfm";
-    // One name per frame: the -o pattern's, or -o itself without --frames.
+    const std::optional<TileIndex> tile =
+        args->tile ? std::optional(parse_tile(*args->tile)) : std::nullopt;
+    if (args->frame && !args->camera.frames)
+      throw InputError("--frame " + std::to_string(*args->frame) +
+                       " picks one frame of a turntable; give --frames N too");
+    if (args->frame && *args->frame >= *args->camera.frames)
+      throw InputError("--frame " + std::to_string(*args->frame) + ": --frames " +
+                       std::to_string(*args->camera.frames) + " has frames 0 to " +
+                       std::to_string(*args->camera.frames - 1));
+    // The frames rendered, each with its name: the -o pattern's, or -o
+    // itself without --frames; with --tile, each with its placement record.
+    std::vector<std::uint32_t> frames{0};
     std::vector<std::string> outputs{output};
     if (args->camera.frames) {
       const FramePattern pattern(output);
+      frames.clear();
       outputs.clear();
-      for (std::uint32_t k = 0; k < *args->camera.frames; ++k) outputs.push_back(pattern.name(k));
+      for (std::uint32_t k = 0; k < *args->camera.frames; ++k)
+        if (!args->frame || k == *args->frame) {
+          frames.push_back(k);
+          outputs.push_back(pattern.name(k));
+        }
     }
-    for (const std::string& name : outputs) check_output_path(name);
-    if (!args->stats.empty()) check_output_path(args->stats);
+    std::vector<NamedPath> written;
+    for (const std::string& name : outputs) {
+      written.push_back({"-o", name});
+      if (tile) written.push_back({"the placement record of -o", part_record_path(name)});
+    }
+    written.push_back({"--stats", args->stats});
+    for (const NamedPath& w : written)
+      if (!w.path.empty()) check_output_path(w.path);
 
     ProgressBar bar("render", args->quiet);
     if (!args->input.empty()) bar.stage("reading " + args->input);
     const SceneDesc desc = load_scene_input(args->input, args->quiet);
     const FrameViews views(args->camera, desc);
-    std::vector<NamedPath> written;
-    for (const std::string& name : outputs) written.push_back({"-o", name});
-    written.push_back({"--stats", args->stats});
-    check_outputs_distinct(scene_input_files(args->input, desc), written);
+    const std::vector<NamedPath> input_files = scene_input_files(args->input, desc);
+    check_outputs_distinct(input_files, written);
     output_format(outputs.front(), aov);
     bar.clear();  // the backend's notice, if any, on a line of its own
     std::unique_ptr<TraceBackend> backend =
@@ -98,26 +150,49 @@ void add_render_command(CLI::App& app) {
     overrides.check_size = scene_size_check(backend, args->backend == "auto", args->quiet);
     PackedScene scene = build_scene(desc, overrides, stats);
     bar.clear();
+    const std::optional<RowBand> band =
+        tile ? std::optional(tile_rows(*tile, scene.frame.height)) : std::nullopt;
+    PartRecord part;
+    if (tile) {
+      part.version = SMOOTHRT_VERSION;
+      part.binary = binary_digest();
+      part.render_hash = render_hash(*cmd, input_files);
+      part.tile = *tile;
+      part.rows = *band;
+      part.width = scene.frame.width;
+      part.height = scene.frame.height;
+      part.aov = to_string(aov);
+      part.format = to_string(output_format(outputs.front(), aov));
+      part.backend = backend->name();
+      part.device = backend->device_name();
+      part.gpu_math = backend->name() == "vulkan" ? args->gpu_math.value : "";
+      part.caveats = bit_identity_caveats(*backend);
+    }
     if (!args->quiet)
       for (const std::string& w : stats.warnings) std::cerr << "smoothrt: warning: " << w << "\n";
 
     // Each frame traced and written in turn, one progress bar across them;
     // the figures of all frames are summed for --stats and the summary.
     TraceResult totals;
-    for (std::uint32_t k = 0; k < views.count(); ++k) {
-      views.apply(k, scene, stats);
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      views.apply(frames[i], scene, stats);
       TraceOptions options;
       options.threads = args->threads;
-      const double frames = views.count();
+      options.rows = band;
+      const double count = double(frames.size());
       if (bar.enabled())
-        options.progress = [&bar, k, frames](double f) { bar.update((k + f) / frames); };
+        options.progress = [&bar, i, count](double f) { bar.update((double(i) + f) / count); };
       TraceResult result = backend->trace(scene, options);
       if (overlay != OverlayKind::None) {
-        const std::vector<glm::vec3> shown = draw_overlay(
-            result, scene.frame, stats.overlay_lines, default_overlay_style(overlay));
-        for (std::size_t i = 0; i < shown.size(); ++i) result.pixels[i].color = shown[i];
+        const std::vector<glm::vec3> shown =
+            overlay_colors(result, scene.frame, stats.overlay_lines, overlay);
+        for (std::size_t p = 0; p < shown.size(); ++p) result.pixels[p].color = shown[p];
       }
-      write_file_atomically(outputs[k], encode_aov(result, aov, outputs[k]));
+      write_file_atomically(outputs[i], encode_aov(result, aov, outputs[i]));
+      if (tile) {
+        if (views.turntable()) part.frame = frames[i];
+        write_file_atomically(part_record_path(outputs[i]), encode_part_record(part));
+      }
       totals.width = result.width;
       totals.height = result.height;
       totals.rays += result.rays;
@@ -133,11 +208,19 @@ void add_render_command(CLI::App& app) {
     nlohmann::json j = make_stats_json(backend->name(), backend->device_name(), scene, stats,
                                        result, total_ms);
     if (views.turntable()) j["frames"] = views.count();
+    if (args->frame) j["frame"] = *args->frame;
+    if (band) {
+      j["tile"] = {tile->index, tile->count};
+      j["rows"] = {band->y0, band->y1};
+    }
     if (!args->stats.empty()) write_file_atomically(args->stats, j.dump(2) + "\n");
     if (!args->quiet)
-      std::cerr << "smoothrt: " << output << ": "
-                << (views.turntable() ? std::to_string(views.count()) + " frames of " : "")
-                << result.width << "x" << result.height << " " << to_string(aov) << ", "
+      std::cerr << "smoothrt: " << outputs.front() << ": "
+                << (outputs.size() > 1 ? std::to_string(outputs.size()) + " frames of " : "")
+                << (band ? "rows " + std::to_string(band->y0) + "-" +
+                               std::to_string(band->y1 - 1) + " (tile " + *args->tile + ") of "
+                         : "")
+                << scene.frame.width << "x" << scene.frame.height << " " << to_string(aov) << ", "
                 << stats.triangles << " triangles, "
                 << result.rays << " rays in " << result.trace_ms << " ms ("
                 << j["mrays_per_s"].get<double>() << " Mrays/s) on " << backend->name() << " ("

@@ -15,4 +15,7 @@ void add_bench_command(CLI::App& app);
 // Issue 15: mesh statistics before a render (cmd_info.cpp).
 void add_info_command(CLI::App& app);
 
+// Issue 16: joining the bands of `render --tile K/N` (cmd_stitch.cpp).
+void add_stitch_command(CLI::App& app);
+
 }  // namespace smoothrt::cli

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   smoothrt::cli::add_devices_command(app);
   smoothrt::cli::add_bench_command(app);
   smoothrt::cli::add_info_command(app);
+  smoothrt::cli::add_stitch_command(app);
 
   try {
     app.parse(argc, argv);

@@ -78,4 +78,10 @@ ImageFormat output_format(const std::string& path, Aov aov) {
   return row->format;
 }
 
+const char* to_string(ImageFormat format) {
+  for (const FormatRow& r : kFormats)
+    if (r.format == format) return r.extension + 1;
+  return "";
+}
+
 }  // namespace smoothrt

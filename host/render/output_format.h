@@ -19,4 +19,7 @@ enum class ImageFormat { Png, Pfm, Exr };
 // EXR for `all`.
 ImageFormat output_format(const std::string& path, Aov aov);
 
+// "png", "pfm" or "exr".
+const char* to_string(ImageFormat format);
+
 }  // namespace smoothrt

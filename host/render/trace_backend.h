@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "render/packed_scene.h"
+#include "render/tiling.h"
 
 namespace smoothrt {
 
@@ -21,17 +22,26 @@ struct TraceOptions {
   // (render_pixel.glsl). Any value gives the same bytes; unset: unlimited on
   // the CPU, the device's budget on Vulkan. Tests set it small.
   std::optional<int> loop_budget;
+  // Only these rows of the frame (render --tile); every row when unset. A
+  // pixel's bytes do not depend on which rows are traced with it.
+  std::optional<RowBand> rows;
 };
 
 struct TraceResult {
-  std::uint32_t width = 0, height = 0;
-  std::vector<gpu::PixelOut> pixels;  // row-major, row 0 the top
+  std::uint32_t width = 0, height = 0;  // of the rows traced: the frame's, or a band's
+  std::uint32_t y0 = 0;                // the frame row of the first row held
+  std::vector<gpu::PixelOut> pixels;   // row-major, row 0 the top
   std::uint64_t rays = 0;             // every ray traced: primary, shadow and mirror
   std::uint32_t dispatch_rounds = 0;  // Vulkan: most rounds any batch of tiles needed
   std::uint64_t primary_rays = 0;
   double upload_ms = 0.0;             // 0 on the CPU
   double trace_ms = 0.0;
 };
+
+// The rows `options` asks for of a frame `height` rows tall.
+inline RowBand traced_rows(const TraceOptions& options, std::uint32_t height) {
+  return options.rows.value_or(RowBand{0, height});
+}
 
 class TraceBackend {
  public:

@@ -100,13 +100,13 @@ void TileDispatcher::warm_up() const {
   });
 }
 
-std::uint32_t TileDispatcher::run(std::uint32_t width, std::uint32_t height, int loop_budget,
+std::uint32_t TileDispatcher::run(std::uint32_t width, RowBand band, int loop_budget,
                                   const std::function<void(double)>& progress,
                                   std::vector<gpu::PixelOut>& pixels) const {
   std::vector<gpu::TileParams> tiles;
-  for (std::uint32_t y0 = 0; y0 < height; y0 += tile_size_)
+  for (std::uint32_t y0 = band.y0; y0 < band.y1; y0 += tile_size_)
     for (std::uint32_t x0 = 0; x0 < width; x0 += tile_size_)
-      tiles.push_back({x0, y0, std::min(tile_size_, width - x0), std::min(tile_size_, height - y0),
+      tiles.push_back({x0, y0, std::min(tile_size_, width - x0), std::min(tile_size_, band.y1 - y0),
                        std::max(loop_budget, 1), 0, 0, 0});
 
   std::uint32_t most_rounds = 0;
@@ -161,7 +161,7 @@ std::uint32_t TileDispatcher::run(std::uint32_t width, std::uint32_t height, int
       const auto* src = reinterpret_cast<const gpu::PixelOut*>(
           static_cast<const unsigned char*>(pixels_readback_.mapped()) + slot * pixel_stride_);
       for (std::uint32_t y = 0; y < tile.height; ++y)
-        std::memcpy(&pixels[std::size_t(tile.y0 + y) * width + tile.x0], src + y * tile.width,
+        std::memcpy(&pixels[std::size_t(tile.y0 - band.y0 + y) * width + tile.x0], src + y * tile.width,
                     tile.width * sizeof(gpu::PixelOut));
     }
     next += count;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "gpu_layout/gpu_layout.h"
+#include "render/tiling.h"
 #include "vulkan/vk_buffers.h"
 #include "vulkan/vk_pipeline.h"
 
@@ -30,11 +31,11 @@ class TileDispatcher {
   // before anything is timed.
   void warm_up() const;
 
-  // Traces every tile of a width x height image into `pixels` (row-major,
-  // already sized), each pixel running at most `loop_budget` loop iterations
+  // Traces every tile of rows `band` of an image `width` wide into `pixels`
+  // (row-major, the band's first row first, already sized), each pixel running at most `loop_budget` loop iterations
   // per dispatch. Returns the most dispatch rounds a batch needed. Throws
   // RuntimeError when the device broke a pixel's loops.
-  std::uint32_t run(std::uint32_t width, std::uint32_t height, int loop_budget,
+  std::uint32_t run(std::uint32_t width, RowBand band, int loop_budget,
                     const std::function<void(double)>& progress,
                     std::vector<gpu::PixelOut>& pixels) const;
 

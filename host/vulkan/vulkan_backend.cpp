@@ -125,11 +125,13 @@ class VulkanBackend final : public TraceBackend {
 
   TraceResult trace(const PackedScene& scene, const TraceOptions& options) override {
     const gpu::FrameParams& frame = scene.frame;
+    const RowBand band = traced_rows(options, frame.height);
     TraceResult result;
     result.width = frame.width;
-    result.height = frame.height;
+    result.height = band.rows();
+    result.y0 = band.y0;
     const std::uint64_t samples = frame.mode == gpu::kModePrimary ? 1 : frame.spp;
-    result.primary_rays = std::uint64_t(frame.width) * frame.height * samples;
+    result.primary_rays = std::uint64_t(frame.width) * band.rows() * samples;
     if (frame.width == 0 || frame.height == 0) return result;
 
     vk::check_scene_consistency(scene);
@@ -155,9 +157,9 @@ class VulkanBackend final : public TraceBackend {
     result.upload_ms = ms_since(upload_start);
 
     const auto trace_start = Clock::now();
-    resize_on_huge_pages(result.pixels, std::size_t(frame.width) * frame.height);
+    resize_on_huge_pages(result.pixels, std::size_t(frame.width) * band.rows());
     result.dispatch_rounds =
-        dispatcher_.run(frame.width, frame.height, options.loop_budget.value_or(device_.loop_budget()),
+        dispatcher_.run(frame.width, band, options.loop_budget.value_or(device_.loop_budget()),
                         options.progress, result.pixels);
     for (const gpu::PixelOut& p : result.pixels) result.rays += p.rays;
     result.trace_ms = ms_since(trace_start);
