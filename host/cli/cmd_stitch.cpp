@@ -34,8 +34,8 @@ void check_same_render(const Part& first, const Part& p) {
   const PartRecord &a = first.record, &b = p.record;
   auto refuse = [&](const std::string& what, const std::string& mine, const std::string& theirs) {
     throw InputError(p.path, 0,
-                     "not a part of the same render as " + first.path + ": " + what + " " +
-                         theirs + " here, " + mine + " there");
+                     "not a part of the same render as " + first.path + ": " + what +
+                         (what.empty() ? "" : " ") + theirs + " here, " + mine + " there");
   };
   if (b.version != a.version || b.binary != a.binary)
     refuse("rendered by smoothrt", a.version + " (binary " + a.binary + ")",
