@@ -210,6 +210,20 @@ if(SMOOTHRT_VULKAN)
     FAIL_REGULAR_EXPRESSION "smoothrt: Vulkan |VUID")
 endif()
 
+# Splitting a render across machines (README "Splitting a render across
+# machines"), label `cluster`: an 8-tile render on a real one-node Slurm
+# cluster started on localhost (SKIPPED, exit 77, where its daemons cannot
+# start), and the Kubernetes manifest parsed, checked and dry-run.
+add_test(NAME cluster.slurm
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cluster/slurm_local_test.sh
+          $<TARGET_FILE:smoothrt> ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME cluster.k8s_manifest
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cluster/check_k8s_manifest.py
+          $<TARGET_FILE:smoothrt> ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cluster.slurm cluster.k8s_manifest PROPERTIES
+  LABELS cluster TIMEOUT 420 ENVIRONMENT "${SMOOTHRT_LSAN_ENV}")
+set_tests_properties(cluster.slurm PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
 # --- micro-benchmarks (not part of ctest) -----------------------------------
 if(SMOOTHRT_BENCHMARKS)
   find_package(benchmark QUIET)
