@@ -45,6 +45,22 @@ std::vector<glm::vec3> overlay_colors(const TraceResult& band, const gpu::FrameP
   return {first, first + std::ptrdiff_t(band.pixels.size())};
 }
 
+// The frames rendered (all of --frames, or --frame alone), each with its
+// name: the -o pattern's, or -o itself without --frames.
+std::pair<std::vector<std::uint32_t>, std::vector<std::string>> frame_outputs(
+    const std::string& output, std::optional<std::uint32_t> count,
+    std::optional<std::uint32_t> only) {
+  if (!count) return {{0}, {output}};
+  const FramePattern pattern(output);
+  std::pair<std::vector<std::uint32_t>, std::vector<std::string>> out;
+  for (std::uint32_t k = 0; k < *count; ++k)
+    if (!only || k == *only) {
+      out.first.push_back(k);
+      out.second.push_back(pattern.name(k));
+    }
+  return out;
+}
+
 }  // namespace
 
 void add_render_command(CLI::App& app) {
@@ -109,20 +125,7 @@ void add_render_command(CLI::App& app) {
       throw InputError("--frame " + std::to_string(*args->frame) + ": --frames " +
                        std::to_string(*args->camera.frames) + " has frames 0 to " +
                        std::to_string(*args->camera.frames - 1));
-    // The frames rendered, each with its name: the -o pattern's, or -o
-    // itself without --frames; with --tile, each with its placement record.
-    std::vector<std::uint32_t> frames{0};
-    std::vector<std::string> outputs{output};
-    if (args->camera.frames) {
-      const FramePattern pattern(output);
-      frames.clear();
-      outputs.clear();
-      for (std::uint32_t k = 0; k < *args->camera.frames; ++k)
-        if (!args->frame || k == *args->frame) {
-          frames.push_back(k);
-          outputs.push_back(pattern.name(k));
-        }
-    }
+    const auto [frames, outputs] = frame_outputs(output, args->camera.frames, args->frame);
     std::vector<NamedPath> written;
     for (const std::string& name : outputs) {
       written.push_back({"-o", name});
@@ -154,19 +157,13 @@ void add_render_command(CLI::App& app) {
         tile ? std::optional(tile_rows(*tile, scene.frame.height)) : std::nullopt;
     PartRecord part;
     if (tile) {
-      part.version = SMOOTHRT_VERSION;
-      part.binary = binary_digest();
-      part.render_hash = render_hash(*cmd, input_files);
+      part = part_record(*cmd, input_files, *backend, args->gpu_math);
       part.tile = *tile;
       part.rows = *band;
       part.width = scene.frame.width;
       part.height = scene.frame.height;
       part.aov = to_string(aov);
       part.format = to_string(output_format(outputs.front(), aov));
-      part.backend = backend->name();
-      part.device = backend->device_name();
-      part.gpu_math = backend->name() == "vulkan" ? args->gpu_math.value : "";
-      part.caveats = bit_identity_caveats(*backend);
     }
     if (!args->quiet)
       for (const std::string& w : stats.warnings) std::cerr << "smoothrt: warning: " << w << "\n";
@@ -215,7 +212,7 @@ void add_render_command(CLI::App& app) {
     }
     if (!args->stats.empty()) write_file_atomically(args->stats, j.dump(2) + "\n");
     if (!args->quiet)
-      std::cerr << "smoothrt: " << outputs.front() << ": "
+      std::cerr << "smoothrt: " << (outputs.size() == 1 ? outputs.front() : output) << ": "
                 << (outputs.size() > 1 ? std::to_string(outputs.size()) + " frames of " : "")
                 << (band ? "rows " + std::to_string(band->y0) + "-" +
                                std::to_string(band->y1 - 1) + " (tile " + *args->tile + ") of "

@@ -59,4 +59,17 @@ std::vector<std::string> bit_identity_caveats([[maybe_unused]] const TraceBacken
   return {};
 }
 
+PartRecord part_record(const CLI::App& cmd, const std::vector<NamedPath>& input_files,
+                       const TraceBackend& backend, const GpuMathCliOption& gpu_math) {
+  PartRecord r;
+  r.version = SMOOTHRT_VERSION;
+  r.binary = binary_digest();
+  r.render_hash = render_hash(cmd, input_files);
+  r.backend = backend.name();
+  r.device = backend.device_name();
+  r.gpu_math = backend.name() == "vulkan" ? gpu_math.value : "";  // the CPU has one
+  r.caveats = bit_identity_caveats(backend);
+  return r;
+}
+
 }  // namespace smoothrt::cli

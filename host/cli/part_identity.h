@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/common_options.h"
+#include "image/part_record.h"
 #include "render/trace_backend.h"
 #include "util/file_overlap.h"
 
@@ -27,5 +29,10 @@ std::string render_hash(const CLI::App& cmd, const std::vector<NamedPath>& input
 // promises the CPU reference's bits (the CPU itself, or a Vulkan device with
 // exact math and declared float controls), else the reasons it does not.
 std::vector<std::string> bit_identity_caveats(const TraceBackend& backend);
+
+// A record's fields of where it came from (version, binary, render hash) and
+// of its engine; the caller fills in the placement.
+PartRecord part_record(const CLI::App& cmd, const std::vector<NamedPath>& input_files,
+                       const TraceBackend& backend, const GpuMathCliOption& gpu_math);
 
 }  // namespace smoothrt::cli
