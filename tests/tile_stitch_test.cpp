@@ -85,6 +85,11 @@ TEST(PartRecord, RoundTripsAndRefusesWhatIsNotOne) {
   j = nlohmann::json::parse(encode_part_record(r));
   j["rows"] = {8, 13};  // past the height
   EXPECT_NE(message(j.dump()).find("out of range"), std::string::npos);
+  j["rows"] = {7, 12};  // within it, but not band 2 of 3
+  EXPECT_NE(message(j.dump()).find("are not band 2 of 3 of 12 rows"), std::string::npos);
+  j["rows"] = {8, 12};
+  j["tile"] = {2, 4000000000u};  // more bands than rows
+  EXPECT_NE(message(j.dump()).find("out of range"), std::string::npos);
 }
 
 // Byte identity for several N, N > height/2 and N = height included; the

@@ -50,32 +50,33 @@ void check_same_render(const Part& first, const Part& p) {
   if (b.frame != a.frame) refuse("", frame_text(a.frame), frame_text(b.frame));
   if (b.aov != a.aov) refuse("--aov", a.aov, b.aov);
   if (b.format != a.format) refuse("format", a.format, b.format);
-  if (b.rows != tile_rows(b.tile, b.height))
-    throw InputError(p.path, 0, "its rows do not match tile " + std::to_string(b.tile.index) +
-                                    "/" + std::to_string(b.tile.count));
 }
 
-// The parts in band order; refuses a band given twice or missing.
+// The parts in band order; refuses a band given twice or missing (naming
+// the first few missing: N comes from a file and may be huge).
 std::vector<const Part*> in_band_order(const std::vector<Part>& parts) {
   const std::uint32_t n = parts.front().record.tile.count;
-  std::vector<const Part*> bands(n, nullptr);
+  std::map<std::uint32_t, const Part*> bands;
   for (const Part& p : parts) {
-    const Part*& slot = bands[p.record.tile.index];
-    if (slot)
+    const auto [at, fresh] = bands.emplace(p.record.tile.index, &p);
+    if (!fresh)
       throw InputError(p.path, 0,
                        "tile " + std::to_string(p.record.tile.index) + "/" + std::to_string(n) +
-                           " is given twice: here and in " + slot->path);
-    slot = &p;
+                           " is given twice: here and in " + at->second->path);
   }
-  std::string missing;
-  std::uint32_t count = 0;
-  for (std::uint32_t k = 0; k < n; ++k)
-    if (!bands[k]) missing += (count++ ? ", " : "") + std::to_string(k);
-  if (count)
+  if (bands.size() < n) {
+    std::string missing;
+    std::uint32_t listed = 0;
+    for (std::uint32_t k = 0; k < n && listed < 10; ++k)
+      if (!bands.count(k)) missing += (listed++ ? ", " : "") + std::to_string(k);
+    const std::size_t count = n - bands.size();
     throw InputError(std::to_string(count) + " of the " + std::to_string(n) +
-                     " tiles are missing: " + missing + " (render them with --tile K/" +
-                     std::to_string(n) + ")");
-  return bands;
+                     " tiles are missing: " + missing + (count > listed ? ", ..." : "") +
+                     " (render them with --tile K/" + std::to_string(n) + ")");
+  }
+  std::vector<const Part*> ordered;
+  for (const auto& band : bands) ordered.push_back(band.second);
+  return ordered;
 }
 
 // Parts traced by different engines join only where each engine promises

@@ -64,9 +64,15 @@ PartRecord decode_part_record(const std::string& text, const std::string& name) 
     r.device = j.at("device").get<std::string>();
     r.gpu_math = j.at("gpu_math").get<std::string>();
     r.caveats = j.at("caveats").get<std::vector<std::string>>();
-    if (r.tile.count == 0 || r.tile.index >= r.tile.count || r.rows.y1 <= r.rows.y0 ||
-        r.rows.y1 > r.height)
-      throw InputError(name, 0, "tile or rows out of range");
+    // The rows must be the ones --tile gives the band, so that the bands
+    // of N cover the frame exactly.
+    if (r.tile.count == 0 || r.tile.index >= r.tile.count || r.tile.count > r.height ||
+        r.rows != tile_rows(r.tile, r.height))
+      throw InputError(name, 0,
+                       "tile or rows out of range: rows [" + std::to_string(r.rows.y0) + ", " +
+                           std::to_string(r.rows.y1) + ") are not band " +
+                           std::to_string(r.tile.index) + " of " + std::to_string(r.tile.count) +
+                           " of " + std::to_string(r.height) + " rows");
     return r;
   } catch (const nlohmann::json::exception& e) {
     throw InputError(name, 0, std::string("incomplete placement record: ") + e.what());
