@@ -200,7 +200,7 @@ if(SMOOTHRT_VULKAN)
   add_test(NAME conformance.patches_split_buffers
     COMMAND smoothrt conform ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/mixed_auto.json --quiet
             --geometry patches --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-patches-split)
-  set_tests_properties(conformance.patches_split_buffers PROPERTIES ENVIRONMENT "SMOOTHRT_VK_CHUNK_SHIFT=11")
+  set_tests_properties(conformance.patches_split_buffers PROPERTIES ENVIRONMENT "SMOOTHRT_VK_CHUNK_SHIFT=12")
   add_test(NAME conformance.split_buffers
     COMMAND smoothrt conform ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/quad_auto.json
             ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/spp4_shadows_two_bounces.json --quiet

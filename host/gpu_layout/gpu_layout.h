@@ -140,7 +140,7 @@ struct PatchHeader {
   uint prim_id;       // offset 12: the patch's index in its object (SPEC section 8)
   float tolerance;    // offset 16: how near the ray must pass the surface: a hit (kernel/patch_intersect.glsl)
   float spawn_error;  // offset 20: how far rays leaving the surface start off it
-  float shadow_skip;  // offset 24: as TriShade::shadow_skip, for the whole patch
+  float shadow_skip;  // offset 24: TriShade::shadow_skip's scale, times the lean at the hit
   uint normals;       // offset 28: kPatchNormals*
 };                    // total 32 bytes
 struct PatchPoints {

@@ -6,6 +6,8 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "util/errors.h"
+
 namespace smoothrt {
 namespace {
 
@@ -225,24 +227,14 @@ double size_of(const Points& points) {
   return glm::length(glm::dvec3(box.extent()));
 }
 
-// Issue 14's shadow skip for a whole patch: half its size times how far its
-// shading normals lean from its true normal (the sine, sampled on a 5 x 5
-// lattice): the wrinkles the smooth shading hides.
-template <class Patch, class Eval>
-double patch_shadow_skip(const Patch&, double size, Eval&& shading_and_true) {
-  double lean = 0.0;
-  for (int i = 0; i <= 4; ++i)
-    for (int j = 0; j <= 4; ++j) {
-      const auto [ns, ng] = shading_and_true(i / 4.0, j / 4.0);
-      const double a = glm::length(ns), b = glm::length(ng);
-      if (a > 0.0 && b > 0.0) lean = std::max(lean, glm::length(glm::cross(ns / a, ng / b)));
-    }
-  return 0.5 * size * lean;
-}
+// Issue 14's shadow skip for a patch: half its size, the kernel multiplying
+// by how far the shading normal leans from the true one at the hit
+// (kernel/surface.glsl, shadow_skip_at): the height of the wrinkles the
+// smooth shading hides, as scene_builder.cpp bounds it for triangles.
+constexpr double kShadowSkipScale = 0.5;
 
 gpu::PatchHeader header_for(const PatchPlacement& placement, std::uint32_t kind,
-                            std::uint32_t prim_id, double reach, double shadow_skip,
-                            bool geometric) {
+                            std::uint32_t prim_id, double reach, double size, bool geometric) {
   gpu::PatchHeader h{};
   h.kind = kind;
   h.material = placement.material;
@@ -250,7 +242,7 @@ gpu::PatchHeader header_for(const PatchPlacement& placement, std::uint32_t kind,
   h.prim_id = prim_id;
   h.tolerance = static_cast<float>(reach * std::ldexp(kPatchToleranceUlps, -24));
   h.spawn_error = 2.0f * h.tolerance;
-  h.shadow_skip = geometric ? 0.0f : static_cast<float>(shadow_skip);
+  h.shadow_skip = geometric ? 0.0f : static_cast<float>(kShadowSkipScale * size);
   h.normals = geometric ? gpu::kPatchNormalsGeometric : gpu::kPatchNormalsBlended;
   return h;
 }
@@ -355,10 +347,8 @@ void add_patch_pieces(PatchPieces& out, const SmoothSurface& surface,
       for (const auto& row : q.c)
         for (const glm::dvec3& p : row) points.push_back(p);
       const Extent e = extent_of(points);
-      const double skip = patch_shadow_skip(q, e.size, [&](double s, double t) {
-        return std::pair{evaluate_normal(q, s, t), evaluate_geometric_normal(q, s, t)};
-      });
-      g.header = header_for(placement, gpu::kPatchQuad, std::uint32_t(f), e.reach, skip, geometric);
+      g.header =
+          header_for(placement, gpu::kPatchQuad, std::uint32_t(f), e.reach, e.size, geometric);
       for (int k = 0; k < 16; ++k) g.points.p[k] = texel(points[k]);
       for (int k = 0; k < 4; ++k) g.normals.n[k] = texel(q.corner_normals[k]);
       add_pieces(out, index, true, piece_depth(q), 4.0f * g.header.tolerance,
@@ -369,13 +359,8 @@ void add_patch_pieces(PatchPieces& out, const SmoothSurface& surface,
       const std::vector<glm::dvec3> points = {p.b300, p.b030, p.b003, p.b210, p.b120,
                                               p.b021, p.b012, p.b102, p.b201, p.b111};
       const Extent e = extent_of(points);
-      const double skip = patch_shadow_skip(p, e.size, [&](double a, double b) {
-        const double a0 = a * (1.0 - b), a1 = b * (1.0 - a);  // inside the triangle
-        const double a2 = 1.0 - a0 - a1;
-        return std::pair{evaluate_normal(p, a0, a1, a2), evaluate_geometric_normal(p, a0, a1, a2)};
-      });
       g.header =
-          header_for(placement, gpu::kPatchTriangle, std::uint32_t(f), e.reach, skip, geometric);
+          header_for(placement, gpu::kPatchTriangle, std::uint32_t(f), e.reach, e.size, geometric);
       for (int k = 0; k < 10; ++k) g.points.p[k] = texel(points[k]);
       const glm::dvec3 normals[6] = {p.n200, p.n020, p.n002, p.n110, p.n011, p.n101};
       for (int k = 0; k < 6; ++k) g.normals.n[k] = texel(normals[k]);
@@ -383,6 +368,11 @@ void add_patch_pieces(PatchPieces& out, const SmoothSurface& surface,
                  [&](double a0, double a1) { return evaluate_position(p, a0, a1, 1.0 - a0 - a1); },
                  [&](const Domain& d) { return tri_piece_box(p, d); });
     }
+    for (const glm::vec4& point : g.points.p)
+      if (!std::isfinite(point.x) || !std::isfinite(point.y) || !std::isfinite(point.z))
+        throw InputError(
+            "the smoothed surface does not fit in single precision (the coordinates are too "
+            "close to 3.4e38); scale the mesh down");
     out.patches.push_back(g);
   }
 }

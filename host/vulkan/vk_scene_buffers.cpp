@@ -103,20 +103,23 @@ SceneFootprint scene_footprint(const PackedScene& scene, const Device& device,
   const std::string where = "the scene does not fit on Vulkan device '" + device.name() + "': ";
   const VkDeviceSize capacity = chunk_capacity(chunk_shift);
 
-  auto check_array = [&](std::size_t count, VkDeviceSize element, const char* what) {
+  auto check_array = [&](std::size_t count, VkDeviceSize element, const char* what,
+                         const char* remedy = "Use a lower --level.") {
     if (!footprint.problem.empty() || chunks_needed(count, chunk_shift) <= kMaxChunks) return;
     footprint.problem =
         where + std::to_string(count) + " " + what + " take " + format_bytes(count * element) +
         ", more than " + std::to_string(kMaxChunks) + " texel buffers of " +
         std::to_string(capacity) + " (" + format_bytes(capacity * element) +
         ") can hold; maxTexelBufferElements is " +
-        std::to_string(device.limits().maxTexelBufferElements) + ". Use a lower --level.";
+        std::to_string(device.limits().maxTexelBufferElements) + ". " + remedy;
   };
   check_array(scene.nodes.size(), sizeof(gpu::WideNode), "BVH nodes");
   check_array(scene.tri_geom.size(), sizeof(gpu::TriGeom), "triangles (TriGeom)");
   check_array(scene.tri_shade.size(), sizeof(gpu::TriShade), "triangles (TriShade)");
-  check_array(scene.patches.size() * kPatchTexels, kTexelBytes, "patch texels");
-  check_array(scene.sub_patches.size(), sizeof(gpu::SubPatch), "sub-patches");
+  check_array(scene.patches.size() * kPatchTexels, kTexelBytes, "patch texels",
+              "Trace fewer objects as patches.");
+  check_array(scene.sub_patches.size(), sizeof(gpu::SubPatch), "sub-patches",
+              "Trace fewer objects as patches.");
 
   const VkDeviceSize heap = device_local_heap_size(device);
   if (footprint.problem.empty() && footprint.device_bytes > heap)

@@ -174,7 +174,7 @@ void next_light(KCTX_DECL INOUT(PixelState) st) {
   // The shadow ray starts `shadow_skip` along the light: occluders nearer
   // than that are the surface's own wrinkles (issue 14; the host's bound in
   // scene_builder.cpp), not the shadows the smooth shading should show.
-  float skip = shadow_skip_at(KCTX st.surface.prim);
+  float skip = shadow_skip_at(KCTX st.surface);
   precise vec3 origin = st.surface.shadow_origin + ls.to_light * skip;
   float t_max = ls.distance >= kFar ? kFar : k_max(0.0f, ls.distance - skip);
   start_walk(st, origin, ls.to_light, t_max, kPhaseShadow);

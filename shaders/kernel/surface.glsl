@@ -141,12 +141,16 @@ vec3 spawn_error_at(KCTX_DECL uint prim) {
   return triangle_error(TRI_GEOM(prim));
 }
 
-// How far a shadow ray from primitive `prim` ignores occluders (issue 14).
-float shadow_skip_at(KCTX_DECL uint prim) {
-  if (is_patch_hit(prim)) {
-    return PATCH_HEADER(hit_patch(prim)).shadow_skip;
+// How far a shadow ray from surface point `sp` ignores occluders (issue 14).
+// A triangle's is fixed; a patch's is its scale times how far the shading
+// normal leans from the true one right here (the sine), so it varies as
+// smoothly as the normals do and neighbouring patches agree at their edge.
+float shadow_skip_at(KCTX_DECL IN(SurfacePoint) sp) {
+  if (is_patch_hit(sp.prim)) {
+    float lean = k_length(k_cross(sp.shading_normal, sp.geometric_normal));
+    return PATCH_HEADER(hit_patch(sp.prim)).shadow_skip * lean;
   }
-  return TRI_SHADE(prim).shadow_skip;
+  return TRI_SHADE(sp.prim).shadow_skip;
 }
 
 #endif
