@@ -27,9 +27,22 @@ DepthAgreement compare_depth(std::span<const gpu::PixelOut> a, std::span<const g
   return out;
 }
 
+namespace {
+
+void copy_camera(const gpu::FrameParams& from, gpu::FrameParams& to) {
+  to.cam_eye = from.cam_eye;
+  to.cam_forward = from.cam_forward;
+  to.cam_right = from.cam_right;
+  to.cam_up = from.cam_up;
+  to.tan_half_vfov = from.tan_half_vfov;
+  to.aspect = from.aspect;
+}
+
+}  // namespace
+
 nlohmann::json compare_with_tessellation(
-    const SceneDesc& desc, SceneOverrides overrides, const TraceResult& patch_primary,
-    std::size_t patch_device_bytes,
+    const SceneDesc& desc, SceneOverrides overrides, const gpu::FrameParams& patch_frame,
+    const TraceResult& patch_primary, std::size_t patch_device_bytes,
     const std::function<TraceResult(const PackedScene&)>& trace_primary) {
   nlohmann::json out = nlohmann::json::array();
   const double patch_mrays =
@@ -40,7 +53,10 @@ nlohmann::json compare_with_tessellation(
   for (const std::uint32_t level : {16u, 32u, 64u}) {
     overrides.level = level;
     SceneStats stats;
-    const PackedScene scene = build_scene(desc, overrides, stats);
+    PackedScene scene = build_scene(desc, overrides, stats);
+    // The patches' camera exactly: auto-framing frames each kind's own
+    // samples of the surface, which differ in the last digits.
+    copy_camera(patch_frame, scene.frame);
     const TraceResult tri = trace_primary(scene);
     const double tri_mrays = tri.trace_ms > 0 ? double(tri.primary_rays) / tri.trace_ms / 1e3 : 0.0;
     const std::size_t tri_bytes = scene_device_bytes(scene);

@@ -24,9 +24,10 @@ DepthAgreement compare_depth(std::span<const gpu::PixelOut> a, std::span<const g
 // Builds and traces `desc` as triangles at each level (the rest of
 // `overrides` as given) with `trace_primary`, compares with the patches'
 // primary trace, prints a line per level and returns them as JSON.
+// The triangle scenes are traced with the patches' camera (`patch_frame`).
 nlohmann::json compare_with_tessellation(
-    const SceneDesc& desc, SceneOverrides overrides, const TraceResult& patch_primary,
-    std::size_t patch_device_bytes,
+    const SceneDesc& desc, SceneOverrides overrides, const gpu::FrameParams& patch_frame,
+    const TraceResult& patch_primary, std::size_t patch_device_bytes,
     const std::function<TraceResult(const PackedScene&)>& trace_primary);
 
 }  // namespace smoothrt::cli

@@ -138,7 +138,8 @@ void add_bench_command(CLI::App& app) {
                       stats.patches, stats.sub_patches, scene_device_bytes(scene),
                       double(scene_device_bytes(scene)) / double(std::max<std::size_t>(stats.patches, 1)));
           j["versus_triangles"] = compare_with_tessellation(
-              desc, overrides, prim, scene_device_bytes(scene), [&](const PackedScene& s) {
+              desc, overrides, scene.frame, prim, scene_device_bytes(scene),
+              [&](const PackedScene& s) {
                 backend->trace(s, options);  // warm-up, as above
                 return best_of(*backend, s, options, args->repeat);
               });

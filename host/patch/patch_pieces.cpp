@@ -266,8 +266,17 @@ Extent extent_of(const Points& points) {
   return e;
 }
 
+// The surface on the framing lattice ((i, j) / n, inside the triangle for PN).
+void grow_by_lattice(Aabb& bounds, bool quad, auto&& point_at) {
+  const std::uint32_t n = kFramingLattice;
+  for (std::uint32_t j = 0; j <= n; ++j)
+    for (std::uint32_t i = 0; i <= (quad ? n : n - j); ++i)
+      bounds.grow(glm::vec3(point_at(double(i) / n, double(j) / n)));
+}
+
 void add_pieces(PatchPieces& out, std::uint32_t patch, bool quad, std::uint32_t depth,
                 float pad, auto&& point_at, auto&& box_of) {
+  grow_by_lattice(out.object_bounds, quad, point_at);
   for (const Domain& d : split_domain(quad, depth)) {
     gpu::SubPatch piece{};
     piece.patch_index = patch;
@@ -278,10 +287,8 @@ void add_pieces(PatchPieces& out, std::uint32_t patch, bool quad, std::uint32_t 
     piece.c10 = glm::vec3(point_at(d.u0 + d.size, d.v0));
     piece.c01 = glm::vec3(point_at(d.u0, d.v0 + d.size));
     piece.c11 = quad ? glm::vec3(point_at(d.u0 + d.size, d.v0 + d.size)) : piece.c10;
-    const Aabb box = padded(box_of(d), pad);
     out.pieces.push_back(piece);
-    out.bounds.push_back(box);
-    out.object_bounds.grow(box);
+    out.bounds.push_back(padded(box_of(d), pad));
   }
 }
 

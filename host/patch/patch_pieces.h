@@ -21,7 +21,10 @@ struct PatchPieces {
   std::vector<gpu::PatchGeom> patches;
   std::vector<gpu::SubPatch> pieces;  // piece.patch indexes `patches`
   std::vector<Aabb> bounds;           // per piece: its surface, margins included
-  Aabb object_bounds;                 // of every piece
+  // Of the surface itself, sampled on a kFramingLattice lattice per patch:
+  // what auto-framing frames, so a patch render frames the object as a
+  // tessellated one does (the pieces' hulls reach beyond the surface).
+  Aabb object_bounds;
 };
 
 // Where an object's patches go and how they shade.
@@ -53,6 +56,7 @@ std::uint32_t piece_depth(const TriPatch& p);
 // hit, relative to the patch's reach (largest control point coordinate plus
 // its size): 64 float ulps, several times what the float evaluation rounds.
 inline constexpr double kPatchToleranceUlps = 64.0;
+inline constexpr std::uint32_t kFramingLattice = 32;
 
 // Appends the patches of `surface` (world space through placement.transform:
 // Bezier patches are affine invariant, so moving the control points moves
