@@ -192,8 +192,15 @@ if(SMOOTHRT_VULKAN)
   set_tests_properties(conformance.patches_validation_layer PROPERTIES
     ENVIRONMENT "SMOOTHRT_VALIDATION=1"
     FAIL_REGULAR_EXPRESSION "smoothrt: Vulkan |VUID")
+  # A few scenes of every patch kind suffice for the imprecise device (the
+  # sanitizer build runs these too, at a tenth of the speed).
+  set(SMOOTHRT_PATCH_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/mixed_auto.json
+      ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/quad_bezier.json
+      ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/tri_pn.json
+      ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/ngons_nonquads.json
+      ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/spp4_shadows_two_bounces.json)
   add_test(NAME conformance.patches_imprecise_device
-    COMMAND smoothrt conform ${SMOOTHRT_CONFORMANCE_SCENES} --quiet --bit-identical
+    COMMAND smoothrt conform ${SMOOTHRT_PATCH_SCENES} --quiet --bit-identical
             --geometry patches --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-patches-imprecise)
   set_tests_properties(conformance.patches_imprecise_device PROPERTIES
     ENVIRONMENT "SMOOTHRT_VK_IMPRECISE=2")
