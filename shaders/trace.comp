@@ -111,12 +111,7 @@ TriShade read_tri_shade(uint i) {
 
 SubPatch read_sub_patch(uint i) {
   uvec4 a = fetch_sub_patch(i, 0u);
-  uvec4 b = fetch_sub_patch(i, 1u);
-  uvec4 c = fetch_sub_patch(i, 2u);
-  uvec4 d = fetch_sub_patch(i, 3u);
-  return SubPatch(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b.xyz), uintBitsToFloat(b.w),
-                  uintBitsToFloat(c.xyz), uintBitsToFloat(c.w), uintBitsToFloat(d.xyz),
-                  uintBitsToFloat(d.w));
+  return SubPatch(a.x, uintBitsToFloat(a.y), uintBitsToFloat(a.z), uintBitsToFloat(a.w));
 }
 // Texel k of patch p's PatchGeom: the header is texels 0-1, the points 2-17,
 // the normals 18-23.

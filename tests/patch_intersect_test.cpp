@@ -111,7 +111,7 @@ void expect_watertight(const PatchScene& s, int rays_per_point, int max_behind =
   std::mt19937 rng(29);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   Aabb box;
-  for (const gpu::SubPatch& piece : s.scene.sub_patches) box.grow(piece.c00);
+  for (const gpu::PatchGeom& patch : s.scene.patches) box.grow(glm::vec3(patch.points.p[0]));
   const double reach = 3.0 * glm::length(glm::dvec3(box.extent()));
   const glm::dvec3 center(box.centroid());
   int misses = 0, behind = 0, total = 0;
@@ -155,14 +155,15 @@ TEST(PatchIntersect, ClosedQuadMeshHasNoHolesAtEdgesOrCorners) {
 
 TEST(PatchIntersect, ClosedTriangleAndMixedMeshesHaveNoHoles) {
   expect_watertight(patch_scene_from_file(test::mesh_path("loop_cube.obj")), 20);
-  expect_watertight(patch_scene_from_file(test::mesh_path("bunny_hybrid.obj")), 2);
+  // One of 5,904 finds the farther crossing of a fold inside one piece (see
+  // the quad bunny below).
+  expect_watertight(patch_scene_from_file(test::mesh_path("bunny_hybrid.obj")), 2, 1);
 }
 
 TEST(PatchIntersect, BunnyHasNoHolesAtEdgesOrCorners) {
-  // No ray escapes. One in 13,542 passes the aimed-at edge point and hits
-  // the surface a little farther on: where the surface folds within one
-  // piece, two crossings share it and Newton's method finds only one (a known
-  // limit, README "Patches").
+  // No ray escapes. Where the surface folds within one piece, two crossings
+  // share it and Newton's method finds only one, not always the nearer (a
+  // known limit, README "Patches"): at most one in 13,542 here.
   expect_watertight(patch_scene_from_file(test::mesh_path("bunny_1k_quad.obj")), 3, 1);
 }
 

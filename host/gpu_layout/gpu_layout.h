@@ -161,18 +161,14 @@ struct PatchGeom {
 // (u0, v0) + size * (s, t) for s, t in [0, 1] (quads) or s, t >= 0,
 // s + t <= 1 (triangles, whose parameters are the barycentric weights of
 // corners 0 and 1; a negative size is an upside-down piece of the 1 -> 4
-// split). The corner points are the surface at the domain's corners, where
-// the intersection starts its search.
+// split). Nothing else: the intersection starts from the domain's centre,
+// so a piece is one texel.
 struct SubPatch {
-  vec3 c00;    // offset  0: surface at (s, t) = (0, 0)
-  uint patch_index;  // offset 12: index into the PatchGeom array
-  vec3 c10;    // offset 16: at (1, 0)
-  float u0;    // offset 28
-  vec3 c11;    // offset 32: at (1, 1) (quads; a triangle repeats c10)
-  float v0;    // offset 44
-  vec3 c01;    // offset 48: at (0, 1)
-  float size;  // offset 60
-};             // total 64 bytes
+  uint patch_index;  // offset  0: index into the PatchGeom array
+  float u0;          // offset  4
+  float v0;          // offset  8
+  float size;        // offset 12
+};                   // total 16 bytes
 
 struct Material {
   vec3 diffuse;             // offset  0: linear RGB albedo
@@ -310,9 +306,8 @@ static_assert(sizeof(PatchHeader) == 32 && offsetof(PatchHeader, tolerance) == 1
 static_assert(sizeof(PatchPoints) == 256 && sizeof(PatchNormals) == 96);
 static_assert(sizeof(PatchGeom) == 384 && offsetof(PatchGeom, points) == 32 &&
               offsetof(PatchGeom, normals) == 288);
-static_assert(sizeof(SubPatch) == 64 && offsetof(SubPatch, patch_index) == 12 &&
-              offsetof(SubPatch, u0) == 28 && offsetof(SubPatch, v0) == 44 &&
-              offsetof(SubPatch, size) == 60);
+static_assert(sizeof(SubPatch) == 16 && offsetof(SubPatch, u0) == 4 &&
+              offsetof(SubPatch, v0) == 8 && offsetof(SubPatch, size) == 12);
 static_assert(sizeof(Material) == 48 && offsetof(Material, specular_exponent) == 12 &&
               offsetof(Material, specular) == 16 && offsetof(Material, mirror) == 28 &&
               offsetof(Material, checker_color) == 32 && offsetof(Material, checker_scale) == 44);

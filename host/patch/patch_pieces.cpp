@@ -283,10 +283,6 @@ void add_pieces(PatchPieces& out, std::uint32_t patch, bool quad, std::uint32_t 
     piece.u0 = static_cast<float>(d.u0);
     piece.v0 = static_cast<float>(d.v0);
     piece.size = static_cast<float>(d.size);
-    piece.c00 = glm::vec3(point_at(d.u0, d.v0));
-    piece.c10 = glm::vec3(point_at(d.u0 + d.size, d.v0));
-    piece.c01 = glm::vec3(point_at(d.u0, d.v0 + d.size));
-    piece.c11 = quad ? glm::vec3(point_at(d.u0 + d.size, d.v0 + d.size)) : piece.c10;
     out.pieces.push_back(piece);
     out.bounds.push_back(padded(box_of(d), pad));
   }

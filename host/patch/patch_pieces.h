@@ -44,8 +44,8 @@ struct PatchPlacement {
 // kMaxPieceDepth times.
 double chord_error_bound(const QuadPatch& q, std::uint32_t depth);
 double chord_error_bound(const TriPatch& p, std::uint32_t depth);
-inline constexpr double kPieceFlatness = 1.0 / 16.0;
-inline constexpr double kPieceConeDegrees = 30.0;
+inline constexpr double kPieceFlatness = 1.0 / 4.0;
+inline constexpr double kPieceConeDegrees = 20.0;
 inline constexpr std::uint32_t kMaxPieceDepth = 4;
 
 // The depth add_patch_pieces gives a patch (exposed for tests).

@@ -49,7 +49,7 @@ SMOOTHRT_CONST kNodeTexels = 8u;
 SMOOTHRT_CONST kTriGeomTexels = 3u;
 SMOOTHRT_CONST kTriShadeTexels = 3u;
 SMOOTHRT_CONST kPatchTexels = 24u;  // texels of one PatchGeom in the kBindingPatches array
-SMOOTHRT_CONST kSubPatchTexels = 4u;
+SMOOTHRT_CONST kSubPatchTexels = 1u;
 // Specialization constant ids: the chunk shift, and how many chunks the
 // current scene uses. The count lets the compiler drop the unused chunks'
 // branches: llvmpipe runs every branch of an if-chain under a mask, and

@@ -2,9 +2,9 @@
 // `--geometry patches`). The BVH's primitives are nearly flat pieces of the
 // patches (gpu::SubPatch, host/patch/patch_pieces.cpp); a piece is
 // intersected in three steps:
-//  1. a start: where the ray crosses the flat triangles through the piece's
-//     corner points (the watertight test's edge functions in the ray's
-//     sheared frame, without its inside test), clamped to the domain;
+//  1. a start: where the ray crosses the plane of the surface at three of
+//     the piece's domain corners (the watertight test's edge functions in
+//     the ray's sheared frame, without its inside test), clamped to the domain;
 //  2. Newton's method on the ray written as two planes (Martin et al. 2000;
 //     Geimer & Abert 2005): the sheared frame's x and y are the two plane
 //     distances, so the residual of (s, t) is the piece's point in that
@@ -63,29 +63,24 @@ bool plane_weights(IN(vec3) a, IN(vec3) b, IN(vec3) c, OUT(vec2) weights) {
 
 float k_clamp01(float x) { return k_min(k_max(x, 0.0f), 1.0f); }
 
-// Step 1: the start (s, t) in the piece's domain.
-vec2 sub_patch_start(IN(Ray) r, IN(SubPatch) piece, bool quad) {
-  vec3 a = sheared_vertex(r, piece.c00);
-  vec3 b = sheared_vertex(r, piece.c10);
-  vec3 d = sheared_vertex(r, piece.c01);
+// Step 1: the start. The surface at three corners of the piece's domain
+// ((0, 0), (1, 0), (0, 1)), and where the ray crosses their plane, read as
+// (s, t) of the parallelogram (quads) or triangle (PN) they span, clamped to
+// the domain: near the crossing the ray makes, so where a piece is crossed
+// twice the iteration tends to the nearer one.
+vec2 sub_patch_start(IN(Ray) r, IN(SubPatch) piece, uint kind, IN(PatchPoints) points) {
+  precise float u1 = piece.u0 + piece.size;
+  precise float v1 = piece.v0 + piece.size;
+  vec3 a = sheared_vertex(r, eval_patch(kind, points, piece.u0, piece.v0).p);
+  vec3 b = sheared_vertex(r, eval_patch(kind, points, u1, piece.v0).p);
+  vec3 c = sheared_vertex(r, eval_patch(kind, points, piece.u0, v1).p);
   vec2 w;
-  if (!quad) {
-    vec2 st = plane_weights(a, b, d, w) ? w : vec2(0.25f);
-    float s = k_clamp01(st.x);
-    return vec2(s, k_min(k_clamp01(st.y), 1.0f - s));
+  if (!plane_weights(a, b, c, w)) {
+    w = kind == kPatchQuad ? vec2(0.5f) : vec2(0.33333334f);
   }
-  // The quad as two triangles, c00 c10 c11 (where t <= s) and c00 c11 c01.
-  vec3 c = sheared_vertex(r, piece.c11);
-  vec2 st = vec2(0.5f);
-  if (plane_weights(a, b, c, w)) {
-    precise float s_lower = w.x + w.y;
-    st = vec2(s_lower, w.y);
-  }
-  if (!(st.y <= st.x) && plane_weights(a, c, d, w)) {
-    precise float t_upper = w.x + w.y;
-    st = vec2(w.x, t_upper);
-  }
-  return vec2(k_clamp01(st.x), k_clamp01(st.y));
+  float s = k_clamp01(w.x);
+  float t = k_clamp01(w.y);
+  return kind == kPatchQuad ? vec2(s, t) : vec2(s, k_min(t, 1.0f - s));
 }
 
 // Whether (s, t) is in the piece's domain, give or take `margin`.
@@ -106,7 +101,7 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
   PatchHeader header = PATCH_HEADER(piece.patch_index);
   PatchPoints points = PATCH_POINTS(piece.patch_index);
   bool quad = header.kind == kPatchQuad;
-  vec2 start = sub_patch_start(r, piece, quad);
+  vec2 start = sub_patch_start(r, piece, header.kind, points);
   float s = start.x;
   float t = start.y;
   float u = 0.0f;
@@ -121,6 +116,7 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
   float best_s = 0.0f;
   float best_t = 0.0f;
   vec3 best_q = vec3(0.0f);
+  float best_extent = 0.0f;
   for (uint k = 0u; k < kNewtonSteps; ++k) {
     precise float pu = piece.u0 + piece.size * s;
     precise float pv = piece.v0 + piece.size * t;
@@ -129,6 +125,10 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
     PatchFrame f = eval_patch(header.kind, points, u, v);
     q = sheared_vertex(r, f.p);
     precise float residual = k_max(k_abs(q.x), k_abs(q.y));
+    // How far the piece reaches from here along its parameters (L1 of the
+    // partials times its size), for the domain margin below.
+    precise float extent = (k_dot(k_abs3(f.du), vec3(1.0f)) + k_dot(k_abs3(f.dv), vec3(1.0f))) *
+                           k_abs(piece.size);
     if (converged) {
       if (residual < k_max(k_abs(best_q.x), k_abs(best_q.y))) {
         best_u = u;
@@ -136,6 +136,7 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
         best_s = s;
         best_t = t;
         best_q = q;
+        best_extent = extent;
       }
       break;
     }
@@ -147,6 +148,7 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
       best_s = s;
       best_t = t;
       best_q = q;
+      best_extent = extent;
     }
     // Solve J (ds, dt) = -(q.x, q.y), J = size * [ju jv] (sheared partials).
     vec3 ju = sheared_direction(r, f.du);
@@ -176,10 +178,8 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
   // The margin also covers how far the ray may miss what it was aimed at (its
   // own rounding, the residual tolerance) in the piece's parameters: near a
   // shared edge the ray's root can sit that far outside both neighbours.
-  precise float extent = k_dot(k_abs3(piece.c10 - piece.c00), vec3(1.0f)) +
-                         k_dot(k_abs3(piece.c01 - piece.c00), vec3(1.0f));
   precise float miss = header.tolerance + kResidualPerDistance * q.z;
-  float margin = kDomainMargin + (extent > 0.0f ? k_div(4.0f * miss, extent) : 0.0f);
+  float margin = kDomainMargin + (best_extent > 0.0f ? k_div(4.0f * miss, best_extent) : 0.0f);
   if (!in_sub_patch_domain(best_s, best_t, quad, margin)) {
     return false;
   }
