@@ -220,11 +220,16 @@ std::uint32_t depth_for(const Patch& p, bool quad, double size, TrueNormal&& nor
   return depth;
 }
 
-template <class Points>
-double size_of(const Points& points) {
-  Aabb box;
-  for (const glm::dvec3& p : points) box.grow(glm::vec3(p));
-  return glm::length(glm::dvec3(box.extent()));
+// The control points in gpu::PatchPoints order.
+std::array<glm::dvec3, 16> control_points(const QuadPatch& q) {
+  std::array<glm::dvec3, 16> points;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) points[4 * i + j] = q.c[i][j];
+  return points;
+}
+
+std::array<glm::dvec3, 10> control_points(const TriPatch& p) {
+  return {p.b300, p.b030, p.b003, p.b210, p.b120, p.b021, p.b012, p.b102, p.b201, p.b111};
 }
 
 // Issue 14's shadow skip for a patch: half its size, the kernel multiplying
@@ -320,16 +325,12 @@ double chord_error_bound(const TriPatch& p, std::uint32_t depth) {
 }
 
 std::uint32_t piece_depth(const QuadPatch& q) {
-  std::vector<glm::dvec3> points;
-  for (const auto& row : q.c) points.insert(points.end(), row, row + 4);
-  return depth_for(q, true, size_of(points),
+  return depth_for(q, true, extent_of(control_points(q)).size,
                    [&](double s, double t) { return evaluate_geometric_normal(q, s, t); });
 }
 
 std::uint32_t piece_depth(const TriPatch& p) {
-  const std::vector<glm::dvec3> points = {p.b300, p.b030, p.b003, p.b210, p.b120,
-                                          p.b021, p.b012, p.b102, p.b201, p.b111};
-  return depth_for(p, false, size_of(points), [&](double a0, double a1) {
+  return depth_for(p, false, extent_of(control_points(p)).size, [&](double a0, double a1) {
     return evaluate_geometric_normal(p, a0, a1, 1.0 - a0 - a1);
   });
 }
@@ -346,9 +347,7 @@ void add_patch_pieces(PatchPieces& out, const SmoothSurface& surface,
     gpu::PatchGeom g{};
     if (mesh.patch_size(f) == 4) {
       const QuadPatch q = to_world(surface.nets.quads[slot], world);
-      std::vector<glm::dvec3> points;
-      for (const auto& row : q.c)
-        for (const glm::dvec3& p : row) points.push_back(p);
+      const auto points = control_points(q);
       const Extent e = extent_of(points);
       g.header =
           header_for(placement, gpu::kPatchQuad, std::uint32_t(f), e.reach, e.size, geometric);
@@ -359,8 +358,7 @@ void add_patch_pieces(PatchPieces& out, const SmoothSurface& surface,
                  [&](const Domain& d) { return quad_piece_box(q, d); });
     } else {
       const TriPatch p = to_world(surface.nets.triangles[slot], world);
-      const std::vector<glm::dvec3> points = {p.b300, p.b030, p.b003, p.b210, p.b120,
-                                              p.b021, p.b012, p.b102, p.b201, p.b111};
+      const auto points = control_points(p);
       const Extent e = extent_of(points);
       g.header =
           header_for(placement, gpu::kPatchTriangle, std::uint32_t(f), e.reach, e.size, geometric);

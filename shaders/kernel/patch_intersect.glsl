@@ -104,9 +104,6 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
   vec2 start = sub_patch_start(r, piece, header.kind, points);
   float s = start.x;
   float t = start.y;
-  float u = 0.0f;
-  float v = 0.0f;
-  vec3 q = vec3(0.0f);
   // Once the residual is within tolerance, one more step (Newton converges
   // quadratically there, so it reaches the rounding floor) and the better of
   // the two points is the hit.
@@ -116,40 +113,33 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
   float best_s = 0.0f;
   float best_t = 0.0f;
   vec3 best_q = vec3(0.0f);
+  float best_residual = 0.0f;
   float best_extent = 0.0f;
   for (uint k = 0u; k < kNewtonSteps; ++k) {
-    precise float pu = piece.u0 + piece.size * s;
-    precise float pv = piece.v0 + piece.size * t;
-    u = pu;
-    v = pv;
+    precise float u = piece.u0 + piece.size * s;
+    precise float v = piece.v0 + piece.size * t;
     PatchFrame f = eval_patch(header.kind, points, u, v);
-    q = sheared_vertex(r, f.p);
+    vec3 q = sheared_vertex(r, f.p);
     precise float residual = k_max(k_abs(q.x), k_abs(q.y));
-    // How far the piece reaches from here along its parameters (L1 of the
-    // partials times its size), for the domain margin below.
-    precise float extent = (k_dot(k_abs3(f.du), vec3(1.0f)) + k_dot(k_abs3(f.dv), vec3(1.0f))) *
-                           k_abs(piece.size);
-    if (converged) {
-      if (residual < k_max(k_abs(best_q.x), k_abs(best_q.y))) {
-        best_u = u;
-        best_v = v;
-        best_s = s;
-        best_t = t;
-        best_q = q;
-        best_extent = extent;
-      }
-      break;
-    }
     precise float tolerance = header.tolerance + kResidualPerDistance * k_abs(q.z);
-    if (residual <= tolerance) {
-      converged = true;
+    bool better = converged ? residual < best_residual : residual <= tolerance;
+    if (better) {
       best_u = u;
       best_v = v;
       best_s = s;
       best_t = t;
       best_q = q;
+      best_residual = residual;
+      // How far the piece reaches from here along its parameters (L1 of the
+      // partials times its size), for the domain margin below.
+      precise float extent =
+          (k_dot(k_abs3(f.du), vec3(1.0f)) + k_dot(k_abs3(f.dv), vec3(1.0f))) * k_abs(piece.size);
       best_extent = extent;
     }
+    if (converged) {
+      break;  // the polishing step is done
+    }
+    converged = better;
     // Solve J (ds, dt) = -(q.x, q.y), J = size * [ju jv] (sheared partials).
     vec3 ju = sheared_direction(r, f.du);
     vec3 jv = sheared_direction(r, f.dv);
@@ -171,7 +161,7 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
     s = k_min(k_max(s_next, -0.25f), 1.25f);
     t = k_min(k_max(t_next, -0.25f), 1.25f);
   }
-  q = best_q;
+  vec3 q = best_q;
   if (!converged || !(q.z > 0.0f) || !(q.z < hit.t)) {
     return false;
   }
@@ -183,12 +173,10 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
   if (!in_sub_patch_domain(best_s, best_t, quad, margin)) {
     return false;
   }
-  u = best_u;
-  v = best_v;
   hit.t = q.z;
   hit.prim = patch_hit(piece.patch_index);
-  hit.u = u;
-  hit.v = v;
+  hit.u = best_u;
+  hit.v = best_v;
   return true;
 }
 
