@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libvulkan-dev libvulkan-volk-dev glslang-tools spirv-tools
   mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
+  libassimp-dev assimp-utils libopenexr-dev imagemagick
   slurm-wlm munge python3-yaml
 )
 
