@@ -9,7 +9,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libvulkan-dev libvulkan-volk-dev glslang-tools spirv-tools
   mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
-  libassimp-dev assimp-utils libopenexr-dev imagemagick
+  libassimp-dev assimp-utils libopenexr-dev openexr imagemagick libmagickcore-6.q16-6-extra
   slurm-wlm munge python3-yaml
 )
 
