@@ -4,6 +4,7 @@
 // header (std::ios_base has members named in/out) and undefined at the end.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -34,6 +35,12 @@ inline glm::vec4 store4(__m128 m) {
 }
 inline glm::vec4 mul_sub4(const glm::vec4& a, float s, float t) {
   return store4(_mm_sub_ps(_mm_mul_ps(load4(a), _mm_set1_ps(s)), _mm_set1_ps(t)));
+}
+inline glm::vec4 scale4(const glm::vec4& a, float s) {
+  return store4(_mm_mul_ps(load4(a), _mm_set1_ps(s)));
+}
+inline glm::vec4 add_scaled4(const glm::vec4& acc, const glm::vec4& a, float s) {
+  return store4(_mm_add_ps(load4(acc), _mm_mul_ps(load4(a), _mm_set1_ps(s))));
 }
 inline glm::vec4 min4(const glm::vec4& a, const glm::vec4& b) {
   return store4(_mm_min_ps(load4(a), load4(b)));
@@ -91,6 +98,9 @@ inline void prefetch_children(const KernelContext& ctx, const WideNode& node, st
 }
 
 #define IN(T) const T&
+// A struct read from a buffer: bound in place in C++ (a 128-byte node copy
+// was a tenth of the walk's instructions), a copy in GLSL.
+#define BUFFER_REF(T) const T&
 #define OUT(T) T&
 #define INOUT(T) T&
 #define precise
@@ -99,6 +109,7 @@ inline void prefetch_children(const KernelContext& ctx, const WideNode& node, st
 #define FRAME ctx.frame
 #define FRAME_MODE ctx.frame.mode
 #define NODE(i) ctx.nodes[i]
+#define NODE_UP(i) ctx.nodes[i].up
 #define TRI_GEOM(i) ctx.tri_geom[i]
 #define TRI_SHADE(i) ctx.tri_shade[i]
 #define SUB_PATCH(i) ctx.sub_patches[i]
@@ -111,11 +122,18 @@ inline void prefetch_children(const KernelContext& ctx, const WideNode& node, st
 #define K_NATIVE_SQRT(x) std::sqrt(x)
 #define PREFETCH_CHILDREN(node, todo, order) prefetch_children(ctx, node, todo, order)
 #define K_MUL_SUB4(a, s, t) mul_sub4(a, s, t)
+#define K_SCALE4(a, s) scale4(a, s)
+#define K_ADD_SCALED4(acc, a, s) add_scaled4(acc, a, s)
 #define K_MIN4(a, b) min4(a, b)
 #define K_MAX4(a, b) max4(a, b)
 #define K_LE_MASK4(a, b) le_mask4(a, b)
 // IEEE division and sqrt are already correctly rounded; exact_math.glsl's
 // routines are compiled too, for tests/exact_math_test.cpp.
+#define K_ORDERED_HITS(slot_hits, order) ordered_hits_lookup(slot_hits, order)
+#define K_POSITIONS_AFTER(order, slot) positions_after_lookup(order, slot)
+// Lane i of a vector: GLM's operator[] is a switch, an indirect jump per use.
+#define K_LANE(v, i) (&(v).x)[i]
+#define K_LOWEST_BIT(m) static_cast<std::uint32_t>(__builtin_ctz(m))
 #define K_EXACT_MATH false
 #define K_IMPRECISE_ULPS 0u
 
@@ -124,11 +142,34 @@ inline void prefetch_children(const KernelContext& ctx, const WideNode& node, st
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wunused-function"
 namespace {
+std::uint32_t ordered_hits_lookup(std::uint32_t slot_hits, std::uint32_t order);
+std::uint32_t positions_after_lookup(std::uint32_t order, std::uint32_t slot);
 #include "../shaders/kernel/render_pixel.glsl"
+// ordered_hits() and positions_after() for every order byte and argument,
+// from the kernel's own functions, so the tables cannot disagree with the
+// GLSL walk.
+template <std::uint32_t kArgs, typename F>
+std::array<std::uint8_t, 256 * kArgs> order_table(F f) {
+  std::array<std::uint8_t, 256 * kArgs> table{};
+  for (std::uint32_t order = 0; order < 256; ++order)
+    for (std::uint32_t arg = 0; arg < kArgs; ++arg)
+      table[order * kArgs + arg] = static_cast<std::uint8_t>(f(order, arg));
+  return table;
+}
+const auto kOrderedHitsTable =
+    order_table<16>([](std::uint32_t order, std::uint32_t hits) { return ordered_hits(hits, order); });
+const auto kPositionsAfterTable = order_table<4>(positions_after);
+inline std::uint32_t ordered_hits_lookup(std::uint32_t slot_hits, std::uint32_t order) {
+  return kOrderedHitsTable[order * 16 + slot_hits];
+}
+inline std::uint32_t positions_after_lookup(std::uint32_t order, std::uint32_t slot) {
+  return kPositionsAfterTable[order * 4 + slot];
+}
 }  // namespace
 #pragma GCC diagnostic pop
 
 #undef IN
+#undef BUFFER_REF
 #undef OUT
 #undef INOUT
 #undef precise
@@ -137,6 +178,7 @@ namespace {
 #undef FRAME
 #undef FRAME_MODE
 #undef NODE
+#undef NODE_UP
 #undef TRI_GEOM
 #undef TRI_SHADE
 #undef SUB_PATCH
@@ -149,9 +191,15 @@ namespace {
 #undef K_NATIVE_SQRT
 #undef PREFETCH_CHILDREN
 #undef K_MUL_SUB4
+#undef K_SCALE4
+#undef K_ADD_SCALED4
 #undef K_MIN4
 #undef K_MAX4
 #undef K_LE_MASK4
+#undef K_ORDERED_HITS
+#undef K_POSITIONS_AFTER
+#undef K_LANE
+#undef K_LOWEST_BIT
 #undef K_EXACT_MATH
 #undef K_IMPRECISE_ULPS
 

@@ -149,6 +149,7 @@ PatchNormals read_patch_normals(uint p) {
 #define FRAME frame_params
 #define FRAME_MODE kFrameMode
 #define NODE(i) read_node(i)
+#define NODE_UP(i) fetch_node(i, 7u).x
 #define TRI_GEOM(i) read_tri_geom(i)
 #define TRI_SHADE(i) read_tri_shade(i)
 #define SUB_PATCH(i) read_sub_patch(i)
@@ -160,10 +161,12 @@ PatchNormals read_patch_normals(uint p) {
 #define SAMPLE(i) sample_offsets[i]
 #define K_NATIVE_SQRT(x) sqrt(x)
 #define PREFETCH_CHILDREN(node, todo, order)
-// Four lanes at once, each lane exactly its scalar form: a * s - t unfused,
-// a < b ? a : b, a > b ? a : b (mix with a bvec selects, it does not blend),
+// Four lanes at once, each lane exactly its scalar form: a * s - t, a * s and
+// acc + a * s unfused, a < b ? a : b, a > b ? a : b (mix with a bvec selects, it does not blend),
 // and a mask of a <= b.
 #define K_MUL_SUB4(a, s, t) k_mul_sub4(a, s, t)
+#define K_SCALE4(a, s) k_scale4(a, s)
+#define K_ADD_SCALED4(acc, a, s) k_add_scaled4(acc, a, s)
 #define K_MIN4(a, b) mix(b, a, lessThan(a, b))
 #define K_MAX4(a, b) mix(b, a, greaterThan(a, b))
 #define K_LE_MASK4(a, b) k_le_mask4(a, b)
@@ -171,10 +174,23 @@ vec4 k_mul_sub4(vec4 a, float s, float t) {
   precise vec4 r = a * s - t;
   return r;
 }
+vec4 k_scale4(vec4 a, float s) {
+  precise vec4 r = a * s;
+  return r;
+}
+vec4 k_add_scaled4(vec4 acc, vec4 a, float s) {
+  precise vec4 r = acc + a * s;
+  return r;
+}
 uint k_le_mask4(vec4 a, vec4 b) {
   bvec4 le = lessThanEqual(a, b);
   return (le.x ? 1u : 0u) | (le.y ? 2u : 0u) | (le.z ? 4u : 0u) | (le.w ? 8u : 0u);
 }
+#define K_ORDERED_HITS(slot_hits, order) ordered_hits(slot_hits, order)
+#define K_POSITIONS_AFTER(order, slot) positions_after(order, slot)
+#define BUFFER_REF(T) T
+#define K_LANE(v, i) (v)[i]
+#define K_LOWEST_BIT(m) uint(findLSB(m))
 #define K_EXACT_MATH kExactMath
 #define K_IMPRECISE_ULPS kImpreciseUlps
 

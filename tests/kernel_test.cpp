@@ -1,6 +1,8 @@
 // The shared kernel compiled as C++, on single rays with hand-computed answers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "cpu_ref/kernel_prelude.h"
@@ -152,6 +154,83 @@ TEST(Kernel, ClosestHitAgreesWithBruteForceOnRandomRays) {
     }
   }
   EXPECT_GT(hits, 100);
+}
+
+// A strip of n triangles and, by hand, the deepest 4-wide tree over them: a
+// chain where node i holds triangle i in slot 0 and node i + 1 in slot 1, n - 1
+// levels, far more than the 32 WalkState::done_above remembers.
+PackedScene chain_scene(std::uint32_t n) {
+  std::vector<Tri> strip;
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const float x = float(k);
+    strip.push_back(Tri{glm::vec3(x, 0, -1), glm::vec3(x + 0.9f, 0, -1), glm::vec3(x, 0, 1)});
+  }
+  PackedScene s = scene_of(strip);
+  // scene_of's builder may reorder the triangles: the chain takes them in the
+  // packed (BVH) order, triangle i being s.tri_geom[i].
+  std::vector<Aabb> boxes;
+  for (const gpu::TriGeom& g : s.tri_geom) {
+    Aabb b;
+    for (const glm::vec3& v : {g.v0, g.v1, g.v2}) b.grow(v);
+    boxes.push_back(b);
+  }
+  s.nodes.assign(n - 1, gpu::WideNode{});
+  for (std::uint32_t i = 0; i + 1 < n; ++i) {
+    gpu::WideNode& node = s.nodes[i];
+    for (std::uint32_t slot = 2; slot < 4; ++slot) clear_child(node, slot);
+    set_child_box(node, 0, boxes[i]);
+    Aabb rest;
+    for (std::uint32_t k = i + 1; k < n; ++k) rest.grow(boxes[k]);
+    set_child_box(node, 1, rest);
+    node.child = glm::uvec4(gpu::leaf_child(i, 1),
+                            i + 2 < n ? i + 1 : gpu::leaf_child(i + 1, 1), 0, 0);
+    node.child_count = 2;
+    node.up = i == 0 ? gpu::kNoParent : ((i - 1) << gpu::kUpParentShift | 1u);
+    const std::uint64_t orders = octant_orders(node);
+    node.order_lo = std::uint32_t(orders);
+    node.order_hi = std::uint32_t(orders >> 32);
+  }
+  s.frame.node_count = std::uint32_t(s.nodes.size());
+  return s;
+}
+
+TEST(Kernel, AWalkThroughATreeDeeperThanItsAncestorBitsFindsEveryHit) {
+  const std::uint32_t n = 80;
+  const PackedScene s = chain_scene(n);
+  const auto ctx = context_of(s);
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  int hits = 0;
+  for (std::uint32_t k = 0; k < n; ++k) {
+    // Straight down onto triangle k, and slanted rays from above it: each
+    // walk goes down the chain and back up through all of it.
+    const float x = float(k) + 0.2f;
+    for (const glm::vec3 dir : {glm::vec3(0, -1, 0), glm::vec3(u(rng), -1.0f, u(rng)),
+                                glm::vec3(8.0f * u(rng), -1.0f, u(rng))}) {
+      const kernel::Ray ray = kernel::make_ray(glm::vec3(x, 1, -0.5f), kernel::k_normalize(dir));
+      kernel::Hit brute = kernel::no_hit(3e38f);
+      for (std::uint32_t t = 0; t < s.tri_geom.size(); ++t)
+        kernel::intersect_triangle(ray, s.tri_geom[t], t, brute);
+      const kernel::Hit whole = kernel::trace_closest(ctx, ray, 3e38f);
+      ASSERT_EQ(whole.prim, brute.prim) << "ray above triangle " << k;
+      EXPECT_EQ(whole.t, brute.t) << "ray above triangle " << k;
+      hits += whole.prim != gpu::kNoPrim;
+      // One budget unit at a time, stopped and resumed from the WalkState alone.
+      gpu::WalkState w = kernel::begin_walk(ray.origin, ray.dir, 3e38f);
+      for (int calls = 0; !kernel::walk_over(w) && calls < 100000; ++calls) {
+        int budget = 1;
+        kernel::walk_bvh(ctx, w, false, budget);
+      }
+      EXPECT_TRUE(kernel::walk_over(w));
+      EXPECT_EQ(w.hit_prim, whole.prim) << "ray above triangle " << k;
+      EXPECT_EQ(w.hit_t, whole.t) << "ray above triangle " << k;
+    }
+  }
+  EXPECT_GT(hits, int(n));
+  // The straight-down ray onto the deepest triangle meets it at distance 1.
+  const kernel::Hit last = closest(s, {float(n - 1) + 0.2f, 1, -0.5f}, {0, -1, 0});
+  EXPECT_EQ(hit_prim(s, last), n - 1);
+  EXPECT_EQ(last.t, 1.0f);
 }
 
 TEST(Kernel, CameraFollowsTheSpecFormula) {

@@ -12,7 +12,6 @@
 #include "util/huge_pages.h"
 
 namespace smoothrt {
-namespace {
 
 void set_child_box(gpu::WideNode& n, std::uint32_t slot, const Aabb& box) {
   n.lo_x[slot] = box.lo.x;
@@ -23,13 +22,11 @@ void set_child_box(gpu::WideNode& n, std::uint32_t slot, const Aabb& box) {
   n.hi_z[slot] = box.hi.z;
 }
 
-// An unused slot: an empty box at the origin (child_count masks it anyway).
 void clear_child(gpu::WideNode& n, std::uint32_t slot) {
-  set_child_box(n, slot, Aabb{glm::vec3(0.0f), glm::vec3(0.0f)});
+  const float inf = std::numeric_limits<float>::infinity();
+  set_child_box(n, slot, Aabb{glm::vec3(inf), glm::vec3(-inf)});
   n.child[slot] = 0;
 }
-
-}  // namespace
 
 std::uint64_t octant_orders(const gpu::WideNode& node) {
   // Twice each box centre (lo + hi is exact in double).

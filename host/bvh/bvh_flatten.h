@@ -37,4 +37,11 @@ FlatBvh flatten_wide(const WideTree& tree);
 // (each the reverse of the other); unused slots last. Exposed for tests.
 std::uint64_t octant_orders(const gpu::WideNode& node);
 
+// Slot `slot`'s box, in the node's structure-of-arrays planes.
+void set_child_box(gpu::WideNode& n, std::uint32_t slot, const Aabb& box);
+// An unused slot: child 0 and a box from +inf to -inf, which no ray meets (its
+// entry distance is +inf, its exit -inf: 1/dir is finite and never zero), so
+// the walk needs no mask of the used slots.
+void clear_child(gpu::WideNode& n, std::uint32_t slot);
+
 }  // namespace smoothrt

@@ -236,11 +236,12 @@ struct TileParams {
   uint pad1;    // offset 28
 };              // total 32 bytes
 
-// A ray part-way through the BVH. The walk is stackless, so the next node
-// and the nearest hit so far are all it needs to stop and go on later.
+// A ray part-way through the BVH. The walk is stackless, so the next node,
+// one bit per level above it and the nearest hit so far are all it needs to
+// stop and go on later.
 struct WalkState {
   vec3 origin;     // offset  0
-  float t_max;     // offset 12
+  uint done_above; // offset 12: bit k set: the node k + 1 levels above the walk's has no child left to visit (traverse.glsl)
   vec3 dir;        // offset 16: unit length
   uint next_node;  // offset 28: node and resume point (kWalkResumeShift), kWalkDone when over
   float hit_t;     // offset 32

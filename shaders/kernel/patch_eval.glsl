@@ -16,23 +16,51 @@ struct PatchFrame {
   vec3 dv;
 };
 
+// The cubic Bernstein weights at x.
+vec4 bernstein3(float x) {
+  precise float y = 1.0f - x;
+  precise float yy = y * y;
+  precise float xx = x * x;
+  return vec4(yy * y, 3.0f * (x * yy), 3.0f * (xx * y), xx * x);
+}
+
 // The cubic Bernstein weights at x and their derivatives.
 void bernstein3_weights(float x, OUT(vec4) b, OUT(vec4) d) {
+  b = bernstein3(x);
   precise float y = 1.0f - x;
   precise float yy = y * y;
   precise float xx = x * x;
   precise float xy = x * y;
-  b = vec4(yy * y, 3.0f * (x * yy), 3.0f * (xx * y), xx * x);
   precise float d1 = 3.0f * (yy - 2.0f * xy);
   precise float d2 = 3.0f * (2.0f * xy - xx);
   d = vec4(-3.0f * yy, d1, d2, 3.0f * xx);
 }
 
-// a * w.x + b * w.y + c * w.z + d * w.w, in that order.
-vec3 blend4(IN(vec3) a, IN(vec3) b, IN(vec3) c, IN(vec3) d, IN(vec4) w) {
-  precise vec3 r = a * w.x + b * w.y + c * w.z + d * w.w;
-  return r;
+// a * w.x + b * w.y + c * w.z + d * w.w, in that order, lane by lane: on
+// the points' vec4s (the fourth lane is carried along and never read), so
+// the C++ kernel blends with SSE (K_*4) what it did one coordinate at a time.
+vec4 blend4(IN(vec4) a, IN(vec4) b, IN(vec4) c, IN(vec4) d, IN(vec4) w) {
+  return K_ADD_SCALED4(K_ADD_SCALED4(K_ADD_SCALED4(K_SCALE4(a, w.x), b, w.y), c, w.z), d, w.w);
 }
+
+// A bicubic net's four columns (control points 4i to 4i + 3) blended along t.
+struct NetColumns {
+  vec4 c0;
+  vec4 c1;
+  vec4 c2;
+  vec4 c3;
+};
+
+NetColumns blend_columns(IN(PatchPoints) q, IN(vec4) w) {
+  NetColumns n;
+  n.c0 = blend4(q.p[0], q.p[1], q.p[2], q.p[3], w);
+  n.c1 = blend4(q.p[4], q.p[5], q.p[6], q.p[7], w);
+  n.c2 = blend4(q.p[8], q.p[9], q.p[10], q.p[11], w);
+  n.c3 = blend4(q.p[12], q.p[13], q.p[14], q.p[15], w);
+  return n;
+}
+
+vec3 blend_along_s(IN(NetColumns) n, IN(vec4) w) { return vec3(blend4(n.c0, n.c1, n.c2, n.c3, w)); }
 
 // Bicubic Bezier patch: four columns along t first (and their t
 // derivatives), then along s.
@@ -43,19 +71,19 @@ PatchFrame eval_quad_patch(IN(PatchPoints) q, float s, float t) {
   vec4 dt;
   bernstein3_weights(s, bs, ds);
   bernstein3_weights(t, bt, dt);
-  vec3 col0 = blend4(vec3(q.p[0]), vec3(q.p[1]), vec3(q.p[2]), vec3(q.p[3]), bt);
-  vec3 col1 = blend4(vec3(q.p[4]), vec3(q.p[5]), vec3(q.p[6]), vec3(q.p[7]), bt);
-  vec3 col2 = blend4(vec3(q.p[8]), vec3(q.p[9]), vec3(q.p[10]), vec3(q.p[11]), bt);
-  vec3 col3 = blend4(vec3(q.p[12]), vec3(q.p[13]), vec3(q.p[14]), vec3(q.p[15]), bt);
-  vec3 dcol0 = blend4(vec3(q.p[0]), vec3(q.p[1]), vec3(q.p[2]), vec3(q.p[3]), dt);
-  vec3 dcol1 = blend4(vec3(q.p[4]), vec3(q.p[5]), vec3(q.p[6]), vec3(q.p[7]), dt);
-  vec3 dcol2 = blend4(vec3(q.p[8]), vec3(q.p[9]), vec3(q.p[10]), vec3(q.p[11]), dt);
-  vec3 dcol3 = blend4(vec3(q.p[12]), vec3(q.p[13]), vec3(q.p[14]), vec3(q.p[15]), dt);
+  NetColumns cols = blend_columns(q, bt);
+  NetColumns dcols = blend_columns(q, dt);
   PatchFrame f;
-  f.p = blend4(col0, col1, col2, col3, bs);
-  f.du = blend4(col0, col1, col2, col3, ds);
-  f.dv = blend4(dcol0, dcol1, dcol2, dcol3, bs);
+  f.p = blend_along_s(cols, bs);
+  f.du = blend_along_s(cols, ds);
+  f.dv = blend_along_s(dcols, bs);
   return f;
+}
+
+// The point alone (the start's corners need no derivatives): the same
+// operations as eval_quad_patch's p, so the same bits.
+vec3 quad_patch_point(IN(PatchPoints) q, float s, float t) {
+  return blend_along_s(blend_columns(q, bernstein3(t)), bernstein3(s));
 }
 
 // Cubic triangular Bezier (the Curved PN triangle) at weights a0, a1 of
@@ -101,6 +129,14 @@ PatchFrame eval_patch(uint kind, IN(PatchPoints) q, float u, float v) {
     return eval_quad_patch(q, u, v);
   }
   return eval_tri_patch(q, u, v);
+}
+
+// eval_patch(kind, q, u, v).p, bit for bit.
+vec3 eval_patch_point(uint kind, IN(PatchPoints) q, float u, float v) {
+  if (kind == kPatchQuad) {
+    return quad_patch_point(q, u, v);
+  }
+  return eval_tri_patch(q, u, v).p;
 }
 
 // The shading normal the tessellated surface interpolates (unnormalised):

@@ -38,9 +38,7 @@ const float kResidualPerDistance = 32.0f * 5.96046448e-8f;
 const int kSubPatchCost = 8;
 
 // A direction in the ray's sheared frame (sheared_vertex without the origin).
-vec3 sheared_direction(IN(Ray) r, IN(vec3) d) {
-  return vec3(k_dot(d, r.shear_x), k_dot(d, r.shear_y), k_dot(d, r.shear_z));
-}
+vec3 sheared_direction(IN(Ray) r, IN(vec3) d) { return shear(r, d); }
 
 // Where the ray (the sheared frame's z axis) crosses the plane of the sheared
 // points a, b, c, as the weights of b and c, inside the triangle or not;
@@ -71,9 +69,9 @@ float k_clamp01(float x) { return k_min(k_max(x, 0.0f), 1.0f); }
 vec2 sub_patch_start(IN(Ray) r, IN(SubPatch) piece, uint kind, IN(PatchPoints) points) {
   precise float u1 = piece.u0 + piece.size;
   precise float v1 = piece.v0 + piece.size;
-  vec3 a = sheared_vertex(r, eval_patch(kind, points, piece.u0, piece.v0).p);
-  vec3 b = sheared_vertex(r, eval_patch(kind, points, u1, piece.v0).p);
-  vec3 c = sheared_vertex(r, eval_patch(kind, points, piece.u0, v1).p);
+  vec3 a = sheared_vertex(r, eval_patch_point(kind, points, piece.u0, piece.v0));
+  vec3 b = sheared_vertex(r, eval_patch_point(kind, points, u1, piece.v0));
+  vec3 c = sheared_vertex(r, eval_patch_point(kind, points, piece.u0, v1));
   vec2 w;
   if (!plane_weights(a, b, c, w)) {
     w = kind == kPatchQuad ? vec2(0.5f) : vec2(0.33333334f);
@@ -99,7 +97,7 @@ bool in_sub_patch_domain(float s, float t, bool quad, float margin) {
 bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
   SubPatch piece = SUB_PATCH(index);
   PatchHeader header = PATCH_HEADER(piece.patch_index);
-  PatchPoints points = PATCH_POINTS(piece.patch_index);
+  BUFFER_REF(PatchPoints) points = PATCH_POINTS(piece.patch_index);
   bool quad = header.kind == kPatchQuad;
   vec2 start = sub_patch_start(r, piece, header.kind, points);
   float s = start.x;

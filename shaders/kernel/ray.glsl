@@ -13,12 +13,13 @@ struct Ray {
   // Wald 2013): with kz the axis where dir is largest and kx, ky the other
   // two, a point a (relative to the origin) maps to
   //   (a[kx] - a[kz] dir[kx]/dir[kz], a[ky] - a[kz] dir[ky]/dir[kz], a[kz]/dir[kz]).
-  // Written as dot products with these rows (one 1, one shear factor and a
-  // zero in the first two): the same roundings as indexing a[kx], without
-  // the per-lane variable index llvmpipe would scalarise.
-  vec3 shear_x;
-  vec3 shear_y;
-  vec3 shear_z;
+  // Written as a matrix (rows: one 1, one shear factor and a zero in the
+  // first two) without the per-lane variable index llvmpipe would scalarise,
+  // and kept as its columns, the images of the x, y and z axes (fourth lane
+  // 0), so shear() is three four-lane multiply-adds.
+  vec4 shear_col_x;
+  vec4 shear_col_y;
+  vec4 shear_col_z;
 };
 
 struct Hit {
@@ -51,26 +52,37 @@ Ray make_ray(IN(vec3) origin, IN(vec3) dir) {
   // the largest component, never replaced by the tiny value) rather than
   // divide again: divisions are what an exact kernel pays for on devices
   // that round them loosely (kernel/exact_math.glsl).
+  // Rows (-sx, 1, 0), (-sy, 0, 1), (1/dir.x, 0, 0) for kz = x, and so on.
+  vec4 x_axis = vec4(1.0f, 0.0f, 0.0f, 0.0f);
+  vec4 y_axis = vec4(0.0f, 1.0f, 0.0f, 0.0f);
   if (ax >= ay && ax >= az) {
     precise float sx = dir.y * r.inv_dir.x;
     precise float sy = dir.z * r.inv_dir.x;
-    r.shear_x = vec3(-sx, 1.0f, 0.0f);
-    r.shear_y = vec3(-sy, 0.0f, 1.0f);
-    r.shear_z = vec3(r.inv_dir.x, 0.0f, 0.0f);
+    r.shear_col_x = vec4(-sx, -sy, r.inv_dir.x, 0.0f);
+    r.shear_col_y = x_axis;
+    r.shear_col_z = y_axis;
   } else if (ay >= az) {
     precise float sx = dir.z * r.inv_dir.y;
     precise float sy = dir.x * r.inv_dir.y;
-    r.shear_x = vec3(0.0f, -sx, 1.0f);
-    r.shear_y = vec3(1.0f, -sy, 0.0f);
-    r.shear_z = vec3(0.0f, r.inv_dir.y, 0.0f);
+    r.shear_col_x = y_axis;
+    r.shear_col_y = vec4(-sx, -sy, r.inv_dir.y, 0.0f);
+    r.shear_col_z = x_axis;
   } else {
     precise float sx = dir.x * r.inv_dir.z;
     precise float sy = dir.y * r.inv_dir.z;
-    r.shear_x = vec3(1.0f, 0.0f, -sx);
-    r.shear_y = vec3(0.0f, 1.0f, -sy);
-    r.shear_z = vec3(0.0f, 0.0f, r.inv_dir.z);
+    r.shear_col_x = x_axis;
+    r.shear_col_y = y_axis;
+    r.shear_col_z = vec4(-sx, -sy, r.inv_dir.z, 0.0f);
   }
   return r;
+}
+
+// A vector in the ray's sheared frame: lane k is the dot product of a with
+// row k, a.x * row.x + a.y * row.y + a.z * row.z in that order (the rounding
+// of k_dot), four lanes at once.
+vec3 shear(IN(Ray) r, IN(vec3) a) {
+  return vec3(K_ADD_SCALED4(K_ADD_SCALED4(K_SCALE4(r.shear_col_x, a.x), r.shear_col_y, a.y),
+                            r.shear_col_z, a.z));
 }
 
 Hit no_hit(float t_max) {

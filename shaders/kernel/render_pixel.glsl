@@ -127,7 +127,7 @@ void end_shadow_walk(KCTX_DECL INOUT(PixelState) st) {
   if (st.walk.hit_prim == kNoPrim) {
     LightSample ls;
     ls.to_light = st.walk.dir;
-    ls.distance = st.walk.t_max;
+    ls.distance = st.walk.hit_t;  // a walk that hit nothing keeps its t_max
     ls.radiance = st.light_radiance;
     ls.n_dot_l = k_dot(st.surface.shading_normal, ls.to_light);
     Material m = MATERIAL(st.surface.material);

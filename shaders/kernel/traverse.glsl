@@ -25,8 +25,8 @@ uint child_hits(IN(Ray) r, IN(WideNode) n, float t_max, OUT(vec4) t_near) {
   vec4 far_z = K_MUL_SUB4(pz ? n.hi_z : n.lo_z, r.inv_dir.z, r.origin_term.z);
   t_near = K_MAX4(K_MAX4(near_x, near_y), K_MAX4(near_z, vec4(0.0f)));
   vec4 t_far = K_MIN4(K_MIN4(far_x, far_y), K_MIN4(far_z, vec4(t_max)));
-  uint hits = K_LE_MASK4(t_near, t_far);
-  return hits & ((1u << n.child_count) - 1u);
+  // Unused slots hold boxes from +inf to -inf (bvh_flatten.cpp): never met.
+  return K_LE_MASK4(t_near, t_far);
 }
 
 // The ray's octant: bit 0 for dir.x < 0, bit 1 for y, bit 2 for z (the
@@ -44,13 +44,17 @@ uint octant_order(IN(WideNode) n, uint octant) {
 }
 
 // Slot hits (bit s: slot s) as position hits (bit p: the p-th slot of `order`).
+// The walk calls it through K_ORDERED_HITS: in C++ a 4 KB table of this
+// function's values (twelve shifts and masks were a sixth of a ray's
+// instructions), in GLSL the function itself.
 uint ordered_hits(uint slot_hits, uint order) {
   return ((slot_hits >> (order & 3u)) & 1u) | (((slot_hits >> ((order >> 2u) & 3u)) & 1u) << 1u) |
          (((slot_hits >> ((order >> 4u) & 3u)) & 1u) << 2u) |
          (((slot_hits >> ((order >> 6u) & 3u)) & 1u) << 3u);
 }
 
-// The positions that come after the one holding `slot` in `order`.
+// The positions that come after the one holding `slot` in `order` (through
+// K_POSITIONS_AFTER: a table of these values in C++, as K_ORDERED_HITS).
 uint positions_after(uint order, uint slot) {
   uint position = ((order & 3u) == slot) ? 0u
                   : (((order >> 2u) & 3u) == slot) ? 1u
@@ -58,16 +62,12 @@ uint positions_after(uint order, uint slot) {
   return (30u << position) & 15u;
 }
 
-// Index of the lowest set bit of a nonzero 4-bit mask.
-uint lowest_bit4(uint m) {
-  return (m & 1u) != 0u ? 0u : ((m & 2u) != 0u ? 1u : ((m & 4u) != 0u ? 2u : 3u));
-}
 
 // A walk of w.dir from w.origin over (0, t_max), ready to start.
 WalkState begin_walk(IN(vec3) origin, IN(vec3) dir, float t_max) {
   WalkState w;
   w.origin = origin;
-  w.t_max = t_max;
+  w.done_above = 0u;
   w.dir = dir;
   w.next_node = 0u;
   w.hit_t = t_max;
@@ -84,23 +84,6 @@ Hit walk_hit(IN(WalkState) w) {
   h.u = w.hit_u;
   h.v = w.hit_v;
   return h;
-}
-
-// A placeholder until the walk reads its first node.
-WideNode no_node() {
-  WideNode n;
-  n.lo_x = vec4(0.0f);
-  n.hi_x = vec4(0.0f);
-  n.lo_y = vec4(0.0f);
-  n.hi_y = vec4(0.0f);
-  n.lo_z = vec4(0.0f);
-  n.hi_z = vec4(0.0f);
-  n.child = uvec4(0u);
-  n.up = kNoParent;
-  n.child_count = 0u;
-  n.order_lo = 0u;
-  n.order_hi = 0u;
-  return n;
 }
 
 // Goes on with the walk. At a node, the children whose boxes the ray meets
@@ -138,45 +121,60 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget) {
   // The node last read: its index, child order, children's entry distances
   // and the positions still to visit.
   uint cached = kWalkDone;
-  WideNode node = no_node();
+  uvec4 children = uvec4(0u);
+  uint up = kNoParent;
   uint order = 0u;
   vec4 t_near = vec4(0.0f);
   uint todo = 0u;
+  uint done_above = w.done_above;
   while (at != kWalkDone && budget > 0) {
     uint leaf = 0u;  // child word of the next hit leaf; 0: none
     while (at != kWalkDone && budget > 0) {
       budget = budget - 1;
       uint node_index = at & kWalkNodeMask;
       if (node_index == cached) {
-        todo = todo & ordered_hits(K_LE_MASK4(t_near, vec4(hit.t)), order);
+        todo = todo & K_ORDERED_HITS(K_LE_MASK4(t_near, vec4(hit.t)), order);
       } else {
-        node = NODE(node_index);
+        BUFFER_REF(WideNode) node = NODE(node_index);
+        children = node.child;
+        up = node.up;
         cached = node_index;
         order = octant_order(node, octant);
-        todo = ordered_hits(child_hits(r, node, hit.t, t_near), order);
+        todo = K_ORDERED_HITS(child_hits(r, node, hit.t, t_near), order);
         uint resume = at >> kWalkResumeShift;
         if (resume != 0u) {
-          todo = todo & positions_after(order, resume - 1u);
+          todo = todo & K_POSITIONS_AFTER(order, resume - 1u);
         }
         // The walk is bound by memory: start reading every child it is
         // about to visit, not only the next (C++; GLSL has no prefetch).
         PREFETCH_CHILDREN(node, todo, order);
       }
       if (todo == 0u) {
-        at = node.up == kNoParent ? kWalkDone
-                                  : ((node.up >> kUpParentShift) |
-                                     (((node.up & 3u) + 1u) << kWalkResumeShift));
+        // Back up, past every ancestor already known to have no child left:
+        // only its link up is read.
+        uint link = up;
+        while (link != kNoParent && (done_above & 1u) != 0u) {
+          done_above = done_above >> 1u;
+          link = NODE_UP(link >> kUpParentShift);
+        }
+        done_above = done_above >> 1u;
+        at = link == kNoParent ? kWalkDone
+                               : ((link >> kUpParentShift) | (((link & 3u) + 1u) << kWalkResumeShift));
         continue;
       }
-      uint position = lowest_bit4(todo);
+      uint position = K_LOWEST_BIT(todo);
       todo = todo & ~(1u << position);
       uint slot = (order >> (2u * position)) & 3u;
-      uint child = node.child[slot];
+      uint child = K_LANE(children, slot);
       if (is_leaf_child(child)) {
         leaf = child;
         at = node_index | ((slot + 1u) << kWalkResumeShift);
         break;
       }
+      // Whether this node will have anything left once the child's subtree
+      // is done; the top bit, 32 levels up, is forgotten, and an ancestor
+      // whose bit is clear is read and tested again (which is always right).
+      done_above = (done_above << 1u) | (todo == 0u ? 1u : 0u);
       at = child;
     }
     uint count = leaf == 0u ? 0u : leaf_count(leaf);
@@ -193,6 +191,7 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget) {
     }
   }
   w.next_node = at;
+  w.done_above = done_above;
   w.hit_t = hit.t;
   w.hit_prim = hit.prim;
   w.hit_u = hit.u;

@@ -10,7 +10,7 @@
 // vertex sees the same three floats.
 vec3 sheared_vertex(IN(Ray) r, IN(vec3) p) {
   precise vec3 a = p - r.origin;
-  return vec3(k_dot(a, r.shear_x), k_dot(a, r.shear_y), k_dot(a, r.shear_z));
+  return shear(r, a);
 }
 
 // Twice the signed area of (0, 0), a, b in the sheared xy plane: which side
