@@ -36,6 +36,9 @@ inline glm::vec4 store4(__m128 m) {
 inline glm::vec4 mul_sub4(const glm::vec4& a, float s, float t) {
   return store4(_mm_sub_ps(_mm_mul_ps(load4(a), _mm_set1_ps(s)), _mm_set1_ps(t)));
 }
+inline glm::vec4 sub4(const glm::vec4& a, const glm::vec4& b) {
+  return store4(_mm_sub_ps(load4(a), load4(b)));
+}
 inline glm::vec4 scale4(const glm::vec4& a, float s) {
   return store4(_mm_mul_ps(load4(a), _mm_set1_ps(s)));
 }
@@ -122,6 +125,7 @@ inline void prefetch_children(const KernelContext& ctx, const WideNode& node, st
 #define K_NATIVE_SQRT(x) std::sqrt(x)
 #define PREFETCH_CHILDREN(node, todo, order) prefetch_children(ctx, node, todo, order)
 #define K_MUL_SUB4(a, s, t) mul_sub4(a, s, t)
+#define K_SUB4(a, b) sub4(a, b)
 #define K_SCALE4(a, s) scale4(a, s)
 #define K_ADD_SCALED4(acc, a, s) add_scaled4(acc, a, s)
 #define K_MIN4(a, b) min4(a, b)
@@ -191,6 +195,7 @@ inline std::uint32_t positions_after_lookup(std::uint32_t order, std::uint32_t s
 #undef K_NATIVE_SQRT
 #undef PREFETCH_CHILDREN
 #undef K_MUL_SUB4
+#undef K_SUB4
 #undef K_SCALE4
 #undef K_ADD_SCALED4
 #undef K_MIN4

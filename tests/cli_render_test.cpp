@@ -2,6 +2,9 @@
 // codes and the CPU fallback.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include <nlohmann/json.hpp>
 
 #include "image/image_io.h"
@@ -54,6 +57,29 @@ TEST(CliRender, AovsAreWrittenAsPfm) {
     EXPECT_EQ(img.height, 10u);
     EXPECT_EQ(img.channels, std::string(aov) == "normal" ? 3 : 1);
   }
+}
+
+// --aov depth runs the normal-free mode (kModeDepthIds) on both backends:
+// lavapipe's file is the CPU's, byte for byte, and so is the normal-free
+// objid AOV, triangles and patches.
+TEST(CliRender, DepthAndIdAovsAreTheSameBytesOnLavapipeAndTheCpu) {
+  test::TempDir dir("render_depth_backends");
+  for (const char* geometry : {"triangles", "patches"})
+    for (const char* aov : {"depth", "objid"}) {
+      std::string files[2];
+      for (int b = 0; b < 2; ++b) {
+        const std::string backend = b == 0 ? "cpu" : "vulkan";
+        const std::string out = dir.file(std::string(aov) + "_" + geometry + "_" + backend + ".pfm");
+        auto r = test::run_smoothrt("render " + test::mesh_path("bunny_hybrid.obj") + " --aov " +
+                                    aov + " --geometry " + geometry +
+                                    " --width 48 --height 36 --backend " + backend + " -o " + out);
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        std::ifstream in(out, std::ios::binary);
+        files[b].assign(std::istreambuf_iterator<char>(in), {});
+      }
+      EXPECT_GT(files[0].size(), 48u * 36u * 4u) << aov << " " << geometry;
+      EXPECT_TRUE(files[0] == files[1]) << aov << " " << geometry;
+    }
 }
 
 TEST(CliRender, AutoFallsBackToTheCpuWhenNoVulkanDriverIsThere) {

@@ -222,6 +222,37 @@ TEST(Render, ObjidNamesTheObjectInSceneOrderAndTheFloorAfterThem) {
   EXPECT_EQ(at(r, 30, 0).objid, gpu::kNoPrim);
 }
 
+// An AOV render that does not want the normal (kModeDepthIds) skips the
+// surface point: the same depth, primid and objid as the full AOV render,
+// pixel for pixel, and no normal. Triangles and patches.
+TEST(Render, ADepthRenderGivesTheFullAovRendersHitsWithoutTheNormal) {
+  for (const GeometryKind geometry : {GeometryKind::Triangles, GeometryKind::Patches}) {
+    SceneDesc desc = sphere_scene(40, 30);
+    desc.floor = FloorDesc{-1.2f, 30.0f, 0, std::nullopt};
+    SceneOverrides o;
+    o.primary_only = true;
+    o.geometry = geometry;
+    const TraceResult full = render(desc, o);
+    o.primary_normals = false;
+    SceneStats stats;
+    const PackedScene depth_scene = build_scene(desc, o, stats);
+    ASSERT_EQ(depth_scene.frame.mode, gpu::kModeDepthIds);
+    const TraceResult depth = CpuBackend().trace(depth_scene, {});
+    std::size_t hits = 0, normals = 0;
+    for (std::size_t i = 0; i < full.pixels.size(); ++i) {
+      const gpu::PixelOut &a = full.pixels[i], &b = depth.pixels[i];
+      ASSERT_EQ(std::memcmp(&a.depth, &b.depth, sizeof(float)), 0) << "pixel " << i;
+      ASSERT_EQ(a.primid, b.primid) << "pixel " << i;
+      ASSERT_EQ(a.objid, b.objid) << "pixel " << i;
+      EXPECT_EQ(b.normal, glm::vec3(0.0f)) << "pixel " << i;
+      hits += a.primid != gpu::kNoPrim;
+      normals += a.normal != glm::vec3(0.0f);
+    }
+    EXPECT_GT(hits, 600u);
+    EXPECT_EQ(normals, hits);  // the full render did write them
+  }
+}
+
 TEST(Render, AovFilesHaveTheSpecLayout) {
   SceneDesc desc = sphere_scene(5, 4);
   SceneOverrides o;

@@ -50,6 +50,7 @@ nlohmann::json compare_with_tessellation(
                                  : 0.0;
   overrides.geometry = GeometryKind::Triangles;
   overrides.primary_only = true;
+  overrides.primary_normals = false;  // as the patches' primary figure (cmd_bench.cpp)
   for (const std::uint32_t level : {16u, 32u, 64u}) {
     overrides.level = level;
     SceneStats stats;

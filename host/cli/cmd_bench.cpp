@@ -108,7 +108,9 @@ void add_bench_command(CLI::App& app) {
       const PackedScene scene = build_scene(desc, overrides, stats);
       const double prep_ms = ms_since(start);
       PackedScene primary = scene;
-      primary.frame.mode = gpu::kModePrimary;
+      // The primary figure is a depth render (camera rays, closest hit,
+      // depth and ids written): the work Embree's comparison does.
+      primary.frame.mode = gpu::kModeDepthIds;
       for (const auto& backend : backends) {
         TraceOptions options;
         options.threads = threads;

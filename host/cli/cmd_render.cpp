@@ -148,6 +148,7 @@ void add_render_command(CLI::App& app) {
 
     SceneStats stats;
     SceneOverrides overrides = args->scene.overrides(primary_rays_only(aov));
+    overrides.primary_normals = aov == Aov::Normal;
     overrides.overlay = overlay;
     if (bar.enabled()) overrides.stage = [&bar](const std::string& label) { bar.stage(label); };
     overrides.check_size = scene_size_check(backend, args->backend == "auto", args->quiet);

@@ -73,6 +73,9 @@ SMOOTHRT_CONST uint kNoPrim = 0xFFFFFFFFu;  // primid of a miss
 // FrameParams::mode
 SMOOTHRT_CONST uint kModeColor = 0u;    // Whitted shading, all bounces and shadows
 SMOOTHRT_CONST uint kModePrimary = 1u;  // AOVs only: primary rays, no shading
+// AOVs without the normal (--aov depth, primid, objid): the hit's distance and
+// ids, no surface point, so no shading-normal read and no root a pixel
+SMOOTHRT_CONST uint kModeDepthIds = 2u;
 
 // Light::type
 SMOOTHRT_CONST uint kLightPoint = 0u;
@@ -200,7 +203,7 @@ struct FrameParams {
   vec3 background;       // offset  64: linear RGB radiance of a miss
   uint light_count;      // offset  76
   vec3 ambient;          // offset  80: ambient radiance times diffuse albedo
-  uint mode;             // offset  92: kModeColor / kModePrimary
+  uint mode;             // offset  92: kModeColor / kModePrimary / kModeDepthIds
   float tan_half_vfov;   // offset  96
   float aspect;          // offset 100: width / height
   uint node_count;       // offset 104: WideNodes in the BVH

@@ -247,7 +247,9 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
   frame.width = overrides.width.value_or(desc.image.width);
   frame.height = overrides.height.value_or(desc.image.height);
   frame.spp = overrides.spp.value_or(desc.image.spp);
-  frame.mode = overrides.primary_only ? gpu::kModePrimary : gpu::kModeColor;
+  frame.mode = !overrides.primary_only   ? gpu::kModeColor
+               : overrides.primary_normals ? gpu::kModePrimary
+                                           : gpu::kModeDepthIds;
   frame.max_bounces = desc.max_bounces;
   frame.background = desc.background;
   frame.ambient = desc.ambient;

@@ -32,6 +32,7 @@ struct SceneOverrides {
   std::optional<NormalsMode> normals;  // for every object
   std::optional<GeometryKind> geometry;  // for every object (--geometry)
   bool primary_only = false;  // AOV renders: primary rays only
+  bool primary_normals = true;  // with primary_only: the normal AOV is wanted (else kModeDepthIds)
   // Children per BVH node: 4 (the default) or 2 (the binary tree, as a
   // reference: `--bvh binary`).
   std::uint32_t bvh_width = gpu::kBvhWidth;

@@ -56,7 +56,7 @@ SMOOTHRT_CONST kSubPatchTexels = 1u;
 // with eight of them traversal was 3.5x slower.
 SMOOTHRT_CONST kSpecChunkShift = 0u;
 SMOOTHRT_CONST kSpecChunkCount = 1u;
-// And FrameParams.mode (kModeColor or kModePrimary), for the same reason:
+// And FrameParams.mode (kModeColor, kModePrimary or kModeDepthIds), for the same reason:
 // primary rays ran 1.4x faster without the masked-off shading code.
 SMOOTHRT_CONST kSpecMode = 2u;
 // Division and square root: exact routines (1) or the device's own (0); and

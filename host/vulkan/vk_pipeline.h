@@ -59,7 +59,7 @@ class TracePipeline {
   VkPipeline create_pipeline(std::uint32_t chunk_count, std::uint32_t mode) const;
   void destroy();
 
-  static constexpr std::uint32_t kModes = 2;  // kModeColor, kModePrimary
+  static constexpr std::uint32_t kModes = 3;  // kModeColor, kModePrimary, kModeDepthIds
 
   const Device& device_;
   std::uint32_t chunk_shift_;

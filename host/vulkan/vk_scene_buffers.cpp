@@ -80,9 +80,9 @@ void check_scene_consistency(const PackedScene& s) {
   if (f.light_count > s.lights.size())
     fail("frame.light_count " + std::to_string(f.light_count) + " but " +
          std::to_string(s.lights.size()) + " lights");
-  if (f.mode != gpu::kModeColor && f.mode != gpu::kModePrimary)
+  if (f.mode != gpu::kModeColor && f.mode != gpu::kModePrimary && f.mode != gpu::kModeDepthIds)
     fail("frame.mode " + std::to_string(f.mode));
-  const std::size_t samples = f.mode == gpu::kModePrimary ? 1 : f.spp;
+  const std::size_t samples = f.mode == gpu::kModeColor ? f.spp : 1;
   if (s.samples.size() < samples)
     fail(std::to_string(samples) + " samples per pixel but " + std::to_string(s.samples.size()) +
          " sample offsets");

@@ -91,16 +91,16 @@ vec3 quad_patch_point(IN(PatchPoints) q, float s, float t) {
 // (a2 moving against them): 3 times the quadratic forms of the differences
 // toward corner 0 (or 1) and away from corner 2.
 PatchFrame eval_tri_patch(IN(PatchPoints) q, float a0, float a1) {
-  vec3 b300 = vec3(q.p[0]);
-  vec3 b030 = vec3(q.p[1]);
-  vec3 b003 = vec3(q.p[2]);
-  vec3 b210 = vec3(q.p[3]);
-  vec3 b120 = vec3(q.p[4]);
-  vec3 b021 = vec3(q.p[5]);
-  vec3 b012 = vec3(q.p[6]);
-  vec3 b102 = vec3(q.p[7]);
-  vec3 b201 = vec3(q.p[8]);
-  vec3 b111 = vec3(q.p[9]);
+  vec4 b300 = q.p[0];
+  vec4 b030 = q.p[1];
+  vec4 b003 = q.p[2];
+  vec4 b210 = q.p[3];
+  vec4 b120 = q.p[4];
+  vec4 b021 = q.p[5];
+  vec4 b012 = q.p[6];
+  vec4 b102 = q.p[7];
+  vec4 b201 = q.p[8];
+  vec4 b111 = q.p[9];
   precise float a2 = 1.0f - a0 - a1;
   precise float w00 = a0 * a0;
   precise float w11 = a1 * a1;
@@ -108,19 +108,33 @@ PatchFrame eval_tri_patch(IN(PatchPoints) q, float a0, float a1) {
   precise float w01 = 2.0f * (a0 * a1);
   precise float w12 = 2.0f * (a1 * a2);
   precise float w02 = 2.0f * (a0 * a2);
+  // Each sum term by term, left to right, on vec4 lanes (as blend4).
+  vec4 p = K_SCALE4(b300, w00 * a0);
+  p = K_ADD_SCALED4(p, b030, w11 * a1);
+  p = K_ADD_SCALED4(p, b003, w22 * a2);
+  p = K_ADD_SCALED4(p, b210, 3.0f * (w00 * a1));
+  p = K_ADD_SCALED4(p, b120, 3.0f * (w11 * a0));
+  p = K_ADD_SCALED4(p, b021, 3.0f * (w11 * a2));
+  p = K_ADD_SCALED4(p, b012, 3.0f * (w22 * a1));
+  p = K_ADD_SCALED4(p, b102, 3.0f * (w22 * a0));
+  p = K_ADD_SCALED4(p, b201, 3.0f * (w00 * a2));
+  p = K_ADD_SCALED4(p, b111, 3.0f * (w01 * a2));
+  vec4 du = K_SCALE4(K_SUB4(b300, b201), w00);
+  du = K_ADD_SCALED4(du, K_SUB4(b120, b021), w11);
+  du = K_ADD_SCALED4(du, K_SUB4(b102, b003), w22);
+  du = K_ADD_SCALED4(du, K_SUB4(b210, b111), w01);
+  du = K_ADD_SCALED4(du, K_SUB4(b111, b012), w12);
+  du = K_ADD_SCALED4(du, K_SUB4(b201, b102), w02);
+  vec4 dv = K_SCALE4(K_SUB4(b210, b201), w00);
+  dv = K_ADD_SCALED4(dv, K_SUB4(b030, b021), w11);
+  dv = K_ADD_SCALED4(dv, K_SUB4(b012, b003), w22);
+  dv = K_ADD_SCALED4(dv, K_SUB4(b120, b111), w01);
+  dv = K_ADD_SCALED4(dv, K_SUB4(b021, b012), w12);
+  dv = K_ADD_SCALED4(dv, K_SUB4(b111, b102), w02);
   PatchFrame f;
-  precise vec3 p = b300 * (w00 * a0) + b030 * (w11 * a1) + b003 * (w22 * a2) +
-                   b210 * (3.0f * (w00 * a1)) + b120 * (3.0f * (w11 * a0)) +
-                   b021 * (3.0f * (w11 * a2)) + b012 * (3.0f * (w22 * a1)) +
-                   b102 * (3.0f * (w22 * a0)) + b201 * (3.0f * (w00 * a2)) +
-                   b111 * (3.0f * (w01 * a2));
-  precise vec3 du = (b300 - b201) * w00 + (b120 - b021) * w11 + (b102 - b003) * w22 +
-                    (b210 - b111) * w01 + (b111 - b012) * w12 + (b201 - b102) * w02;
-  precise vec3 dv = (b210 - b201) * w00 + (b030 - b021) * w11 + (b012 - b003) * w22 +
-                    (b120 - b111) * w01 + (b021 - b012) * w12 + (b111 - b102) * w02;
-  f.p = p;
-  f.du = du * 3.0f;
-  f.dv = dv * 3.0f;
+  f.p = vec3(p);
+  f.du = vec3(K_SCALE4(du, 3.0f));
+  f.dv = vec3(K_SCALE4(dv, 3.0f));
   return f;
 }
 

@@ -73,7 +73,7 @@ void start_walk(INOUT(PixelState) st, IN(vec3) origin, IN(vec3) dir, float t_max
 void finish_sample(KCTX_DECL INOUT(PixelState) st) {
   st.sample_sum = st.sample_sum + st.radiance;
   st.sample_index = st.sample_index + 1u;
-  uint samples = FRAME_MODE == kModePrimary ? 1u : FRAME.spp;
+  uint samples = FRAME_MODE == kModeColor ? FRAME.spp : 1u;
   if (st.sample_index < samples) {
     st.phase = kPhaseCamera;
     return;
@@ -103,6 +103,15 @@ void end_closest_walk(KCTX_DECL INOUT(PixelState) st) {
     finish_sample(KCTX st);
     return;
   }
+  if (FRAME_MODE == kModeDepthIds) {
+    // Primary rays, one sample: the first walk is the only one.
+    uvec2 ids = hit_ids(KCTX h);
+    st.result.primid = ids.x;
+    st.result.depth = h.t;
+    st.result.objid = ids.y;
+    finish_sample(KCTX st);
+    return;
+  }
   SurfacePoint sp = surface_point(KCTX st.walk.dir, h);
   if (st.sample_index == 0u && st.bounce == 0u) {
     st.result.primid = sp.prim_id;
@@ -110,7 +119,7 @@ void end_closest_walk(KCTX_DECL INOUT(PixelState) st) {
     st.result.depth = h.t;
     st.result.objid = sp.object;
   }
-  if (FRAME_MODE == kModePrimary) {
+  if (FRAME_MODE != kModeColor) {
     finish_sample(KCTX st);
     return;
   }

@@ -125,6 +125,16 @@ SurfacePoint patch_surface_point(KCTX_DECL IN(vec3) dir, IN(Hit) h) {
   return sp;
 }
 
+// The hit's prim_id and object (SurfacePoint's), without the rest.
+uvec2 hit_ids(KCTX_DECL IN(Hit) h) {
+  if (is_patch_hit(h.prim)) {
+    PatchHeader header = PATCH_HEADER(hit_patch(h.prim));
+    return uvec2(header.prim_id, header.object);
+  }
+  BUFFER_REF(TriGeom) g = TRI_GEOM(h.prim);
+  return uvec2(g.prim_id, g.object);
+}
+
 SurfacePoint surface_point(KCTX_DECL IN(vec3) dir, IN(Hit) h) {
   if (is_patch_hit(h.prim)) {
     return patch_surface_point(KCTX dir, h);
