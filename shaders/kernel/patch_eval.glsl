@@ -90,6 +90,19 @@ vec3 quad_patch_point(IN(PatchPoints) q, float s, float t) {
 // corners 0 and 1 (a2 = 1 - a0 - a1), with the derivatives in a0 and a1
 // (a2 moving against them): 3 times the quadratic forms of the differences
 // toward corner 0 (or 1) and away from corner 2.
+// (a0 - b0) w.x + (a1 - b1) w.y + (a2 - b2) w.z + (a3 - b3) w.w + (a4 - b4) v.x
+// + (a5 - b5) v.y, term by term on vec4 lanes: a PN partial derivative.
+vec4 weighted_differences(IN(vec4) a0, IN(vec4) b0, IN(vec4) a1, IN(vec4) b1, IN(vec4) a2,
+                          IN(vec4) b2, IN(vec4) a3, IN(vec4) b3, IN(vec4) a4, IN(vec4) b4,
+                          IN(vec4) a5, IN(vec4) b5, IN(vec4) w, IN(vec2) v) {
+  vec4 r = K_SCALE4(K_SUB4(a0, b0), w.x);
+  r = K_ADD_SCALED4(r, K_SUB4(a1, b1), w.y);
+  r = K_ADD_SCALED4(r, K_SUB4(a2, b2), w.z);
+  r = K_ADD_SCALED4(r, K_SUB4(a3, b3), w.w);
+  r = K_ADD_SCALED4(r, K_SUB4(a4, b4), v.x);
+  return K_ADD_SCALED4(r, K_SUB4(a5, b5), v.y);
+}
+
 PatchFrame eval_tri_patch(IN(PatchPoints) q, float a0, float a1) {
   vec4 b300 = q.p[0];
   vec4 b030 = q.p[1];
@@ -119,18 +132,12 @@ PatchFrame eval_tri_patch(IN(PatchPoints) q, float a0, float a1) {
   p = K_ADD_SCALED4(p, b102, 3.0f * (w22 * a0));
   p = K_ADD_SCALED4(p, b201, 3.0f * (w00 * a2));
   p = K_ADD_SCALED4(p, b111, 3.0f * (w01 * a2));
-  vec4 du = K_SCALE4(K_SUB4(b300, b201), w00);
-  du = K_ADD_SCALED4(du, K_SUB4(b120, b021), w11);
-  du = K_ADD_SCALED4(du, K_SUB4(b102, b003), w22);
-  du = K_ADD_SCALED4(du, K_SUB4(b210, b111), w01);
-  du = K_ADD_SCALED4(du, K_SUB4(b111, b012), w12);
-  du = K_ADD_SCALED4(du, K_SUB4(b201, b102), w02);
-  vec4 dv = K_SCALE4(K_SUB4(b210, b201), w00);
-  dv = K_ADD_SCALED4(dv, K_SUB4(b030, b021), w11);
-  dv = K_ADD_SCALED4(dv, K_SUB4(b012, b003), w22);
-  dv = K_ADD_SCALED4(dv, K_SUB4(b120, b111), w01);
-  dv = K_ADD_SCALED4(dv, K_SUB4(b021, b012), w12);
-  dv = K_ADD_SCALED4(dv, K_SUB4(b111, b102), w02);
+  vec4 w4 = vec4(w00, w11, w22, w01);
+  vec2 w2 = vec2(w12, w02);
+  vec4 du = weighted_differences(b300, b201, b120, b021, b102, b003, b210, b111, b111, b012, b201,
+                                 b102, w4, w2);
+  vec4 dv = weighted_differences(b210, b201, b030, b021, b012, b003, b120, b111, b021, b012, b111,
+                                 b102, w4, w2);
   PatchFrame f;
   f.p = vec3(p);
   f.du = vec3(K_SCALE4(du, 3.0f));
