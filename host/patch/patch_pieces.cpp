@@ -6,6 +6,7 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "scene/shadow_skip.h"
 #include "util/errors.h"
 
 namespace smoothrt {
@@ -232,12 +233,11 @@ std::array<glm::dvec3, 10> control_points(const TriPatch& p) {
   return {p.b300, p.b030, p.b003, p.b210, p.b120, p.b021, p.b012, p.b102, p.b201, p.b111};
 }
 
-// Issue 14's shadow skip for a patch: half its size, the kernel multiplying
-// by how far the shading normal leans from the true one at the hit
-// (kernel/surface.glsl, shadow_skip_at): the height of the wrinkles the
-// smooth shading hides, as scene_builder.cpp bounds it for triangles.
-constexpr double kShadowSkipScale = 0.5;
-
+// Issue 14's shadow skip for a patch: kShadowSkipScale (shadow_skip.h) of its
+// size, the kernel multiplying by how far the shading normal leans from the
+// true one at the hit (kernel/surface.glsl, shadow_skip_at): the height of the
+// wrinkles the smooth shading hides, as scene_builder.cpp bounds it for
+// triangles.
 gpu::PatchHeader header_for(const PatchPlacement& placement, std::uint32_t kind,
                             std::uint32_t prim_id, double reach, double size, bool geometric) {
   gpu::PatchHeader h{};

@@ -16,6 +16,7 @@
 #include "util/huge_pages.h"
 #include "scene/camera_setup.h"
 #include "scene/floor_placement.h"
+#include "scene/shadow_skip.h"
 #include "tessellate/surface_pipeline.h"
 #include "tessellate/tessellator.h"
 #include "scene/demo_mesh.h"
@@ -65,10 +66,9 @@ struct WorldTriangles {
 // the largest lean); times the size of the patch (the triangle's longest edge
 // times the tessellation level: the wrinkles belong to the patch, and do not
 // shrink as a finer level shrinks the triangles) that is the height the
-// normals claim over the patch, and kShadowSkipScale of it covers the wrinkles
-// of every model in tests/self_shadow_test.cpp. A triangle whose normals are
-// its own (flat shading, the floor) skips nothing.
-constexpr double kShadowSkipScale = 0.5;
+// normals claim over the patch, and kShadowSkipScale of it (shadow_skip.h)
+// covers the wrinkles. A triangle whose normals are its own (flat shading,
+// the floor) skips nothing.
 
 float shadow_skip(const glm::vec3 p[3], const glm::vec3 n[3], std::uint32_t level) {
   const glm::dvec3 a(p[0]), b(p[1]), c(p[2]);
