@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include <glm/glm.hpp>
 #include <immintrin.h>
@@ -35,6 +36,13 @@ inline glm::vec4 store4(__m128 m) {
 }
 inline glm::vec4 mul_sub4(const glm::vec4& a, float s, float t) {
   return store4(_mm_sub_ps(_mm_mul_ps(load4(a), _mm_set1_ps(s)), _mm_set1_ps(t)));
+}
+// Lane i (< 4) of v through a copy of its 16 bytes, which compiles to one
+// indexed load, where indexing from &v.x would step outside the member.
+inline std::uint32_t lane(const glm::uvec4& v, std::uint32_t i) {
+  std::uint32_t lanes[4];
+  std::memcpy(lanes, &v, sizeof lanes);
+  return lanes[i];
 }
 inline glm::vec4 sub4(const glm::vec4& a, const glm::vec4& b) {
   return store4(_mm_sub_ps(load4(a), load4(b)));
@@ -136,7 +144,7 @@ inline void prefetch_children(const KernelContext& ctx, const WideNode& node, st
 #define K_ORDERED_HITS(slot_hits, order) ordered_hits_lookup(slot_hits, order)
 #define K_POSITIONS_AFTER(order, slot) positions_after_lookup(order, slot)
 // Lane i of a vector: GLM's operator[] is a switch, an indirect jump per use.
-#define K_LANE(v, i) (&(v).x)[i]
+#define K_LANE(v, i) lane(v, i)
 #define K_LOWEST_BIT(m) static_cast<std::uint32_t>(__builtin_ctz(m))
 #define K_EXACT_MATH false
 #define K_IMPRECISE_ULPS 0u
