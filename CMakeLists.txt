@@ -155,6 +155,12 @@ target_compile_definitions(smoothrt_tests PRIVATE
   SMOOTHRT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   SMOOTHRT_BINARY="$<TARGET_FILE:smoothrt>")
 add_dependencies(smoothrt_tests smoothrt)
+if(SMOOTHRT_SANITIZE)
+  # Keeps lavapipe loaded so LeakSanitizer does not take its start-up
+  # allocation for a leak once the loader unmaps it (see the file).
+  target_sources(smoothrt PRIVATE host/sanitizer/resident_icd.cpp)
+  target_sources(smoothrt_tests PRIVATE host/sanitizer/resident_icd.cpp)
+endif()
 # LeakSanitizer (the sanitizer build) is told of the leaks inside Debian's
 # uninstrumented libraries that the tests meet (tests/fuzz/lsan.supp);
 # without LeakSanitizer the variable does nothing.
