@@ -139,13 +139,13 @@ inline void prefetch_children(const KernelContext& ctx, const WideNode& node, st
 #define K_MIN4(a, b) min4(a, b)
 #define K_MAX4(a, b) max4(a, b)
 #define K_LE_MASK4(a, b) le_mask4(a, b)
-// IEEE division and sqrt are already correctly rounded; exact_math.glsl's
-// routines are compiled too, for tests/exact_math_test.cpp.
 #define K_ORDERED_HITS(slot_hits, order) ordered_hits_lookup(slot_hits, order)
 #define K_POSITIONS_AFTER(order, slot) positions_after_lookup(order, slot)
 // Lane i of a vector: GLM's operator[] is a switch, an indirect jump per use.
 #define K_LANE(v, i) lane(v, i)
 #define K_LOWEST_BIT(m) static_cast<std::uint32_t>(__builtin_ctz(m))
+// IEEE division and sqrt are already correctly rounded; exact_math.glsl's
+// routines are compiled too, for tests/exact_math_test.cpp.
 #define K_EXACT_MATH false
 #define K_IMPRECISE_ULPS 0u
 

@@ -86,10 +86,6 @@ vec3 quad_patch_point(IN(PatchPoints) q, float s, float t) {
   return blend_along_s(blend_columns(q, bernstein3(t)), bernstein3(s));
 }
 
-// Cubic triangular Bezier (the Curved PN triangle) at weights a0, a1 of
-// corners 0 and 1 (a2 = 1 - a0 - a1), with the derivatives in a0 and a1
-// (a2 moving against them): 3 times the quadratic forms of the differences
-// toward corner 0 (or 1) and away from corner 2.
 // (a0 - b0) w.x + (a1 - b1) w.y + (a2 - b2) w.z + (a3 - b3) w.w + (a4 - b4) v.x
 // + (a5 - b5) v.y, term by term on vec4 lanes: a PN partial derivative.
 vec4 weighted_differences(IN(vec4) a0, IN(vec4) b0, IN(vec4) a1, IN(vec4) b1, IN(vec4) a2,
@@ -103,6 +99,10 @@ vec4 weighted_differences(IN(vec4) a0, IN(vec4) b0, IN(vec4) a1, IN(vec4) b1, IN
   return K_ADD_SCALED4(r, K_SUB4(a5, b5), v.y);
 }
 
+// Cubic triangular Bezier (the Curved PN triangle) at weights a0, a1 of
+// corners 0 and 1 (a2 = 1 - a0 - a1), with the derivatives in a0 and a1
+// (a2 moving against them): 3 times the quadratic forms of the differences
+// toward corner 0 (or 1) and away from corner 2.
 PatchFrame eval_tri_patch(IN(PatchPoints) q, float a0, float a1) {
   vec4 b300 = q.p[0];
   vec4 b030 = q.p[1];

@@ -37,9 +37,6 @@ const float kResidualPerDistance = 32.0f * 5.96046448e-8f;
 // Newton steps cost against a triangle test.
 const int kSubPatchCost = 8;
 
-// A direction in the ray's sheared frame (sheared_vertex without the origin).
-vec3 sheared_direction(IN(Ray) r, IN(vec3) d) { return shear(r, d); }
-
 // Where the ray (the sheared frame's z axis) crosses the plane of the sheared
 // points a, b, c, as the weights of b and c, inside the triangle or not;
 // false when the triangle is seen edge-on.
@@ -139,8 +136,8 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
     }
     converged = better;
     // Solve J (ds, dt) = -(q.x, q.y), J = size * [ju jv] (sheared partials).
-    vec3 ju = sheared_direction(r, f.du);
-    vec3 jv = sheared_direction(r, f.dv);
+    vec3 ju = shear(r, f.du);
+    vec3 jv = shear(r, f.dv);
     precise float det = (ju.x * jv.y - ju.y * jv.x) * piece.size;
     if (det == 0.0f) {
       break;
