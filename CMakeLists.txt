@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(smoothrt VERSION 0.1.0 LANGUAGES CXX)
+project(smoothrt VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -8,9 +8,25 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# Every object goes into libsmoothrt.so as well as the programs: position
+# independent (Debian's GCC makes PIE executables anyway), and with hidden
+# visibility, so that the shared library exports the public API
+# (include/smoothrt/, SMOOTHRT_API) and nothing of the internals.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+include(GNUInstallDirs)
+# Debian's python3 (whose numpy the Python tests use and whose dist-packages
+# the module installs into) over any other python3 earlier on PATH (pyenv,
+# conda); -DPython3_EXECUTABLE=... picks another.
+if(EXISTS /usr/bin/python3 AND NOT DEFINED Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "python3 for the module and its tests")
+endif()
+
 option(SMOOTHRT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SMOOTHRT_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(SMOOTHRT_VULKAN "Build the Vulkan compute backend" ON)
+option(SMOOTHRT_PYTHON "Build the Python module (pybind11); off by itself under the sanitizers" ON)
 option(SMOOTHRT_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang; ASan + UBSan)" OFF)
 
 find_package(glm REQUIRED)
@@ -60,22 +76,38 @@ file(GLOB SMOOTHRT_CORE_SOURCES CONFIGURE_DEPENDS
 # no input needs no files).
 file(READ scenes/meshes/catmark_pawn_creased.obj SMOOTHRT_DEMO_MESH_OBJ)
 configure_file(host/scene/demo_mesh.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/scene/demo_mesh.h @ONLY)
-add_library(smoothrt_core STATIC ${SMOOTHRT_CORE_SOURCES})
+configure_file(include/smoothrt/version.h.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/include/smoothrt/version.h @ONLY)
+# The internals are object libraries: the programs and tests link their
+# objects directly, and libsmoothrt (.so and .a, below) is made of the same
+# objects behind the public API.
+add_library(smoothrt_core OBJECT ${SMOOTHRT_CORE_SOURCES})
 target_include_directories(smoothrt_core PUBLIC host ${CMAKE_CURRENT_SOURCE_DIR}
-  ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/include)
 target_include_directories(smoothrt_core SYSTEM PUBLIC ${STB_INCLUDE_DIR})
 target_compile_options(smoothrt_core PRIVATE ${SMOOTHRT_WARNINGS})
 target_compile_definitions(smoothrt_core PUBLIC SMOOTHRT_VERSION="${PROJECT_VERSION}"
   GLM_FORCE_XYZW_ONLY)
 target_link_libraries(smoothrt_core PUBLIC glm::glm tinyobjloader::tinyobjloader
-  nlohmann_json::nlohmann_json Threads::Threads)
-target_link_libraries(smoothrt_core PRIVATE assimp::assimp OpenEXR::OpenEXR)
+  nlohmann_json::nlohmann_json Threads::Threads assimp::assimp OpenEXR::OpenEXR)
 
 # Third-party single-header implementations live in their own target so our
 # warning flags do not apply to them.
-add_library(smoothrt_thirdparty STATIC host/thirdparty/stb_impl.cc)
+add_library(smoothrt_thirdparty OBJECT host/thirdparty/stb_impl.cc)
 target_include_directories(smoothrt_thirdparty SYSTEM PUBLIC ${STB_INCLUDE_DIR})
 target_link_libraries(smoothrt_core PUBLIC smoothrt_thirdparty)
+
+# Links every internal object library this build has into `target`: objects
+# come only from object libraries a target links directly.
+function(smoothrt_link_internals target)
+  target_link_libraries(${target} PRIVATE smoothrt_core smoothrt_thirdparty)
+  foreach(lib smoothrt_api smoothrt_vulkan smoothrt_volk)
+    if(TARGET ${lib})
+      target_link_libraries(${target} PRIVATE ${lib})
+    endif()
+  endforeach()
+endfunction()
 
 # A fuzzing build is the core library and the fuzzers, nothing else.
 if(SMOOTHRT_FUZZ)
@@ -102,12 +134,12 @@ if(SMOOTHRT_VULKAN)
             host/vulkan/trace_bindings.h
     COMMENT "Compiling trace.comp to SPIR-V")
   add_custom_target(smoothrt_shaders DEPENDS ${SPIRV_HEADER})
-  add_library(smoothrt_volk STATIC host/vulkan/volk_impl.cc)
+  add_library(smoothrt_volk OBJECT host/vulkan/volk_impl.cc)
   target_include_directories(smoothrt_volk SYSTEM PUBLIC ${VOLK_INCLUDE_DIR})
   target_compile_definitions(smoothrt_volk PUBLIC VK_NO_PROTOTYPES)
   target_link_libraries(smoothrt_volk PUBLIC Vulkan::Headers ${CMAKE_DL_LIBS})
   file(GLOB SMOOTHRT_VULKAN_SOURCES CONFIGURE_DEPENDS host/vulkan/*.cpp)
-  add_library(smoothrt_vulkan STATIC ${SMOOTHRT_VULKAN_SOURCES})
+  add_library(smoothrt_vulkan OBJECT ${SMOOTHRT_VULKAN_SOURCES})
   add_dependencies(smoothrt_vulkan smoothrt_shaders)
   # Vulkan create-info structs are written with designated initialisers that
   # leave the other members zero on purpose.
@@ -116,6 +148,16 @@ if(SMOOTHRT_VULKAN)
   target_link_libraries(smoothrt_vulkan PUBLIC smoothrt_core smoothrt_volk)
   target_compile_definitions(smoothrt_vulkan PUBLIC SMOOTHRT_HAVE_VULKAN=1)
 endif()
+
+# --- the library: public API (include/smoothrt/) over the internals ----------
+file(GLOB SMOOTHRT_API_SOURCES CONFIGURE_DEPENDS host/api/*.cpp)
+add_library(smoothrt_api OBJECT ${SMOOTHRT_API_SOURCES})
+target_compile_options(smoothrt_api PRIVATE ${SMOOTHRT_WARNINGS})
+target_link_libraries(smoothrt_api PUBLIC smoothrt_core)
+if(SMOOTHRT_VULKAN)
+  target_link_libraries(smoothrt_api PUBLIC smoothrt_vulkan)
+endif()
+include(cmake/library.cmake)
 
 # --- command-line program ---------------------------------------------------
 file(GLOB SMOOTHRT_CLI_SOURCES CONFIGURE_DEPENDS host/cli/*.cpp)
@@ -132,9 +174,15 @@ if(SMOOTHRT_EMBREE)
   target_compile_definitions(smoothrt PRIVATE SMOOTHRT_HAVE_EMBREE=1)
 endif()
 target_compile_options(smoothrt PRIVATE ${SMOOTHRT_WARNINGS})
-target_link_libraries(smoothrt PRIVATE smoothrt_core CLI11::CLI11)
-if(SMOOTHRT_VULKAN)
-  target_link_libraries(smoothrt PRIVATE smoothrt_vulkan)
+target_link_libraries(smoothrt PRIVATE CLI11::CLI11)
+smoothrt_link_internals(smoothrt)
+
+include(cmake/package.cmake)
+
+# The Python module: not in the sanitizer build, whose instrumented
+# libsmoothrt.so python3 could only load with the sanitizer runtime preloaded.
+if(SMOOTHRT_PYTHON AND NOT SMOOTHRT_SANITIZE)
+  add_subdirectory(python)
 endif()
 
 # --- tests ------------------------------------------------------------------
@@ -146,11 +194,8 @@ endif()
 add_executable(smoothrt_tests ${SMOOTHRT_TEST_SOURCES})
 target_compile_options(smoothrt_tests PRIVATE ${SMOOTHRT_WARNINGS})
 # OpenEXR: the tests read the .exr files back with the library itself.
-target_link_libraries(smoothrt_tests PRIVATE smoothrt_core GTest::gtest GTest::gtest_main
-  OpenEXR::OpenEXR)
-if(SMOOTHRT_VULKAN)
-  target_link_libraries(smoothrt_tests PRIVATE smoothrt_vulkan)
-endif()
+target_link_libraries(smoothrt_tests PRIVATE GTest::gtest GTest::gtest_main OpenEXR::OpenEXR)
+smoothrt_link_internals(smoothrt_tests)
 target_compile_definitions(smoothrt_tests PRIVATE
   SMOOTHRT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   SMOOTHRT_BINARY="$<TARGET_FILE:smoothrt>")
@@ -257,6 +302,41 @@ set_tests_properties(cluster.slurm cluster.k8s_manifest PROPERTIES
   LABELS cluster TIMEOUT 420 ENVIRONMENT "${SMOOTHRT_LSAN_ENV}")
 set_tests_properties(cluster.slurm PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 
+# The library from outside (README "Use it as a library", "Install"), label
+# `install`: a consumer project and the README's examples against a
+# `cmake --install` tree, the Debian package, the Python module's tests, and
+# the README's examples kept equal to the files those tests run. The
+# sanitizer build has no Python module and packages nothing: those tests say
+# so and are skipped (exit 77).
+if(SMOOTHRT_SANITIZE)
+  set(SMOOTHRT_CONSUMER_FLAGS "-fsanitize=address,undefined")
+endif()
+add_test(NAME install.consumer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/consumer_test.sh ${CMAKE_BINARY_DIR}
+          ${CMAKE_CURRENT_SOURCE_DIR} ${Python3_EXECUTABLE} "${SMOOTHRT_CONSUMER_FLAGS}")
+add_test(NAME install.readme_examples
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/check_readme_examples.py
+          ${CMAKE_CURRENT_SOURCE_DIR})
+if(TARGET smoothrt_python)
+  add_test(NAME install.deb
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/deb_test.sh ${CMAKE_BINARY_DIR}
+            ${CMAKE_CURRENT_SOURCE_DIR} ${Python3_EXECUTABLE})
+  add_test(NAME python.pytest
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+            ${CMAKE_CURRENT_SOURCE_DIR}/tests/python)
+  set_tests_properties(python.pytest PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SMOOTHRT_BINARY=$<TARGET_FILE:smoothrt>;SMOOTHRT_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}")
+else()
+  foreach(name install.deb python.pytest)
+    add_test(NAME ${name} COMMAND sh -c
+      "echo 'skipped: this build has no Python module (the sanitizer build leaves it out: python3 would need the sanitizer runtime preloaded)'; exit 77")
+    set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
+endif()
+set_tests_properties(install.consumer install.deb python.pytest install.readme_examples
+  PROPERTIES LABELS install TIMEOUT 600)
+set_tests_properties(install.consumer PROPERTIES ENVIRONMENT "${SMOOTHRT_LSAN_ENV}")
+
 # --- micro-benchmarks (not part of ctest) -----------------------------------
 if(SMOOTHRT_BENCHMARKS)
   find_package(benchmark QUIET)
@@ -264,7 +344,8 @@ if(SMOOTHRT_BENCHMARKS)
   if(benchmark_FOUND AND SMOOTHRT_BENCH_SOURCES)
     add_executable(smoothrt_microbench ${SMOOTHRT_BENCH_SOURCES})
     target_compile_options(smoothrt_microbench PRIVATE ${SMOOTHRT_WARNINGS})
-    target_link_libraries(smoothrt_microbench PRIVATE smoothrt_core benchmark::benchmark)
+    target_link_libraries(smoothrt_microbench PRIVATE benchmark::benchmark)
+    smoothrt_link_internals(smoothrt_microbench)
     target_compile_definitions(smoothrt_microbench PRIVATE
       SMOOTHRT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   endif()

@@ -11,6 +11,8 @@ packages=(
   mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   libassimp-dev assimp-utils libopenexr-dev openexr imagemagick libmagickcore-6.q16-6-extra
   slurm-wlm munge python3-yaml
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-pil
+  help2man dpkg-dev lintian
 )
 
 missing=()

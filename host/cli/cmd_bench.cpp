@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "cli/backend_factory.h"
+#include "api/backend_factory.h"
 #include "cli/bench_geometry.h"
 #include "cli/commands.h"
 #include "cli/common_options.h"

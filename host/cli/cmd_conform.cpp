@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "cli/backend_factory.h"
+#include "api/backend_factory.h"
 #include "cli/commands.h"
 #include "cli/common_options.h"
 #include "cli/scene_input.h"

@@ -1,27 +1,26 @@
-// smoothrt devices: the Vulkan physical devices and the one `auto` picks.
+// smoothrt devices: the Vulkan physical devices and the one `auto` picks,
+// through the public API alone.
 #include <cstdio>
 
 #include "cli/commands.h"
-#ifdef SMOOTHRT_HAVE_VULKAN
-#include "vulkan/vulkan_backend.h"
-#endif
-#include "util/errors.h"
+#include "smoothrt/smoothrt.h"
 
 namespace smoothrt::cli {
 
 void add_devices_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("devices", "list the Vulkan devices and the one auto picks");
   cmd->callback([] {
-#ifdef SMOOTHRT_HAVE_VULKAN
-    std::vector<VulkanDeviceInfo> devices;
-    try {
-      devices = enumerate_vulkan_devices();
-    } catch (const VulkanUnavailable& e) {
-      std::printf("no Vulkan: %s\nauto picks: the CPU reference\n", e.what());
+    const VulkanDevices found = vulkan_devices();
+    if (!found.compiled_in) {
+      std::printf("built without Vulkan\nauto picks: the CPU reference\n");
+      return;
+    }
+    if (!found.no_vulkan_reason.empty()) {
+      std::printf("no Vulkan: %s\nauto picks: the CPU reference\n", found.no_vulkan_reason.c_str());
       return;
     }
     std::printf("%-6s %-40s %-11s %-40s %s\n", "index", "name", "type", "driver", "api");
-    for (const VulkanDeviceInfo& d : devices) {
+    for (const DeviceInfo& d : found.devices) {
       std::printf("%-6u %-40s %-11s %-40s %s%s\n", d.index, d.name.c_str(), d.type.c_str(),
                   d.driver.c_str(), d.api_version.c_str(),
                   d.unusable_reason.empty() ? "" : ("  (unusable: " + d.unusable_reason + ")").c_str());
@@ -34,14 +33,11 @@ void add_devices_command(CLI::App& app) {
       for (const std::string& caveat : d.bit_identity_caveats)
         std::printf("       bit identity with the CPU not promised: %s\n", caveat.c_str());
     }
-    const auto best = pick_best_device(devices);
-    if (best)
-      std::printf("auto picks: %u (%s)\n", *best, devices[*best].name.c_str());
+    if (found.auto_pick)
+      std::printf("auto picks: %u (%s)\n", *found.auto_pick,
+                  found.devices[*found.auto_pick].name.c_str());
     else
       std::printf("auto picks: the CPU reference (no usable Vulkan device)\n");
-#else
-    std::printf("built without Vulkan\nauto picks: the CPU reference\n");
-#endif
   });
 }
 

@@ -1,11 +1,11 @@
-// smoothrt tessellate MESH.obj -o OUT.obj [--level L] [--smoothing MODE]
+// smoothrt tessellate MESH.obj -o OUT.obj [--level L] [--smoothing MODE],
+// through the public API (smoothrt::smooth_file, smoothrt::write_obj).
 #include <iostream>
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
 #include "cli/progress.h"
-#include "tessellate/obj_writer.h"
-#include "tessellate/surface_pipeline.h"
+#include "smoothrt/smoothrt.h"
 #include "util/atomic_file.h"
 #include "util/file_overlap.h"
 
@@ -15,12 +15,11 @@ namespace {
 
 // The sharp-edge and normal choices that differ from the defaults, for the
 // output's comment line.
-std::string sharp_edge_comment(const SurfaceOptions& o) {
+std::string sharp_edge_comment(const SmoothSettings& s) {
   std::string out;
-  if (o.smooth.sharp.crease_angle_degrees)
-    out += " --crease-angle " + std::to_string(*o.smooth.sharp.crease_angle_degrees);
-  if (!o.smooth.sharp.smoothing_groups) out += " --no-smoothing-groups";
-  if (o.normals == NormalsMode::Geometric) out += " --normals geometric";
+  if (s.crease_angle) out += " --crease-angle " + std::to_string(*s.crease_angle);
+  if (!s.smoothing_groups) out += " --no-smoothing-groups";
+  if (s.normals == "geometric") out += " --normals geometric";
   return out;
 }
 
@@ -43,26 +42,28 @@ void add_tessellate_command(CLI::App& app) {
   cmd->callback([args] {
     check_output_path(args->output);
     check_outputs_distinct({{"the input", args->input}}, {{"-o", args->output}});
-    SurfaceOptions options = args->surface.resolve(std::nullopt, std::nullopt);
+    SmoothSettings settings = args->surface.settings();
+    settings.normal_indices = true;  // OBJ's f v//n: positions stay shared along sharp edges
     ProgressBar bar("tessellate", args->quiet);
-    if (bar.enabled()) options.stage = [&bar](const std::string& label) { bar.stage(label); };
-    SurfaceResult result = build_surface_from_file(args->input, options);
+    if (bar.enabled()) settings.stage = [&bar](const std::string& label) { bar.stage(label); };
+    const SmoothMesh mesh = smooth_file(args->input, settings);
     bar.stage("writing " + args->output);
-    const std::string comment = "smoothrt " SMOOTHRT_VERSION " tessellate " + args->input +
-                                " --smoothing " + to_string(options.smooth.mode) +
-                                " --level " + std::to_string(options.level) +
-                                sharp_edge_comment(options);
-    write_file_atomically(args->output, format_obj(result.mesh, comment));
+    const std::string comment = "smoothrt " + std::string(version()) + " tessellate " +
+                                args->input + " --smoothing " + settings.smoothing +
+                                " --level " + std::to_string(settings.level) +
+                                sharp_edge_comment(settings);
+    write_obj(mesh, args->output, comment);
     bar.clear();
     if (!args->quiet) {
-      print_warnings(args->input, result.diagnostics);
-      const auto& d = result.diagnostics;
-      std::cerr << args->input << ": " << result.input_faces << " faces (" << d.triangles
-                << " triangles, " << d.quads << " quads, " << d.ngons << " n-gons) -> "
-                << result.mesh.triangles.size() << " triangles, "
-                << result.mesh.positions.size() << " vertices, level " << options.level << ", "
-                << to_string(options.smooth.mode) << "; wrote " << args->output << " ("
-                << result.timings.smooth_ms + result.timings.tessellate_ms << " ms)\n";
+      const SmoothReport& r = mesh.report;
+      for (const std::string& w : r.warnings)
+        std::cerr << "smoothrt: warning: " << args->input << ": " << w << "\n";
+      std::cerr << args->input << ": " << r.input_faces << " faces (" << r.triangles
+                << " triangles, " << r.quads << " quads, " << r.ngons << " n-gons) -> "
+                << mesh.triangles.size() / 3 << " triangles, " << mesh.positions.size() / 3
+                << " vertices, level " << settings.level << ", " << settings.smoothing
+                << "; wrote " << args->output << " (" << r.smooth_ms + r.tessellate_ms
+                << " ms)\n";
     }
   });
 }

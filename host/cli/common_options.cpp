@@ -44,6 +44,19 @@ void add_surface_options(CLI::App& cmd, SurfaceCliOptions& o) {
   add_sharp_edge_options(cmd, o.sharp);
 }
 
+SmoothSettings SurfaceCliOptions::settings() const {
+  SmoothSettings out;
+  out.level = level.value_or(kDefaultLevel);
+  if (smoothing) out.smoothing = *smoothing;
+  out.normal_weighting = normal_weighting;
+  out.crease_angle = sharp.crease_angle;
+  out.smoothing_groups = !sharp.no_smoothing_groups;
+  if (sharp.normals) out.normals = *sharp.normals;
+  out.weld = !no_weld;
+  out.keep_duplicates = keep_duplicates;
+  return out;
+}
+
 SurfaceOptions SurfaceCliOptions::resolve(std::optional<SmoothingMode> scene_mode,
                                           std::optional<std::uint32_t> scene_level) const {
   SurfaceOptions out;

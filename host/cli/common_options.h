@@ -8,6 +8,7 @@
 
 #include "mesh/poly_mesh.h"
 #include "scene/scene_builder.h"
+#include "smoothrt/smoothrt.h"
 #include "tessellate/surface_pipeline.h"
 
 namespace smoothrt::cli {
@@ -30,6 +31,8 @@ struct SurfaceCliOptions {
   bool keep_duplicates = false;
   SharpEdgeCliOptions sharp;
 
+  // The public API's settings (tessellate).
+  SmoothSettings settings() const;
   // Command line first, then the scene's values, then the defaults.
   SurfaceOptions resolve(std::optional<SmoothingMode> scene_mode,
                          std::optional<std::uint32_t> scene_level) const;

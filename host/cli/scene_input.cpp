@@ -3,41 +3,21 @@
 #include <chrono>
 
 #include "cli/progress.h"
-#include "mesh/mesh_import.h"
+#include "scene/scene_input.h"
 #include "scene/scene_parser.h"
-#include "util/errors.h"
 
 namespace smoothrt::cli {
-namespace {
-
-bool has_extension(const std::string& path, const std::string& ext) {
-  if (path.size() < ext.size()) return false;
-  std::string tail = path.substr(path.size() - ext.size());
-  for (char& c : tail) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return tail == ext;
-}
 
 // Parsing is linear but a scene of a million lights still takes seconds: a
 // progress line then, and none for the usual file that parses at once.
-SceneDesc load_scene_file_showing_progress(const std::string& path, bool quiet) {
+SceneDesc load_scene_input(const std::string& input, bool quiet) {
   constexpr std::chrono::milliseconds kQuietFor(500);
-  ProgressBar bar("loading " + path, quiet);
-  if (!bar.enabled()) return load_scene_file(path);
+  ProgressBar bar("loading " + input, quiet);
+  if (!bar.enabled()) return smoothrt::load_scene_input(input);
   const auto start = std::chrono::steady_clock::now();
-  return load_scene_file(path, [&](double fraction) {
+  return smoothrt::load_scene_input(input, [&](double fraction) {
     if (std::chrono::steady_clock::now() - start >= kQuietFor) bar.update(fraction);
   });
-}
-
-}  // namespace
-
-SceneDesc load_scene_input(const std::string& input, bool quiet) {
-  if (input.empty()) return embedded_demo_scene();
-  if (has_extension(input, ".json")) return load_scene_file_showing_progress(input, quiet);
-  if (is_mesh_path(input)) return default_scene_for_mesh(input);
-  throw InputError(input, 0,
-                   std::string("unknown input type: expected a scene (.json) or a mesh (") +
-                       mesh_formats_list() + ")");
 }
 
 std::vector<NamedPath> scene_input_files(const std::string& input, const SceneDesc& desc) {

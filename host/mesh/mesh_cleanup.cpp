@@ -140,7 +140,9 @@ glm::dvec3 polygon_normal(const PolyMesh& mesh, std::size_t face, glm::dvec3* ra
   return len > 0.0 ? n / len : glm::dvec3(0.0);
 }
 
-void clean_mesh(PolyMesh& mesh, const CleanupOptions& options, MeshDiagnostics& diag) {
+void clean_mesh(PolyMesh& mesh, const CleanupOptions& options, MeshDiagnostics& diag,
+                std::vector<std::uint32_t>* kept_faces) {
+  if (kept_faces) kept_faces->clear();
   const bool weld = options.weld;
   std::vector<std::uint32_t> remap;
   if (weld) remap = weld_map(mesh.positions, diag.welded_vertices);
@@ -201,6 +203,7 @@ void clean_mesh(PolyMesh& mesh, const CleanupOptions& options, MeshDiagnostics& 
       take_back_last();
       continue;
     }
+    if (kept_faces) kept_faces->push_back(static_cast<std::uint32_t>(f));
     std::size_t n = corners.size();
     (n == 3 ? diag.triangles : n == 4 ? diag.quads : diag.ngons)++;
     if (n > 4 && triangulate_polygon(cleaned, last).method ==

@@ -18,7 +18,10 @@ struct CleanupOptions {
 // direction), and counts unreferenced vertices, the face kinds and the
 // n-gons whose outline crosses itself. Vertex indices stay those of the file
 // unless welded; the first of a set of duplicates is the one kept.
-void clean_mesh(PolyMesh& mesh, const CleanupOptions& options, MeshDiagnostics& diagnostics);
+// `kept_faces`, when given, receives the index in the input of every face
+// kept, in order (the library API's per-triangle face ids).
+void clean_mesh(PolyMesh& mesh, const CleanupOptions& options, MeshDiagnostics& diagnostics,
+                std::vector<std::uint32_t>* kept_faces = nullptr);
 
 // Unit normal of a polygon: cross product of the diagonals for a quad (robust
 // for non-planar quads, METHOD.md), of two edges for a triangle, Newell's

@@ -302,6 +302,26 @@ TriMesh tessellate_flat(const PolyMesh& mesh, const HalfEdgeMesh& topo) {
   return out;
 }
 
+std::vector<std::uint32_t> triangle_source_faces(const SmoothSurface& surface,
+                                                 std::uint32_t level) {
+  const PatchMesh& pm = surface.patches;
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t p = 0; p < pm.patch_count(); ++p)
+    out.insert(out.end(), (pm.patch_size(p) == 4 ? 2u : 1u) * std::size_t(level) * level,
+               pm.source_face[p]);
+  return out;
+}
+
+std::vector<std::uint32_t> triangle_source_faces_flat(const PolyMesh& mesh) {
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t f = 0; f < mesh.face_count(); ++f) {
+    const std::uint32_t n = mesh.face_size(f);
+    out.insert(out.end(), n == 3 ? 1 : n == 4 ? 2 : triangulate_polygon(mesh, f).triangle_count(n),
+               f);
+  }
+  return out;
+}
+
 std::uint64_t predicted_triangle_count(const PolyMesh& mesh, SmoothingMode mode,
                                        std::uint32_t level) {
   const std::uint64_t L2 = mode == SmoothingMode::Flat ? 1 : std::uint64_t(level) * level;

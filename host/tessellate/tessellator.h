@@ -29,6 +29,12 @@ TriMesh tessellate(const SmoothSurface& surface, std::uint32_t level,
 // outline as triangulate_polygon says. The level does not apply.
 TriMesh tessellate_flat(const PolyMesh& mesh, const HalfEdgeMesh& input_topology);
 
+// The face of `surface`'s input mesh that each triangle of
+// tessellate(surface, level) comes from (PatchMesh::source_face, patch by
+// patch), and the same for tessellate_flat(mesh).
+std::vector<std::uint32_t> triangle_source_faces(const SmoothSurface& surface, std::uint32_t level);
+std::vector<std::uint32_t> triangle_source_faces_flat(const PolyMesh& mesh);
+
 // Number of triangles `tessellate` will produce, without producing them (for
 // limits and progress).
 std::uint64_t predicted_triangle_count(const PolyMesh& mesh, SmoothingMode mode,

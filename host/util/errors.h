@@ -1,26 +1,5 @@
-// The two kinds of failure the CLI maps to exit codes (SPEC section 1).
+// The two kinds of failure the CLI maps to exit codes (SPEC section 1): the
+// public API's own exception classes, which the internals throw directly.
 #pragma once
 
-#include <stdexcept>
-#include <string>
-
-namespace smoothrt {
-
-// Bad usage or bad input: exit code 2. The message names the file, the line
-// where there is one, and what is wrong.
-class InputError : public std::runtime_error {
- public:
-  explicit InputError(const std::string& message) : std::runtime_error(message) {}
-  InputError(const std::string& file, std::size_t line, const std::string& what)
-      : std::runtime_error(line > 0 ? file + ":" + std::to_string(line) + ": " + what
-                                    : file + ": " + what) {}
-};
-
-// A failure of the machine rather than the input (device lost, out of
-// memory, I/O error): exit code 1.
-class RuntimeError : public std::runtime_error {
- public:
-  explicit RuntimeError(const std::string& message) : std::runtime_error(message) {}
-};
-
-}  // namespace smoothrt
+#include "smoothrt/errors.h"

@@ -1,4 +1,4 @@
-#include "cli/backend_factory.h"
+#include "api/backend_factory.h"
 
 #include <iostream>
 
@@ -8,7 +8,7 @@
 #include "vulkan/vulkan_backend.h"
 #endif
 
-namespace smoothrt::cli {
+namespace smoothrt {
 
 bool vulkan_compiled_in() {
 #ifdef SMOOTHRT_HAVE_VULKAN
@@ -65,4 +65,4 @@ std::function<void(const SceneCounts&)> scene_size_check(std::unique_ptr<TraceBa
   };
 }
 
-}  // namespace smoothrt::cli
+}  // namespace smoothrt

@@ -9,7 +9,7 @@
 #include "render/trace_backend.h"
 #include "scene/scene_size_estimate.h"
 
-namespace smoothrt::cli {
+namespace smoothrt {
 
 // `auto`: the best Vulkan device, else the CPU reference with a one-line
 // notice on stderr. `vulkan`: Vulkan or a RuntimeError (exit 1).
@@ -29,4 +29,4 @@ std::function<void(const SceneCounts&)> scene_size_check(std::unique_ptr<TraceBa
 // Whether this build has the Vulkan backend at all.
 bool vulkan_compiled_in();
 
-}  // namespace smoothrt::cli
+}  // namespace smoothrt

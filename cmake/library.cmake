@@ -1,0 +1,67 @@
+# libsmoothrt, shared (versioned SONAME) and static, made of the internal
+# object libraries behind the public API; installed with its headers, a CMake
+# package (find_package(smoothrt 0.2) -> smoothrt::smoothrt, and
+# smoothrt::smoothrt_static) and a pkg-config file. Included from the top
+# CMakeLists.txt once every object library exists.
+
+set(SMOOTHRT_LIBRARY_OBJECTS smoothrt_api smoothrt_core smoothrt_thirdparty)
+if(SMOOTHRT_VULKAN)
+  list(APPEND SMOOTHRT_LIBRARY_OBJECTS smoothrt_vulkan smoothrt_volk)
+endif()
+# What the objects need at link time; the static library passes them on to
+# its users (the CMake package finds them again, smoothrtConfig.cmake.in).
+set(SMOOTHRT_LIBRARY_DEPENDENCIES tinyobjloader::tinyobjloader assimp::assimp OpenEXR::OpenEXR
+    Threads::Threads ${CMAKE_DL_LIBS})
+
+foreach(kind shared static)
+  string(TOUPPER ${kind} KIND)
+  set(target smoothrt_${kind})
+  add_library(${target} ${KIND})
+  foreach(objects ${SMOOTHRT_LIBRARY_OBJECTS})
+    # $<BUILD_INTERFACE:>: the objects are linked in, and the export names no
+    # internal target.
+    target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:${objects}>)
+  endforeach()
+  target_link_libraries(${target} PRIVATE ${SMOOTHRT_LIBRARY_DEPENDENCIES})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME smoothrt)
+endforeach()
+set_target_properties(smoothrt_shared PROPERTIES EXPORT_NAME smoothrt
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+set_target_properties(smoothrt_static PROPERTIES EXPORT_NAME smoothrt_static)
+add_library(smoothrt::smoothrt ALIAS smoothrt_shared)
+add_library(smoothrt::smoothrt_static ALIAS smoothrt_static)
+
+install(TARGETS smoothrt_shared smoothrt_static EXPORT smoothrtTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT dev
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+install(DIRECTORY include/smoothrt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev
+  FILES_MATCHING PATTERN "*.h")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/include/smoothrt/version.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/smoothrt COMPONENT dev)
+
+include(CMakePackageConfigHelpers)
+set(SMOOTHRT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/smoothrt)
+install(EXPORT smoothrtTargets NAMESPACE smoothrt:: DESTINATION ${SMOOTHRT_CMAKE_DIR}
+  COMPONENT dev)
+configure_package_config_file(cmake/smoothrtConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/smoothrtConfig.cmake INSTALL_DESTINATION ${SMOOTHRT_CMAKE_DIR})
+# 0.x: a minor version may change the API, so only the same 0.MINOR matches.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/smoothrtConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/smoothrtConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/smoothrtConfigVersion.cmake
+  DESTINATION ${SMOOTHRT_CMAKE_DIR} COMPONENT dev)
+
+# pkg-config: `pkg-config --cflags --libs smoothrt` (shared), `--static` for
+# the archive's own dependencies as well.
+# The prefix is found from the file's own place, so the tree can be installed
+# with any --prefix (or unpacked anywhere) after configuring.
+file(RELATIVE_PATH SMOOTHRT_PC_TO_PREFIX /p/${CMAKE_INSTALL_LIBDIR}/pkgconfig /p)
+configure_file(cmake/smoothrt.pc.in ${CMAKE_CURRENT_BINARY_DIR}/smoothrt.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/smoothrt.pc
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT dev)

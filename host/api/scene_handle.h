@@ -1,0 +1,13 @@
+// What a public smoothrt::Scene holds: the internal scene description.
+#pragma once
+
+#include "scene/scene_desc.h"
+#include "smoothrt/smoothrt.h"
+
+namespace smoothrt {
+
+struct Scene::Desc {
+  SceneDesc scene;
+};
+
+}  // namespace smoothrt

@@ -1,0 +1,19 @@
+// What a render takes as its input: a .json scene, a bare mesh (its default
+// scene) or nothing (the embedded demo). The CLI and the library API both
+// resolve an input here.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "scene/scene_desc.h"
+
+namespace smoothrt {
+
+// Throws InputError for a file that is neither a scene nor a mesh format
+// mesh/mesh_import.h reads. `progress` hears the fraction of a scene file
+// parsed (scene_parser.h); it may be empty.
+SceneDesc load_scene_input(const std::string& input,
+                           const std::function<void(double)>& progress = {});
+
+}  // namespace smoothrt

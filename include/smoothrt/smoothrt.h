@@ -1,0 +1,208 @@
+// smoothrt's public C++ API: smooth coarse quad, triangle and mixed meshes
+// into bicubic Bezier and Curved PN patches, tessellate them to arrays, and
+// ray trace scenes on Vulkan or the CPU reference.
+//
+// Plain arrays in, plain arrays out: no Vulkan and no GLM in these headers.
+// Every function takes the CLI's option values by the CLI's names ("auto",
+// "bezier", "cpu", ...) and throws InputError or RuntimeError
+// (smoothrt/errors.h) with the messages the CLI prints.
+//
+//   #include <smoothrt/smoothrt.h>
+//   smoothrt::SmoothMesh m = smoothrt::smooth(smoothrt::read_mesh("cube.obj"), {.level = 8});
+//   smoothrt::Image img = smoothrt::render(smoothrt::Scene::load("cube.obj"), {.backend = "cpu"});
+//   smoothrt::save_image(img, "cube.png");
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "smoothrt/errors.h"
+#include "smoothrt/export.h"
+#include "smoothrt/version.h"
+
+namespace smoothrt {
+
+// The library's version, "MAJOR.MINOR.PATCH" (SMOOTHRT_VERSION_STRING is the
+// headers').
+SMOOTHRT_API const char* version();
+
+// --- meshes -----------------------------------------------------------------
+
+// A polygon mesh as flat arrays: faces of any size from 3 corners up.
+struct MeshArrays {
+  std::vector<float> positions;            // x, y, z of each vertex
+  std::vector<std::uint32_t> face_sizes;   // corners of each face
+  std::vector<std::uint32_t> face_vertices;  // each face's vertex indices in turn
+};
+
+// Reads any mesh format `smoothrt render` reads (.obj, .ply, .stl, .off,
+// .gltf, .glb, .fbx, .dae), repaired as every render repairs it: vertices at
+// equal positions welded, degenerate and duplicate faces dropped.
+SMOOTHRT_API MeshArrays read_mesh(const std::string& path);
+
+// How a mesh is smoothed and tessellated: `smoothrt tessellate`'s options.
+struct SmoothSettings {
+  std::uint32_t level = 8;                  // --level, 1-256
+  std::string smoothing = "auto";           // --smoothing: flat | bezier | pn | auto
+  std::string normal_weighting = "uniform";  // --normal-weighting: uniform | area | angle
+  std::optional<double> crease_angle;       // --crease-angle, degrees
+  std::string normals = "interpolated";     // --normals: interpolated | geometric
+  bool weld = true;                         // false: --no-weld
+  bool keep_duplicates = false;             // --keep-duplicates
+  bool smoothing_groups = true;             // false: --no-smoothing-groups (OBJ files' `s`)
+  // false: a vertex whose normal differs on the two sides of a sharp edge
+  // (or, flat, between faces) becomes one vertex per normal, so positions,
+  // normals and triangles share one index. true: positions stay shared and
+  // SmoothMesh::normal_triangles gives each corner its normal, as OBJ's
+  // `f v//n` does (what `smoothrt tessellate` writes).
+  bool normal_indices = false;
+  std::function<void(const std::string&)> stage;  // told as reading, smoothing, tessellating begin
+};
+
+// What smoothing found and took, as `smoothrt tessellate` reports it.
+struct SmoothReport {
+  std::size_t input_faces = 0;   // as read, before repairs
+  std::size_t triangles = 0, quads = 0, ngons = 0;  // the faces smoothed, by kind
+  std::vector<std::string> warnings;  // one line per tolerated problem (dropped faces, ...)
+  double smooth_ms = 0.0, tessellate_ms = 0.0;
+};
+
+// The smoothed, uniformly tessellated surface.
+struct SmoothMesh {
+  std::vector<float> positions;           // x, y, z of each vertex
+  std::vector<float> normals;             // unit shading normals, x, y, z each
+  std::vector<std::uint32_t> triangles;   // 3 vertex indices each, counter-clockwise
+  // Empty, and normals[i] is vertex i's; or (SmoothSettings::normal_indices,
+  // where some corner needs a normal of its own) 3 normal indices a triangle.
+  std::vector<std::uint32_t> normal_triangles;
+  std::vector<std::uint32_t> face_ids;    // per triangle: the input face it is part of
+  SmoothReport report;
+};
+
+// Smooths and tessellates a mesh. `positions` holds x, y, z per vertex,
+// `face_sizes` the corners of each face and `face_vertices` their vertex
+// indices. face_ids index the faces as given, degenerate ones included.
+SMOOTHRT_API SmoothMesh smooth(std::span<const float> positions,
+                               std::span<const std::uint32_t> face_sizes,
+                               std::span<const std::uint32_t> face_vertices,
+                               const SmoothSettings& settings = {});
+SMOOTHRT_API SmoothMesh smooth(const MeshArrays& mesh, const SmoothSettings& settings = {});
+// The same from a mesh file (any format read_mesh reads), with what only a
+// file has: OBJ smoothing groups and crease tags, and line numbers in
+// messages. face_ids index the faces of read_mesh(path).
+SMOOTHRT_API SmoothMesh smooth_file(const std::string& path, const SmoothSettings& settings = {});
+
+// Writes `mesh` as OBJ with normals (what `smoothrt tessellate` writes),
+// with `comment` as its first line; the file appears whole or not at all.
+SMOOTHRT_API void write_obj(const SmoothMesh& mesh, const std::string& path,
+                            const std::string& comment = "smoothrt");
+
+// --- scenes and rendering ------------------------------------------------------
+
+// A scene as described (SPEC section 4), its meshes not yet read.
+class SMOOTHRT_API Scene {
+ public:
+  // A scene file (.json), a bare mesh (the default scene around it) or, for
+  // "", the embedded demo.
+  static Scene load(const std::string& path);
+  // Scene JSON text; relative mesh paths are read from `base_dir`, and `name`
+  // stands for the file in messages.
+  static Scene parse(const std::string& json_text, const std::string& base_dir = ".",
+                     const std::string& name = "<scene>");
+  // The default scene of a bare mesh around `mesh` (named `name` in messages).
+  static Scene from_mesh(const MeshArrays& mesh, const std::string& name = "<mesh>");
+
+  Scene(Scene&&) noexcept;
+  Scene& operator=(Scene&&) noexcept;
+  ~Scene();
+
+  struct Desc;  // the internal description (host/scene/scene_desc.h)
+  const Desc& desc() const { return *desc_; }
+
+ private:
+  explicit Scene(std::unique_ptr<Desc> desc);
+  std::unique_ptr<Desc> desc_;
+};
+
+// `smoothrt render`'s options; unset values leave the scene's own.
+struct RenderSettings {
+  std::string backend = "auto";  // auto | vulkan | cpu
+  std::optional<std::uint32_t> device;  // Vulkan device index (see vulkan_devices())
+  std::string gpu_math = "exact";  // exact | native
+  std::optional<std::uint32_t> width, height, spp, level;
+  std::optional<std::string> smoothing;  // flat | bezier | pn | auto, for every object
+  std::optional<std::string> geometry;   // triangles | patches
+  std::optional<std::string> bvh;        // wide | binary
+  // color | depth | normal | primid | objid | all. A single AOV traces only
+  // what it needs and fills only its array; `all` (the default) fills every
+  // array from one trace, as `render --aov all` does.
+  std::string aov = "all";
+  unsigned threads = 0;  // CPU threads; 0: every core
+  bool quiet = true;     // false: the CPU fallback notice and warnings on stderr
+  std::function<void(double)> progress;  // fraction done, from the calling thread
+};
+
+// A rendered frame, rows top to bottom.
+struct Image {
+  std::uint32_t width = 0, height = 0;
+  std::vector<float> color;   // linear RGB, 3 per pixel
+  std::vector<float> depth;   // distance along the unit primary ray, +inf on a miss
+  std::vector<float> normal;  // shading normal at the first hit, 3 per pixel (0 on a miss)
+  std::vector<std::int32_t> primid, objid;  // -1 on a miss
+  std::string backend, device;  // what traced it: "cpu" or "vulkan", and the device's name
+  std::string stats_json;       // what `render --stats` writes
+};
+
+SMOOTHRT_API Image render(const Scene& scene, const RenderSettings& settings = {});
+
+// Writes one AOV of `image` (or `all`) in the format the path's extension
+// names, byte for byte what `smoothrt render -o PATH --aov AOV` writes:
+// colour as .png, .pfm or .exr, a single AOV as .pfm or .exr, `all` as .exr.
+SMOOTHRT_API void save_image(const Image& image, const std::string& path,
+                             const std::string& aov = "color");
+
+// --- devices and conformance ---------------------------------------------------
+
+struct DeviceInfo {
+  std::uint32_t index = 0;  // what RenderSettings::device takes
+  std::string name, type, driver, api_version;
+  std::string unusable_reason;  // empty when the tracer can run on it
+  // What the device guarantees for 32-bit floats (Vulkan 1.2 float controls;
+  // empty before 1.2), and why it cannot promise the CPU reference's bits
+  // with exact GPU math (empty: it promises them).
+  std::string float_controls;
+  std::vector<std::string> bit_identity_caveats;
+};
+
+struct VulkanDevices {
+  std::vector<DeviceInfo> devices;
+  std::optional<std::uint32_t> auto_pick;  // backend "auto"'s device; none: the CPU
+  std::string no_vulkan_reason;  // why there is no Vulkan at all; empty when there is
+  bool compiled_in = true;       // false: this build has no Vulkan backend
+};
+
+// The Vulkan devices (`smoothrt devices`).
+SMOOTHRT_API VulkanDevices vulkan_devices();
+
+struct ConformanceResult {
+  bool passed = false;
+  std::string device;
+  std::uint64_t pixels = 0;
+  std::uint64_t bit_different = 0;      // pixels whose output bytes differ at all
+  std::uint64_t primid_mismatches = 0, objid_mismatches = 0;
+  int max_color_diff = 0;               // 0-255
+  std::int64_t ray_count_difference = 0;
+  Image vulkan, cpu;                    // the two renders
+};
+
+// `smoothrt conform` for one scene: renders it on Vulkan and on the CPU and
+// compares them pixel by pixel. `bit_identical`: pass only on equal bits.
+SMOOTHRT_API ConformanceResult conform(const Scene& scene, const RenderSettings& settings = {},
+                                       bool bit_identical = false);
+
+}  // namespace smoothrt

@@ -1,0 +1,237 @@
+// `import smoothrt`: the public C++ API (include/smoothrt/smoothrt.h) for
+// numpy. Arrays in and out, the GIL released while the library works, and
+// the library's two exception classes as smoothrt.InputError (a ValueError)
+// and smoothrt.Error (a RuntimeError) with the CLI's messages.
+#include <algorithm>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <smoothrt/smoothrt.h>
+
+namespace py = pybind11;
+
+namespace {
+
+using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
+using IndexArray = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>;
+
+// A vector's contents as a numpy array of `shape`, without a copy: the array
+// owns the vector through a capsule.
+template <typename T>
+py::array_t<T> to_numpy(std::vector<T>&& values, std::vector<py::ssize_t> shape) {
+  auto* owned = new std::vector<T>(std::move(values));
+  py::capsule free_when_done(owned, [](void* p) { delete static_cast<std::vector<T>*>(p); });
+  return py::array_t<T>(shape, owned->data(), free_when_done);
+}
+
+std::vector<float> positions_from(const py::handle& vertices) {
+  const FloatArray v = FloatArray::ensure(vertices);
+  if (!v || v.ndim() != 2 || v.shape(1) != 3)
+    throw smoothrt::InputError("mesh: the vertices must be an (n, 3) array of x, y, z");
+  return {v.data(), v.data() + v.size()};
+}
+
+std::uint32_t vertex_index(std::int64_t i) {
+  // Out of range for uint32 becomes an index the library rejects by name.
+  return i < 0 || i > 0xFFFFFFFEll ? 0xFFFFFFFFu : std::uint32_t(i);
+}
+
+// Faces as an (m, k) integer array (every face k corners) or as a sequence
+// of index sequences (any sizes).
+void faces_from(const py::handle& faces, std::vector<std::uint32_t>& sizes,
+                std::vector<std::uint32_t>& corners) {
+  if (py::isinstance<py::array>(faces)) {
+    const IndexArray f = IndexArray::ensure(faces);
+    if (!f || f.ndim() != 2)
+      throw smoothrt::InputError("mesh: the faces must be an (m, k) array or a list of lists");
+    sizes.assign(std::size_t(f.shape(0)), std::uint32_t(f.shape(1)));
+    for (py::ssize_t i = 0; i < f.size(); ++i) corners.push_back(vertex_index(f.data()[i]));
+    return;
+  }
+  for (const py::handle face : faces) {
+    const IndexArray f = IndexArray::ensure(face);
+    if (!f || f.ndim() != 1)
+      throw smoothrt::InputError("mesh: each face must be a sequence of vertex indices");
+    sizes.push_back(std::uint32_t(f.size()));
+    for (py::ssize_t i = 0; i < f.size(); ++i) corners.push_back(vertex_index(f.data()[i]));
+  }
+}
+
+smoothrt::MeshArrays mesh_from(const py::handle& vertices, const py::handle& faces) {
+  smoothrt::MeshArrays mesh;
+  mesh.positions = positions_from(vertices);
+  faces_from(faces, mesh.face_sizes, mesh.face_vertices);
+  return mesh;
+}
+
+// (V, F) back: F an (m, k) array when every face has k corners, else a list
+// of index arrays.
+py::tuple mesh_to_python(smoothrt::MeshArrays&& mesh) {
+  const py::ssize_t n = py::ssize_t(mesh.positions.size() / 3);
+  py::array_t<float> V = to_numpy(std::move(mesh.positions), {n, 3});
+  const auto& sizes = mesh.face_sizes;
+  const bool uniform =
+      !sizes.empty() && std::all_of(sizes.begin(), sizes.end(), [&](auto s) { return s == sizes[0]; });
+  if (uniform)
+    return py::make_tuple(V, to_numpy(std::move(mesh.face_vertices),
+                                      {py::ssize_t(sizes.size()), py::ssize_t(sizes[0])}));
+  py::list F;
+  std::size_t next = 0;
+  for (std::uint32_t s : sizes) {
+    F.append(py::array_t<std::uint32_t>(py::ssize_t(s), mesh.face_vertices.data() + next));
+    next += s;
+  }
+  return py::make_tuple(V, F);
+}
+
+smoothrt::Scene scene_from(const py::object& scene, const std::string& base_dir) {
+  if (scene.is_none()) return smoothrt::Scene::load("");
+  if (py::isinstance<py::str>(scene)) return smoothrt::Scene::load(scene.cast<std::string>());
+  if (py::isinstance<py::dict>(scene)) {
+    const std::string text = py::module_::import("json").attr("dumps")(scene).cast<std::string>();
+    return smoothrt::Scene::parse(text, base_dir, "<scene dict>");
+  }
+  if (py::isinstance<py::tuple>(scene) && py::len(scene) == 2) {
+    const py::tuple vf = scene.cast<py::tuple>();
+    return smoothrt::Scene::from_mesh(mesh_from(vf[0], vf[1]));
+  }
+  throw smoothrt::InputError(
+      "scene: expected a path (.json or a mesh), a scene dict, a (vertices, faces) tuple or None "
+      "(the demo)");
+}
+
+py::object image_to_python(smoothrt::Image&& image, bool aovs) {
+  const auto h = py::ssize_t(image.height), w = py::ssize_t(image.width);
+  const py::object stats = py::module_::import("json").attr("loads")(image.stats_json);
+  py::object color = image.color.empty() ? py::object(py::none())
+                                         : py::object(to_numpy(std::move(image.color), {h, w, 3}));
+  if (!aovs) return py::make_tuple(color, stats);
+  py::dict extra;
+  if (!image.depth.empty()) extra["depth"] = to_numpy(std::move(image.depth), {h, w});
+  if (!image.normal.empty()) extra["normal"] = to_numpy(std::move(image.normal), {h, w, 3});
+  if (!image.primid.empty()) extra["primid"] = to_numpy(std::move(image.primid), {h, w});
+  if (!image.objid.empty()) extra["objid"] = to_numpy(std::move(image.objid), {h, w});
+  return py::make_tuple(color, stats, extra);
+}
+
+}  // namespace
+
+PYBIND11_MODULE(smoothrt, m) {
+  m.doc() =
+      "smoothrt: smooth coarse quad, triangle and mixed meshes into Bezier and PN patches and ray "
+      "trace them on Vulkan or the CPU";
+  m.attr("__version__") = smoothrt::version();
+  py::register_exception<smoothrt::InputError>(m, "InputError", PyExc_ValueError);
+  py::register_exception<smoothrt::RuntimeError>(m, "Error", PyExc_RuntimeError);
+
+  const py::object SmoothMesh = py::module_::import("collections").attr("namedtuple")(
+      "SmoothMesh", "positions normals triangles face_ids");
+  m.attr("SmoothMesh") = SmoothMesh;
+
+  m.def("read_mesh",
+        [](const std::string& path) {
+          smoothrt::MeshArrays mesh;
+          {
+            py::gil_scoped_release unlocked;
+            mesh = smoothrt::read_mesh(path);
+          }
+          return mesh_to_python(std::move(mesh));
+        },
+        py::arg("path"),
+        "Reads a mesh (.obj .ply .stl .off .gltf .glb .fbx .dae) as render does, welded and "
+        "repaired: (V (n, 3) float32, F) with F an (m, k) array when every face has k corners, "
+        "else a list of index arrays.");
+
+  m.def("smooth",
+        [SmoothMesh](const py::handle& vertices, const py::handle& faces, std::uint32_t level,
+                     const std::string& smoothing, const std::string& normal_weighting,
+                     std::optional<double> crease_angle, const std::string& normals, bool weld,
+                     bool keep_duplicates) {
+          const smoothrt::MeshArrays mesh = mesh_from(vertices, faces);
+          smoothrt::SmoothSettings settings;
+          settings.level = level;
+          settings.smoothing = smoothing;
+          settings.normal_weighting = normal_weighting;
+          settings.crease_angle = crease_angle;
+          settings.normals = normals;
+          settings.weld = weld;
+          settings.keep_duplicates = keep_duplicates;
+          smoothrt::SmoothMesh out;
+          {
+            py::gil_scoped_release unlocked;
+            out = smoothrt::smooth(mesh, settings);
+          }
+          const auto n = py::ssize_t(out.positions.size() / 3);
+          const auto t = py::ssize_t(out.triangles.size() / 3);
+          return SmoothMesh(to_numpy(std::move(out.positions), {n, 3}),
+                            to_numpy(std::move(out.normals), {n, 3}),
+                            to_numpy(std::move(out.triangles), {t, 3}),
+                            to_numpy(std::move(out.face_ids), {t}));
+        },
+        py::arg("vertices"), py::arg("faces"), py::arg("level") = 8,
+        py::arg("smoothing") = "auto", py::arg("normal_weighting") = "uniform",
+        py::arg("crease_angle") = py::none(), py::arg("normals") = "interpolated",
+        py::arg("weld") = true, py::arg("keep_duplicates") = false,
+        "Smooths and tessellates a polygon mesh (smoothrt tessellate): vertices (n, 3), faces "
+        "an (m, k) array or a list of index lists. Returns SmoothMesh(positions (v, 3), "
+        "normals (v, 3), triangles (t, 3), face_ids (t,): the input face of each triangle).");
+
+  m.def("render",
+        [](const py::object& scene, const std::string& backend, std::optional<std::uint32_t> width,
+           std::optional<std::uint32_t> height, std::optional<std::uint32_t> spp,
+           std::optional<std::uint32_t> level, std::optional<std::string> smoothing,
+           std::optional<std::string> geometry, std::optional<std::string> bvh,
+           const std::string& gpu_math, std::optional<std::uint32_t> device, unsigned threads,
+           bool aovs, bool quiet, const std::string& base_dir) {
+          const smoothrt::Scene s = scene_from(scene, base_dir);
+          smoothrt::RenderSettings settings;
+          settings.backend = backend;
+          settings.width = width;
+          settings.height = height;
+          settings.spp = spp;
+          settings.level = level;
+          settings.smoothing = smoothing;
+          settings.geometry = geometry;
+          settings.bvh = bvh;
+          settings.gpu_math = gpu_math;
+          settings.device = device;
+          settings.threads = threads;
+          settings.aov = aovs ? "all" : "color";
+          settings.quiet = quiet;
+          smoothrt::Image image;
+          {
+            py::gil_scoped_release unlocked;
+            image = smoothrt::render(s, settings);
+          }
+          return image_to_python(std::move(image), aovs);
+        },
+        py::arg("scene") = py::none(), py::arg("backend") = "auto", py::arg("width") = py::none(),
+        py::arg("height") = py::none(), py::arg("spp") = py::none(),
+        py::arg("level") = py::none(), py::arg("smoothing") = py::none(),
+        py::arg("geometry") = py::none(), py::arg("bvh") = py::none(),
+        py::arg("gpu_math") = "exact", py::arg("device") = py::none(), py::arg("threads") = 0,
+        py::arg("aovs") = false, py::arg("quiet") = true, py::arg("base_dir") = ".",
+        "Ray traces a scene (smoothrt render): a path (.json scene or a mesh), a scene dict (mesh "
+        "paths relative to base_dir), a (vertices, faces) tuple (the default scene around it) or "
+        "None (the demo). Returns (image (h, w, 3) float32 linear RGB, stats dict), and with "
+        "aovs=True a third item: {'depth', 'normal', 'primid', 'objid'} arrays.");
+
+  m.def("devices", [] {
+    const smoothrt::VulkanDevices found = smoothrt::vulkan_devices();
+    py::list out;
+    for (const smoothrt::DeviceInfo& d : found.devices) {
+      py::dict entry;
+      entry["index"] = d.index;
+      entry["name"] = d.name;
+      entry["type"] = d.type;
+      entry["driver"] = d.driver;
+      entry["api_version"] = d.api_version;
+      entry["usable"] = d.unusable_reason.empty();
+      entry["auto"] = found.auto_pick && *found.auto_pick == d.index;
+      out.append(entry);
+    }
+    return out;
+  }, "The Vulkan devices (smoothrt devices), as dicts; empty without Vulkan.");
+}

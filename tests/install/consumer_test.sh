@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Installs the build with `cmake --install` into a scratch prefix and uses it
+# from outside, as a user would (README "Use it as a library"):
+#   - tests/consumer, a CMake project: find_package(smoothrt 0.2), linked
+#     against the shared and then the static library, its checks run;
+#   - the README's C++ example (examples/smooth_cube.cpp) built with
+#     pkg-config alone, and run;
+#   - the installed program: --version and a render;
+#   - the README's Python example against the installed module (not in the
+#     sanitizer build, which has no module: skipped there, said why).
+# Usage: consumer_test.sh BUILD_DIR SOURCE_DIR PYTHON [SANITIZER_FLAGS]
+set -euo pipefail
+build=$1 source=$2 python=$3 sanitize=${4:-}
+work=$build/install-test
+rm -rf "$work" && mkdir -p "$work"
+prefix=$work/prefix
+cmake --install "$build" --prefix "$prefix" > "$work/install.log"
+echo "installed into $prefix"
+
+for kind in shared static; do
+  static=OFF; [ $kind = static ] && static=ON
+  cmake -S "$source/tests/consumer" -B "$work/consumer-$kind" -DCMAKE_PREFIX_PATH="$prefix" \
+    -DCONSUMER_STATIC=$static -DSMOOTHRT_EXAMPLES="$source/examples" \
+    -DCMAKE_CXX_FLAGS="$sanitize" -DCMAKE_EXE_LINKER_FLAGS="$sanitize" > "$work/configure-$kind.log"
+  cmake --build "$work/consumer-$kind" -j2 > "$work/build-$kind.log" || { cat "$work/build-$kind.log"; exit 1; }
+  (cd "$work/consumer-$kind" && ./consumer_check && ./smooth_cube | tee smooth_cube.out)
+  grep -qx "768 triangles, 386 vertices" "$work/consumer-$kind/smooth_cube.out"
+  [ -s "$work/consumer-$kind/cube.png" ]
+  echo "consumer ($kind library): ok"
+done
+
+# pkg-config, no CMake: the README example from its one command line.
+export PKG_CONFIG_PATH=$(dirname "$(find "$prefix" -name smoothrt.pc)")
+# shellcheck disable=SC2046
+g++ -std=c++20 $sanitize "$source/examples/smooth_cube.cpp" -o "$work/smooth_cube_pc" \
+  $(pkg-config --cflags --libs smoothrt)
+libdir=$(pkg-config --variable=libdir smoothrt)
+(cd "$work" && LD_LIBRARY_PATH=$libdir ./smooth_cube_pc | grep -qx "768 triangles, 386 vertices")
+echo "pkg-config build: ok"
+
+"$prefix/bin/smoothrt" --version | grep -qx "smoothrt $(pkg-config --modversion smoothrt)"
+"$prefix/bin/smoothrt" render "$source/scenes/meshes/catmark_cube.obj" --backend cpu --width 64 --height 48 \
+  -o "$work/installed.png" --quiet
+[ -s "$work/installed.png" ]
+[ -s "$prefix/share/man/man1/smoothrt.1.gz" ]
+grep -q "complete -o filenames -F _smoothrt smoothrt" "$prefix/share/bash-completion/completions/smoothrt"
+echo "installed program, man page and completion: ok"
+
+if [ -n "$sanitize" ]; then
+  echo "the Python example: skipped, the sanitizer build has no Python module"
+  exit 0
+fi
+module_dir=$(dirname "$(find "$prefix" -name 'smoothrt*.so' -path '*dist-packages*')")
+(cd "$work" && PYTHONPATH=$module_dir "$python" "$source/examples/smooth_and_render.py" | tee python.out)
+grep -q "^768 triangles; face of each: \[128 128 128 128 128 128\]" "$work/python.out"
+"$python" -c "from PIL import Image; im = Image.open('$work/cube.png'); assert im.size == (320, 240), im.size"
+echo "Python example against the installed module: ok"
