@@ -30,6 +30,11 @@ foreach(kind shared static)
   target_compile_features(${target} PUBLIC cxx_std_20)
   set_target_properties(${target} PROPERTIES OUTPUT_NAME smoothrt)
 endforeach()
+# Hidden visibility keeps the internals out; the version script keeps out the
+# template instances of libstdc++ and assimp that have default visibility.
+target_link_options(smoothrt_shared PRIVATE
+  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/libsmoothrt.map)
+set_target_properties(smoothrt_shared PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/libsmoothrt.map)
 set_target_properties(smoothrt_shared PROPERTIES EXPORT_NAME smoothrt
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 set_target_properties(smoothrt_static PROPERTIES EXPORT_NAME smoothrt_static)

@@ -3,7 +3,9 @@
 # (lib/python3/dist-packages under the prefix).
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 REQUIRED CONFIG)
-pybind11_add_module(smoothrt_python smoothrt_module.cpp)
+# NO_EXTRAS: no link-time optimisation of a module that is one file of glue
+# (it would only slow the build); visibility is hidden project-wide anyway.
+pybind11_add_module(smoothrt_python NO_EXTRAS smoothrt_module.cpp)
 set_target_properties(smoothrt_python PROPERTIES OUTPUT_NAME smoothrt
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_compile_options(smoothrt_python PRIVATE ${SMOOTHRT_WARNINGS})

@@ -46,11 +46,13 @@ struct MeshArrays {
 SMOOTHRT_API MeshArrays read_mesh(const std::string& path);
 
 // How a mesh is smoothed and tessellated: `smoothrt tessellate`'s options.
+// (Every member of the settings structs has an initialiser, so designated
+// initialisers that name a few, `{.level = 4}`, draw no -Wextra warning.)
 struct SmoothSettings {
   std::uint32_t level = 8;                  // --level, 1-256
   std::string smoothing = "auto";           // --smoothing: flat | bezier | pn | auto
   std::string normal_weighting = "uniform";  // --normal-weighting: uniform | area | angle
-  std::optional<double> crease_angle;       // --crease-angle, degrees
+  std::optional<double> crease_angle{};       // --crease-angle, degrees
   std::string normals = "interpolated";     // --normals: interpolated | geometric
   bool weld = true;                         // false: --no-weld
   bool keep_duplicates = false;             // --keep-duplicates
@@ -61,7 +63,7 @@ struct SmoothSettings {
   // SmoothMesh::normal_triangles gives each corner its normal, as OBJ's
   // `f v//n` does (what `smoothrt tessellate` writes).
   bool normal_indices = false;
-  std::function<void(const std::string&)> stage;  // told as reading, smoothing, tessellating begin
+  std::function<void(const std::string&)> stage{};  // told as reading, smoothing, tessellating begin
 };
 
 // What smoothing found and took, as `smoothrt tessellate` reports it.
@@ -132,19 +134,19 @@ class SMOOTHRT_API Scene {
 // `smoothrt render`'s options; unset values leave the scene's own.
 struct RenderSettings {
   std::string backend = "auto";  // auto | vulkan | cpu
-  std::optional<std::uint32_t> device;  // Vulkan device index (see vulkan_devices())
+  std::optional<std::uint32_t> device{};  // Vulkan device index (see vulkan_devices())
   std::string gpu_math = "exact";  // exact | native
-  std::optional<std::uint32_t> width, height, spp, level;
-  std::optional<std::string> smoothing;  // flat | bezier | pn | auto, for every object
-  std::optional<std::string> geometry;   // triangles | patches
-  std::optional<std::string> bvh;        // wide | binary
+  std::optional<std::uint32_t> width{}, height{}, spp{}, level{};
+  std::optional<std::string> smoothing{};  // flat | bezier | pn | auto, for every object
+  std::optional<std::string> geometry{};   // triangles | patches
+  std::optional<std::string> bvh{};        // wide | binary
   // color | depth | normal | primid | objid | all. A single AOV traces only
   // what it needs and fills only its array; `all` (the default) fills every
   // array from one trace, as `render --aov all` does.
   std::string aov = "all";
   unsigned threads = 0;  // CPU threads; 0: every core
   bool quiet = true;     // false: the CPU fallback notice and warnings on stderr
-  std::function<void(double)> progress;  // fraction done, from the calling thread
+  std::function<void(double)> progress{};  // fraction done, from the calling thread
 };
 
 // A rendered frame, rows top to bottom.

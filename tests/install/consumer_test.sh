@@ -43,7 +43,14 @@ echo "pkg-config build: ok"
   -o "$work/installed.png" --quiet
 [ -s "$work/installed.png" ]
 [ -s "$prefix/share/man/man1/smoothrt.1.gz" ]
-grep -q "complete -o filenames -F _smoothrt smoothrt" "$prefix/share/bash-completion/completions/smoothrt"
+# The completion, asked as bash asks it: subcommands, then an option's choices.
+complete_words() {
+  bash -c 'source "$1"; shift; COMP_WORDS=("$@"); COMP_CWORD=$(($# - 1)); _smoothrt; echo "${COMPREPLY[*]}"' \
+    _ "$prefix/share/bash-completion/completions/smoothrt" "$@"
+}
+[ "$(complete_words smoothrt te)" = "tessellate" ]
+[ "$(complete_words smoothrt render --aov "")" = "color depth normal primid objid all" ]
+[ "$(complete_words smoothrt render --back)" = "--backend" ]
 echo "installed program, man page and completion: ok"
 
 if [ -n "$sanitize" ]; then
