@@ -22,6 +22,12 @@ SmoothingMode smoothing_mode(const std::string& name) {
   return parse_or_throw(parse_smoothing_mode(name), "smoothing", name, "flat | bezier | pn | auto");
 }
 
+std::optional<double> crease_angle(std::optional<double> degrees) {
+  if (degrees && !(*degrees >= 0.0 && *degrees <= 180.0))
+    throw InputError("crease_angle: " + std::to_string(*degrees) + " is outside 0 to 180 degrees");
+  return degrees;
+}
+
 }  // namespace
 
 SurfaceOptions surface_options(const SmoothSettings& s) {
@@ -32,10 +38,7 @@ SurfaceOptions surface_options(const SmoothSettings& s) {
   out.smooth.weighting = parse_or_throw(parse_normal_weighting(s.normal_weighting),
                                         "normal_weighting", s.normal_weighting,
                                         "uniform | area | angle");
-  if (s.crease_angle && !(*s.crease_angle >= 0.0 && *s.crease_angle <= 180.0))
-    throw InputError("crease_angle: " + std::to_string(*s.crease_angle) +
-                     " is outside 0 to 180 degrees");
-  out.smooth.sharp.crease_angle_degrees = s.crease_angle;
+  out.smooth.sharp.crease_angle_degrees = crease_angle(s.crease_angle);
   out.normals = parse_or_throw(parse_normals_mode(s.normals), "normals", s.normals,
                                "interpolated | geometric");
   out.weld = s.weld;
@@ -70,6 +73,15 @@ SceneOverrides scene_overrides(const RenderSettings& s) {
       throw InputError("bvh: '" + *s.bvh + "' is not one of wide | binary");
     out.bvh_width = *s.bvh == "binary" ? 2u : gpu::kBvhWidth;
   }
+  out.weighting = parse_or_throw(parse_normal_weighting(s.normal_weighting), "normal_weighting",
+                                 s.normal_weighting, "uniform | area | angle");
+  out.crease_angle = crease_angle(s.crease_angle);
+  if (s.normals)
+    out.normals = parse_or_throw(parse_normals_mode(*s.normals), "normals", *s.normals,
+                                 "interpolated | geometric");
+  out.no_smoothing_groups = !s.smoothing_groups;
+  out.no_weld = !s.weld;
+  out.keep_duplicates = s.keep_duplicates;
   const Aov aov = render_aov(s.aov);
   out.primary_only = primary_rays_only(aov);
   out.primary_normals = aov == Aov::Normal;

@@ -38,8 +38,8 @@ Scene::Scene(Scene&&) noexcept = default;
 Scene& Scene::operator=(Scene&&) noexcept = default;
 Scene::~Scene() = default;
 
-Scene Scene::load(const std::string& path) {
-  return Scene(std::make_unique<Desc>(Desc{load_scene_input(path)}));
+Scene Scene::load(const std::string& path, const std::function<void(double)>& progress) {
+  return Scene(std::make_unique<Desc>(Desc{load_scene_input(path, progress)}));
 }
 
 Scene Scene::parse(const std::string& json_text, const std::string& base_dir,

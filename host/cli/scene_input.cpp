@@ -8,15 +8,32 @@
 
 namespace smoothrt::cli {
 
+namespace {
+
 // Parsing is linear but a scene of a million lights still takes seconds: a
 // progress line then, and none for the usual file that parses at once.
-SceneDesc load_scene_input(const std::string& input, bool quiet) {
+template <typename Load>
+auto load_showing_progress(const std::string& input, bool quiet, Load&& load) {
   constexpr std::chrono::milliseconds kQuietFor(500);
   ProgressBar bar("loading " + input, quiet);
-  if (!bar.enabled()) return smoothrt::load_scene_input(input);
+  if (!bar.enabled()) return load(input, std::function<void(double)>{});
   const auto start = std::chrono::steady_clock::now();
-  return smoothrt::load_scene_input(input, [&](double fraction) {
+  return load(input, std::function<void(double)>([&](double fraction) {
     if (std::chrono::steady_clock::now() - start >= kQuietFor) bar.update(fraction);
+  }));
+}
+
+}  // namespace
+
+SceneDesc load_scene_input(const std::string& input, bool quiet) {
+  return load_showing_progress(input, quiet, [](const std::string& path, const auto& progress) {
+    return smoothrt::load_scene_input(path, progress);
+  });
+}
+
+Scene load_scene(const std::string& input, bool quiet) {
+  return load_showing_progress(input, quiet, [](const std::string& path, const auto& progress) {
+    return Scene::load(path, progress);
   });
 }
 
@@ -70,6 +87,24 @@ SceneOverrides SceneCliOptions::overrides(bool primary_only) const {
   if (bvh) out.bvh_width = *bvh == "binary" ? 2u : gpu::kBvhWidth;
   if (geometry) out.geometry = parse_geometry_kind(*geometry);
   sharp.apply(out);
+  return out;
+}
+
+RenderSettings SceneCliOptions::settings() const {
+  RenderSettings out;
+  out.width = width;
+  out.height = height;
+  out.spp = spp;
+  out.level = level;
+  out.smoothing = smoothing;
+  out.geometry = geometry;
+  out.bvh = bvh;
+  out.normal_weighting = normal_weighting;
+  out.crease_angle = sharp.crease_angle;
+  out.normals = sharp.normals;
+  out.smoothing_groups = !sharp.no_smoothing_groups;
+  out.weld = !no_weld;
+  out.keep_duplicates = keep_duplicates;
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include "cli/common_options.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_desc.h"
+#include "smoothrt/smoothrt.h"
 #include "util/file_overlap.h"
 
 namespace smoothrt::cli {
@@ -18,6 +19,8 @@ namespace smoothrt::cli {
 // embedded demo scene. A scene file that takes long to parse shows a progress
 // line on stderr when it is a terminal, unless `quiet`.
 SceneDesc load_scene_input(const std::string& input, bool quiet = false);
+// The same as the public API's Scene.
+Scene load_scene(const std::string& input, bool quiet = false);
 
 // The files a render of `desc` reads: INPUT itself and every mesh its
 // objects name (the demo's embedded mesh is no file), for
@@ -36,6 +39,7 @@ struct SceneCliOptions {
   bool keep_duplicates = false;
   SharpEdgeCliOptions sharp;  // --crease-angle --no-smoothing-groups --normals
   SceneOverrides overrides(bool primary_only) const;
+  RenderSettings settings() const;  // the same for the public API (conform)
 };
 void add_scene_options(CLI::App& cmd, SceneCliOptions& options);
 

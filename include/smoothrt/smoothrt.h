@@ -110,8 +110,9 @@ SMOOTHRT_API void write_obj(const SmoothMesh& mesh, const std::string& path,
 class SMOOTHRT_API Scene {
  public:
   // A scene file (.json), a bare mesh (the default scene around it) or, for
-  // "", the embedded demo.
-  static Scene load(const std::string& path);
+  // "", the embedded demo. `progress` hears the fraction of a scene file
+  // parsed (a file of a million lights takes seconds).
+  static Scene load(const std::string& path, const std::function<void(double)>& progress = {});
   // Scene JSON text; relative mesh paths are read from `base_dir`, and `name`
   // stands for the file in messages.
   static Scene parse(const std::string& json_text, const std::string& base_dir = ".",
@@ -140,6 +141,13 @@ struct RenderSettings {
   std::optional<std::string> smoothing{};  // flat | bezier | pn | auto, for every object
   std::optional<std::string> geometry{};   // triangles | patches
   std::optional<std::string> bvh{};        // wide | binary
+  // The sharp-edge and smoothing flags, for every object (SPEC section 8).
+  std::string normal_weighting = "uniform";  // uniform | area | angle
+  std::optional<double> crease_angle{};      // degrees
+  std::optional<std::string> normals{};      // interpolated | geometric
+  bool smoothing_groups = true;              // false: --no-smoothing-groups
+  bool weld = true;                          // false: --no-weld
+  bool keep_duplicates = false;              // --keep-duplicates
   // color | depth | normal | primid | objid | all. A single AOV traces only
   // what it needs and fills only its array; `all` (the default) fills every
   // array from one trace, as `render --aov all` does.
@@ -191,20 +199,61 @@ struct VulkanDevices {
 // The Vulkan devices (`smoothrt devices`).
 SMOOTHRT_API VulkanDevices vulkan_devices();
 
+// Which AOVs decide a conformance verdict (`conform --aov`).
+struct ConformanceAovs {
+  bool color = true, depth = true, normal = true, primid = true, objid = true;
+};
+
 struct ConformanceResult {
   bool passed = false;
-  std::string device;
   std::uint64_t pixels = 0;
   std::uint64_t bit_different = 0;      // pixels whose output bytes differ at all
   std::uint64_t primid_mismatches = 0, objid_mismatches = 0;
   int max_color_diff = 0;               // 0-255
-  std::int64_t ray_count_difference = 0;
-  Image vulkan, cpu;                    // the two renders
+  double p999_color_diff = 0.0;         // 99.9th percentile of the per-pixel largest byte difference
+  std::uint64_t over_tolerance = 0;     // pixels whose colour differs past the tolerance
+  double max_depth_rel_diff = 0.0;      // over pixels both hit
+  double max_normal_diff = 0.0;         // largest component difference
+  std::int64_t ray_count_difference = 0;  // Vulkan's rays less the CPU's
+  Image vulkan, cpu;                    // the two renders, every AOV
+  // 8-bit RGB, rows top to bottom: each pixel's largest colour byte
+  // difference times 32 in red, full green where the primid differs.
+  std::vector<std::uint8_t> diff_rgb8;
 };
 
-// `smoothrt conform` for one scene: renders it on Vulkan and on the CPU and
-// compares them pixel by pixel. `bit_identical`: pass only on equal bits.
-SMOOTHRT_API ConformanceResult conform(const Scene& scene, const RenderSettings& settings = {},
-                                       bool bit_identical = false);
+// `smoothrt conform`: a Vulkan device against the CPU reference, scene by
+// scene, the device opened once. Throws RuntimeError when there is no usable
+// Vulkan device (settings.device picks one; backend is ignored).
+class SMOOTHRT_API Conformance {
+ public:
+  explicit Conformance(const RenderSettings& settings = {});
+  Conformance(Conformance&&) noexcept;
+  Conformance& operator=(Conformance&&) noexcept;
+  ~Conformance();
+
+  const std::string& device() const;
+  // The device's float controls, and why it cannot promise the CPU's bits
+  // with these settings (gpu_math "native" is one reason); empty: promised.
+  const std::string& float_controls() const;
+  const std::vector<std::string>& bit_identity_caveats() const;
+
+  // Renders `scene` on both and compares them. Passes when both traced the
+  // same rays and, for each AOV of `aovs`, no id differs, depth and normal
+  // are equal and at most 1e-4 of the pixels differ in colour; with
+  // `bit_identical`, only when every pixel has the same bits.
+  ConformanceResult compare(const Scene& scene, const ConformanceAovs& aovs = {},
+                            bool bit_identical = false);
+
+  // Messages of the Vulkan validation layer so far (SMOOTHRT_VALIDATION=1).
+  static std::uint64_t validation_messages();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// An 8-bit RGB image (rows top to bottom) as PNG, written whole or not at all.
+SMOOTHRT_API void save_png(std::uint32_t width, std::uint32_t height,
+                           std::span<const std::uint8_t> rgb, const std::string& path);
 
 }  // namespace smoothrt
