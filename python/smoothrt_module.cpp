@@ -144,31 +144,43 @@ PYBIND11_MODULE(smoothrt, m) {
         "repaired: (V (n, 3) float32, F) with F an (m, k) array when every face has k corners, "
         "else a list of index arrays.");
 
+  // smooth() and smooth_file() take the same keywords.
+  auto smooth_settings = [](std::uint32_t level, const std::string& smoothing,
+                            const std::string& normal_weighting, std::optional<double> crease_angle,
+                            const std::string& normals, bool weld, bool keep_duplicates) {
+    smoothrt::SmoothSettings settings;
+    settings.level = level;
+    settings.smoothing = smoothing;
+    settings.normal_weighting = normal_weighting;
+    settings.crease_angle = crease_angle;
+    settings.normals = normals;
+    settings.weld = weld;
+    settings.keep_duplicates = keep_duplicates;
+    return settings;
+  };
+  auto smooth_mesh_to_python = [SmoothMesh](smoothrt::SmoothMesh&& out) {
+    const auto n = py::ssize_t(out.positions.size() / 3);
+    const auto t = py::ssize_t(out.triangles.size() / 3);
+    return SmoothMesh(to_numpy(std::move(out.positions), {n, 3}),
+                      to_numpy(std::move(out.normals), {n, 3}),
+                      to_numpy(std::move(out.triangles), {t, 3}),
+                      to_numpy(std::move(out.face_ids), {t}));
+  };
+
   m.def("smooth",
-        [SmoothMesh](const py::handle& vertices, const py::handle& faces, std::uint32_t level,
-                     const std::string& smoothing, const std::string& normal_weighting,
-                     std::optional<double> crease_angle, const std::string& normals, bool weld,
-                     bool keep_duplicates) {
+        [=](const py::handle& vertices, const py::handle& faces, std::uint32_t level,
+            const std::string& smoothing, const std::string& normal_weighting,
+            std::optional<double> crease_angle, const std::string& normals, bool weld,
+            bool keep_duplicates) {
           const smoothrt::MeshArrays mesh = mesh_from(vertices, faces);
-          smoothrt::SmoothSettings settings;
-          settings.level = level;
-          settings.smoothing = smoothing;
-          settings.normal_weighting = normal_weighting;
-          settings.crease_angle = crease_angle;
-          settings.normals = normals;
-          settings.weld = weld;
-          settings.keep_duplicates = keep_duplicates;
+          const smoothrt::SmoothSettings settings = smooth_settings(
+              level, smoothing, normal_weighting, crease_angle, normals, weld, keep_duplicates);
           smoothrt::SmoothMesh out;
           {
             py::gil_scoped_release unlocked;
             out = smoothrt::smooth(mesh, settings);
           }
-          const auto n = py::ssize_t(out.positions.size() / 3);
-          const auto t = py::ssize_t(out.triangles.size() / 3);
-          return SmoothMesh(to_numpy(std::move(out.positions), {n, 3}),
-                            to_numpy(std::move(out.normals), {n, 3}),
-                            to_numpy(std::move(out.triangles), {t, 3}),
-                            to_numpy(std::move(out.face_ids), {t}));
+          return smooth_mesh_to_python(std::move(out));
         },
         py::arg("vertices"), py::arg("faces"), py::arg("level") = 8,
         py::arg("smoothing") = "auto", py::arg("normal_weighting") = "uniform",
@@ -177,6 +189,27 @@ PYBIND11_MODULE(smoothrt, m) {
         "Smooths and tessellates a polygon mesh (smoothrt tessellate): vertices (n, 3), faces "
         "an (m, k) array or a list of index lists. Returns SmoothMesh(positions (v, 3), "
         "normals (v, 3), triangles (t, 3), face_ids (t,): the input face of each triangle).");
+
+  m.def("smooth_file",
+        [=](const std::string& path, std::uint32_t level, const std::string& smoothing,
+            const std::string& normal_weighting, std::optional<double> crease_angle,
+            const std::string& normals, bool weld, bool keep_duplicates, bool smoothing_groups) {
+          smoothrt::SmoothSettings settings = smooth_settings(
+              level, smoothing, normal_weighting, crease_angle, normals, weld, keep_duplicates);
+          settings.smoothing_groups = smoothing_groups;
+          smoothrt::SmoothMesh out;
+          {
+            py::gil_scoped_release unlocked;
+            out = smoothrt::smooth_file(path, settings);
+          }
+          return smooth_mesh_to_python(std::move(out));
+        },
+        py::arg("path"), py::arg("level") = 8, py::arg("smoothing") = "auto",
+        py::arg("normal_weighting") = "uniform", py::arg("crease_angle") = py::none(),
+        py::arg("normals") = "interpolated", py::arg("weld") = true,
+        py::arg("keep_duplicates") = false, py::arg("smoothing_groups") = true,
+        "smooth() from a mesh file, with what only a file has: OBJ smoothing groups and crease "
+        "tags, line numbers in errors. face_ids index the faces of read_mesh(path).");
 
   m.def("render",
         [](const py::object& scene, const std::string& backend, std::optional<std::uint32_t> width,
@@ -217,6 +250,49 @@ PYBIND11_MODULE(smoothrt, m) {
         "paths relative to base_dir), a (vertices, faces) tuple (the default scene around it) or "
         "None (the demo). Returns (image (h, w, 3) float32 linear RGB, stats dict), and with "
         "aovs=True a third item: {'depth', 'normal', 'primid', 'objid'} arrays.");
+
+  m.def("conform",
+        [](const py::object& scene, std::optional<std::uint32_t> width,
+           std::optional<std::uint32_t> height, std::optional<std::uint32_t> level,
+           std::optional<std::string> geometry, const std::string& gpu_math,
+           std::optional<std::uint32_t> device, bool bit_identical, const std::string& base_dir) {
+          const smoothrt::Scene s = scene_from(scene, base_dir);
+          smoothrt::RenderSettings settings;
+          settings.width = width;
+          settings.height = height;
+          settings.level = level;
+          settings.geometry = geometry;
+          settings.gpu_math = gpu_math;
+          settings.device = device;
+          smoothrt::ConformanceResult r;
+          std::string name;
+          {
+            py::gil_scoped_release unlocked;
+            smoothrt::Conformance conformance(settings);
+            name = conformance.device();
+            r = conformance.compare(s, {}, bit_identical);
+          }
+          py::dict out;
+          out["passed"] = r.passed;
+          out["device"] = name;
+          out["pixels"] = r.pixels;
+          out["bit_different"] = r.bit_different;
+          out["primid_mismatches"] = r.primid_mismatches;
+          out["objid_mismatches"] = r.objid_mismatches;
+          out["max_color_diff"] = r.max_color_diff;
+          out["ray_count_difference"] = r.ray_count_difference;
+          out["vulkan"] = image_to_python(std::move(r.vulkan), true);
+          out["cpu"] = image_to_python(std::move(r.cpu), true);
+          return out;
+        },
+        py::arg("scene") = py::none(), py::arg("width") = py::none(),
+        py::arg("height") = py::none(), py::arg("level") = py::none(),
+        py::arg("geometry") = py::none(), py::arg("gpu_math") = "exact",
+        py::arg("device") = py::none(), py::arg("bit_identical") = false,
+        py::arg("base_dir") = ".",
+        "smoothrt conform for one scene: renders it on the Vulkan device and on the CPU and "
+        "compares them. Returns a dict of the figures, with 'vulkan' and 'cpu' each "
+        "(rgb, stats, aovs) as render(aovs=True) gives. Raises smoothrt.Error without Vulkan.");
 
   m.def("devices", [] {
     const smoothrt::VulkanDevices found = smoothrt::vulkan_devices();

@@ -1,5 +1,7 @@
 // The public API's conformance (`smoothrt conform`): one Vulkan device
 // against the CPU reference, scene after scene.
+#include <chrono>
+
 #include "api/api_options.h"
 #include "api/backend_factory.h"
 #include "api/image_buffers.h"
@@ -7,6 +9,7 @@
 #include "cpu_ref/cpu_backend.h"
 #include "image/image_io.h"
 #include "render/conformance.h"
+#include "render/render_stats.h"
 #include "util/atomic_file.h"
 #ifdef SMOOTHRT_HAVE_VULKAN
 #include "vulkan/vulkan_backend.h"
@@ -51,10 +54,20 @@ ConformanceResult Conformance::compare(const Scene& scene, const ConformanceAovs
                                        bool bit_identical) {
   SceneOverrides overrides = api::scene_overrides(state_->settings);
   overrides.check_size = scene_size_check(state_->gpu, false, state_->settings.quiet);
+  using Clock = std::chrono::steady_clock;
+  auto ms_since = [](Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+  };
+  const auto start = Clock::now();
   SceneStats stats;
   const PackedScene packed = build_scene(scene.desc().scene, overrides, stats);
+  const double build_ms = ms_since(start);
+  auto now = Clock::now();
   const TraceResult on_gpu = state_->gpu->trace(packed, {});
+  const double gpu_ms = ms_since(now);
+  now = Clock::now();
   const TraceResult on_cpu = CpuBackend().trace(packed, {});
+  const double cpu_ms = ms_since(now);
   const ConformanceReport r = compare_traces(on_gpu, on_cpu);
   const ConformanceCriteria criteria{aovs.color, aovs.depth, aovs.normal, aovs.primid, aovs.objid};
   ConformanceResult out;
@@ -72,9 +85,14 @@ ConformanceResult Conformance::compare(const Scene& scene, const ConformanceAovs
   out.vulkan = api::image_from_trace(on_gpu, Aov::All);
   out.vulkan.backend = state_->gpu->name();
   out.vulkan.device = state_->device;
+  // Each render's stats as `render --stats` gives them, the scene build counted in both.
+  out.vulkan.stats_json = make_stats_json(out.vulkan.backend, out.vulkan.device, packed, stats,
+                                          on_gpu, build_ms + gpu_ms).dump(2) + "\n";
   out.cpu = api::image_from_trace(on_cpu, Aov::All);
   out.cpu.backend = "cpu";
   out.cpu.device = CpuBackend().device_name();
+  out.cpu.stats_json = make_stats_json(out.cpu.backend, out.cpu.device, packed, stats, on_cpu,
+                                       build_ms + cpu_ms).dump(2) + "\n";
   out.diff_rgb8 = diff_image(on_gpu, on_cpu);
   return out;
 }

@@ -156,3 +156,31 @@ def test_the_gil_is_released_while_rendering():
     thread.join()
     assert took[0] > 0.1, "the render is too quick to tell"
     assert longest < took[0] / 2
+
+
+def test_smooth_file_keeps_the_creases_the_arrays_lose():
+    """The pawn's crease tags live in its OBJ: smooth_file honours them (its
+    normals jump across the creased rim), smooth on read_mesh's arrays does
+    not, and both cover the same faces."""
+    path = os.path.join(MESHES, "catmark_pawn_creased.obj")
+    creased = smoothrt.smooth_file(path, level=2)
+    V2, F2 = smoothrt.read_mesh(path)
+    plain = smoothrt.smooth(V2, F2, level=2)
+    assert creased.face_ids.tolist() == plain.face_ids.tolist()
+    # Split at the creases: more vertices than the one smooth surface.
+    assert len(creased.positions) > len(plain.positions)
+    with pytest.raises(smoothrt.InputError, match="no/such.obj"):
+        smoothrt.smooth_file("no/such.obj")
+
+
+def test_conform_on_the_vulkan_device():
+    if not smoothrt.devices():
+        pytest.skip("no Vulkan device")
+    r = smoothrt.conform(os.path.join(MESHES, "bunny_hybrid.obj"), width=40, height=30,
+                         level=3, bit_identical=True)
+    assert r["passed"] and r["bit_different"] == 0 and r["pixels"] == 1200
+    gpu_rgb, gpu_stats, gpu_aovs = r["vulkan"]
+    cpu_rgb, cpu_stats, cpu_aovs = r["cpu"]
+    assert gpu_stats["backend"] == "vulkan" and cpu_stats["backend"] == "cpu"
+    assert np.array_equal(gpu_rgb, cpu_rgb)
+    assert np.array_equal(gpu_aovs["primid"], cpu_aovs["primid"])
