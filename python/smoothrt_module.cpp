@@ -219,20 +219,11 @@ PYBIND11_MODULE(smoothrt, m) {
            const std::string& gpu_math, std::optional<std::uint32_t> device, unsigned threads,
            bool aovs, bool quiet, const std::string& base_dir) {
           const smoothrt::Scene s = scene_from(scene, base_dir);
-          smoothrt::RenderSettings settings;
-          settings.backend = backend;
-          settings.width = width;
-          settings.height = height;
-          settings.spp = spp;
-          settings.level = level;
-          settings.smoothing = smoothing;
-          settings.geometry = geometry;
-          settings.bvh = bvh;
-          settings.gpu_math = gpu_math;
-          settings.device = device;
-          settings.threads = threads;
-          settings.aov = aovs ? "all" : "color";
-          settings.quiet = quiet;
+          const smoothrt::RenderSettings settings{
+              .backend = backend, .device = device, .gpu_math = gpu_math, .width = width,
+              .height = height, .spp = spp, .level = level, .smoothing = smoothing,
+              .geometry = geometry, .bvh = bvh, .aov = aovs ? "all" : "color",
+              .threads = threads, .quiet = quiet};
           smoothrt::Image image;
           {
             py::gil_scoped_release unlocked;
@@ -257,13 +248,9 @@ PYBIND11_MODULE(smoothrt, m) {
            std::optional<std::string> geometry, const std::string& gpu_math,
            std::optional<std::uint32_t> device, bool bit_identical, const std::string& base_dir) {
           const smoothrt::Scene s = scene_from(scene, base_dir);
-          smoothrt::RenderSettings settings;
-          settings.width = width;
-          settings.height = height;
-          settings.level = level;
-          settings.geometry = geometry;
-          settings.gpu_math = gpu_math;
-          settings.device = device;
+          const smoothrt::RenderSettings settings{.device = device, .gpu_math = gpu_math,
+                                                  .width = width, .height = height,
+                                                  .level = level, .geometry = geometry};
           smoothrt::ConformanceResult r;
           std::string name;
           {
