@@ -62,8 +62,9 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/smoothrtConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/smoothrtConfigVersion.cmake
   DESTINATION ${SMOOTHRT_CMAKE_DIR} COMPONENT dev)
 
-# pkg-config: `pkg-config --cflags --libs smoothrt` (shared), `--static` for
-# the archive's own dependencies as well.
+# pkg-config: `pkg-config --cflags --libs smoothrt`, the shared library
+# (-lsmoothrt picks the .so even with --static: the archive is for CMake's
+# smoothrt::smoothrt_static, which carries its dependencies).
 # The prefix is found from the file's own place, so the tree can be installed
 # with any --prefix (or unpacked anywhere) after configuring.
 file(RELATIVE_PATH SMOOTHRT_PC_TO_PREFIX /p/${CMAKE_INSTALL_LIBDIR}/pkgconfig /p)

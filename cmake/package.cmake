@@ -7,6 +7,7 @@ install(TARGETS smoothrt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT r
 # The man page (help2man, from --help and every subcommand's --help) and the
 # bash completion (from the same help), both made from the built program.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+math(EXPR SMOOTHRT_NEXT_PYTHON_MINOR "${Python3_VERSION_MINOR} + 1")
 find_program(HELP2MAN help2man)
 set(SMOOTHRT_PACKAGING ${CMAKE_CURRENT_SOURCE_DIR}/scripts/packaging)
 set(SMOOTHRT_COMPLETION ${CMAKE_CURRENT_BINARY_DIR}/share/smoothrt.bash)
@@ -58,7 +59,9 @@ set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://example.invalid/smoothrt")
 # run time rather than linked: the Vulkan loader and a driver (lavapipe
 # stands in where there is no GPU), and numpy for the Python module.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libvulkan1, python3, python3-numpy")
+# The module is built for one CPython ABI (Debian 12's 3.11).
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+  "libvulkan1, python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${SMOOTHRT_NEXT_PYTHON_MINOR}), python3-numpy")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "mesa-vulkan-drivers")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libassimp-dev, libopenexr-dev, libtinyobjloader-dev")
 set(CPACK_STRIP_FILES ON)

@@ -72,8 +72,8 @@ py::tuple mesh_to_python(smoothrt::MeshArrays&& mesh) {
   const py::ssize_t n = py::ssize_t(mesh.positions.size() / 3);
   py::array_t<float> V = to_numpy(std::move(mesh.positions), {n, 3});
   const auto& sizes = mesh.face_sizes;
-  const bool uniform =
-      !sizes.empty() && std::all_of(sizes.begin(), sizes.end(), [&](auto s) { return s == sizes[0]; });
+  const bool uniform = !sizes.empty() && std::all_of(sizes.begin(), sizes.end(),
+                                                     [&](auto s) { return s == sizes[0]; });
   if (uniform)
     return py::make_tuple(V, to_numpy(std::move(mesh.face_vertices),
                                       {py::ssize_t(sizes.size()), py::ssize_t(sizes[0])}));

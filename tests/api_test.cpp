@@ -7,6 +7,8 @@
 #include <set>
 
 #include "smoothrt/smoothrt.h"
+#include "tessellate/obj_writer.h"
+#include "tessellate/surface_pipeline.h"
 #include "test_support.h"
 
 namespace smoothrt {
@@ -25,13 +27,16 @@ MeshArrays cube() {
 TEST(Api, SaveImageWritesTheBytesOfTheCliRender) {
   const test::TempDir dir("api_save");
   const std::string mesh = mesh_path("bunny_hybrid.obj");
-  const Image image = render(Scene::load(mesh), {.backend = "cpu", .width = 48, .height = 36,
-                                                 .level = 3});
-  for (const char* aov : {"color", "depth", "objid"}) {
+  const Image all = render(Scene::load(mesh), {.backend = "cpu", .width = 48, .height = 36,
+                                               .level = 3});
+  // A depth render has no ids: the misses must still save as +inf.
+  const Image depth = render(Scene::load(mesh), {.backend = "cpu", .width = 48, .height = 36,
+                                                 .level = 3, .aov = "depth"});
+  for (const char* aov : {"color", "depth", "objid", "normal"}) {
     const std::string ext = std::string(aov) == "color" ? ".png" : ".exr";
     const std::string ours = dir.file(std::string("api_") + aov + ext);
     const std::string cli = dir.file(std::string("cli_") + aov + ext);
-    save_image(image, ours, aov);
+    save_image(std::string(aov) == "depth" ? depth : all, ours, aov);
     const auto r = run_smoothrt("render " + mesh + " --backend cpu --width 48 --height 36 "
                                 "--level 3 --quiet --aov " + aov + " -o " + cli);
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -63,7 +68,7 @@ TEST(Api, FaceIdsNameTheFacesAsGivenAcrossDroppedOnes) {
   const std::vector<std::uint32_t> corners{0, 1, 2, 3, 1, 1, 2, 1, 4, 2, 1, 2, 3, 0};
   const SmoothMesh m = smooth(p, sizes, corners, {.level = 2, .smoothing = "flat"});
   EXPECT_EQ(m.face_ids, (std::vector<std::uint32_t>{0, 0, 2}));
-  EXPECT_EQ(m.report.input_faces, 4u);
+  EXPECT_EQ(m.report.input_faces, 2u);  // the faces smoothed, after the repairs
   EXPECT_EQ(m.report.quads, 1u);
   EXPECT_EQ(m.report.triangles, 1u);
   auto warned = [&](const char* what) {
@@ -94,15 +99,16 @@ TEST(Api, NormalIndicesKeepPositionsSharedAndSplittingGivesTheSameCorners) {
   }
 }
 
-TEST(Api, WriteObjIsTheTessellateCommandsFile) {
+TEST(Api, WriteObjOfSmoothFileIsTheInternalPipelinesObj) {
+  // smooth_file -> arrays -> write_obj against the pipeline the scene build
+  // uses (build_surface_from_file -> format_obj), not through the API.
   const test::TempDir dir("api_obj");
   const std::string mesh = mesh_path("catmark_pawn_creased.obj");
-  const auto r = run_smoothrt("tessellate " + mesh + " --level 3 --quiet -o " + dir.file("cli.obj"));
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::string cli = read_file(dir.file("cli.obj"));
-  write_obj(smooth_file(mesh, {.level = 3, .normal_indices = true}), dir.file("api.obj"),
-            cli.substr(2, cli.find('\n') - 2));  // the CLI's comment line, without "# "
-  EXPECT_EQ(read_file(dir.file("api.obj")), cli);
+  SurfaceOptions options;
+  options.level = 3;
+  const std::string expected = format_obj(build_surface_from_file(mesh, options).mesh, "x");
+  write_obj(smooth_file(mesh, {.level = 3, .normal_indices = true}), dir.file("api.obj"), "x");
+  EXPECT_EQ(read_file(dir.file("api.obj")), expected);
 }
 
 TEST(Api, OptionValuesOutsideTheChoicesAreInputErrorsNamingTheOption) {
@@ -122,11 +128,17 @@ TEST(Api, OptionValuesOutsideTheChoicesAreInputErrorsNamingTheOption) {
             "width: 0 is outside 1 to 16384");
   EXPECT_EQ(message([] { (void)smooth(cube(), {.level = 300}); }).find("300") != std::string::npos,
             true);
+  // Scene::from_mesh checks the arrays as smooth() does, before they become OBJ text.
+  EXPECT_EQ(message([] { (void)Scene::from_mesh({}, "cube"); }), "cube: no faces");
+  MeshArrays bad = cube();
+  bad.face_vertices[5] = 9;
+  EXPECT_EQ(message([&] { (void)Scene::from_mesh(bad); }), "mesh: face 1 uses vertex 9 of 8");
 }
 
 TEST(Api, SceneJsonTextResolvesMeshesAgainstItsFolder) {
   const std::string json =
-      R"({"image": {"width": 16, "height": 12}, "objects": [{"mesh": "catmark_cube.obj", "level": 2}]})";
+      R"({"image": {"width": 16, "height": 12},
+          "objects": [{"mesh": "catmark_cube.obj", "level": 2}]})";
   const Image image = render(Scene::parse(json, test::source_path("scenes/meshes")),
                              {.backend = "cpu"});
   EXPECT_EQ(image.width, 16u);

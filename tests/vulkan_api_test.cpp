@@ -11,7 +11,7 @@ namespace smoothrt {
 namespace {
 
 TEST(VulkanApi, ConformanceGivesBothRendersAndTheirDifference) {
-  if (vulkan_devices().devices.empty()) GTEST_SKIP() << "no Vulkan device";
+  if (!vulkan_devices().auto_pick) GTEST_SKIP() << "no usable Vulkan device";
   Conformance conformance({.width = 40, .height = 30, .level = 3});
   EXPECT_FALSE(conformance.device().empty());
   const ConformanceResult r =

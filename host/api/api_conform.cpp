@@ -25,8 +25,9 @@ struct Conformance::State {
 };
 
 Conformance::Conformance(const RenderSettings& settings) : state_(std::make_unique<State>()) {
-  api::check_backend(settings);
   state_->settings = settings;
+  state_->settings.backend = "vulkan";  // what it is, whatever the settings say
+  api::check_backend(state_->settings);
   state_->settings.aov = "all";  // every AOV is compared
   (void)api::scene_overrides(state_->settings);  // bad values refused before the device opens
   state_->gpu = create_backend("vulkan", settings.device, settings.quiet,

@@ -9,7 +9,8 @@ namespace smoothrt::api {
 namespace {
 
 // `value` must be one of `choices` ("a | b | c"): the option's name and the
-// choices in the message otherwise, as CLI11 words it for the CLI.
+// choices in the message otherwise. (The CLI never gets here: CLI11 checks
+// its flags' values first, in its own words.)
 template <typename T>
 T parse_or_throw(const std::optional<T>& parsed, const char* option, const std::string& value,
                  const char* choices) {

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "api/mesh_arrays.h"
 #include "api/scene_handle.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_input.h"
@@ -49,6 +50,9 @@ Scene Scene::parse(const std::string& json_text, const std::string& base_dir,
 }
 
 Scene Scene::from_mesh(const MeshArrays& mesh, const std::string& name) {
+  // The arrays' own messages ("NAME: face 1 uses vertex 9 of 8"), before
+  // they become OBJ text, and never an empty text (which would read `name`).
+  (void)api::poly_mesh_from_arrays(mesh.positions, mesh.face_sizes, mesh.face_vertices, name);
   SceneDesc desc = default_scene_for_mesh(name);
   desc.objects.front().mesh_text = obj_text(mesh);
   return Scene(std::make_unique<Desc>(Desc{std::move(desc)}));

@@ -1,5 +1,7 @@
 #include "api/image_buffers.h"
 
+#include <cmath>
+
 #include "util/errors.h"
 
 namespace smoothrt::api {
@@ -50,11 +52,15 @@ TraceResult trace_from_image(const Image& image) {
   out.pixels.assign(n, gpu::PixelOut{});
   for (std::size_t i = 0; i < n; ++i) {
     gpu::PixelOut& p = out.pixels[i];
-    if (!image.color.empty()) p.color = {image.color[3 * i], image.color[3 * i + 1], image.color[3 * i + 2]};
+    if (!image.color.empty())
+      p.color = {image.color[3 * i], image.color[3 * i + 1], image.color[3 * i + 2]};
     if (!image.normal.empty())
       p.normal = {image.normal[3 * i], image.normal[3 * i + 1], image.normal[3 * i + 2]};
     p.depth = image.depth.empty() ? 0.0f : image.depth[i];
-    p.primid = image.primid.empty() ? gpu::kNoPrim : id_from(image.primid[i]);
+    // The encoders tell a miss by its primid: without the ids (a depth or
+    // normal render) a pixel hit where its depth is finite.
+    const bool hit = image.depth.empty() || !std::isinf(p.depth);
+    p.primid = !image.primid.empty() ? id_from(image.primid[i]) : hit ? 0u : gpu::kNoPrim;
     p.objid = image.objid.empty() ? gpu::kNoPrim : id_from(image.objid[i]);
   }
   return out;

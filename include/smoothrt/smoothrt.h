@@ -63,12 +63,13 @@ struct SmoothSettings {
   // SmoothMesh::normal_triangles gives each corner its normal, as OBJ's
   // `f v//n` does (what `smoothrt tessellate` writes).
   bool normal_indices = false;
-  std::function<void(const std::string&)> stage{};  // told as reading, smoothing, tessellating begin
+  // Told as reading, smoothing and tessellating begin.
+  std::function<void(const std::string&)> stage{};
 };
 
 // What smoothing found and took, as `smoothrt tessellate` reports it.
 struct SmoothReport {
-  std::size_t input_faces = 0;   // as read, before repairs
+  std::size_t input_faces = 0;   // the faces smoothed: after the repairs (welding, dropped faces)
   std::size_t triangles = 0, quads = 0, ngons = 0;  // the faces smoothed, by kind
   std::vector<std::string> warnings;  // one line per tolerated problem (dropped faces, ...)
   double smooth_ms = 0.0, tessellate_ms = 0.0;
@@ -96,7 +97,9 @@ SMOOTHRT_API SmoothMesh smooth(std::span<const float> positions,
 SMOOTHRT_API SmoothMesh smooth(const MeshArrays& mesh, const SmoothSettings& settings = {});
 // The same from a mesh file (any format read_mesh reads), with what only a
 // file has: OBJ smoothing groups and crease tags, and line numbers in
-// messages. face_ids index the faces of read_mesh(path).
+// messages. face_ids index the faces the file has after the repairs these
+// settings make: read_mesh(path)'s faces, with the default weld and
+// keep_duplicates.
 SMOOTHRT_API SmoothMesh smooth_file(const std::string& path, const SmoothSettings& settings = {});
 
 // Writes `mesh` as OBJ with normals (what `smoothrt tessellate` writes),
@@ -113,13 +116,15 @@ class SMOOTHRT_API Scene {
   // "", the embedded demo. `progress` hears the fraction of a scene file
   // parsed (a file of a million lights takes seconds).
   static Scene load(const std::string& path, const std::function<void(double)>& progress = {});
-  // Scene JSON text; relative mesh paths are read from `base_dir`, and `name`
-  // stands for the file in messages.
+  // Scene JSON text; relative mesh paths are read from `base_dir`, and
+  // messages name the text as the file `base_dir`/`name` ("./<scene>:3: ...").
   static Scene parse(const std::string& json_text, const std::string& base_dir = ".",
                      const std::string& name = "<scene>");
   // The default scene of a bare mesh around `mesh` (named `name` in messages).
-  static Scene from_mesh(const MeshArrays& mesh, const std::string& name = "<mesh>");
+  // The arrays are checked as smooth() checks them, with the same messages.
+  static Scene from_mesh(const MeshArrays& mesh, const std::string& name = "mesh");
 
+  // Movable; a moved-from Scene may only be assigned to or destroyed.
   Scene(Scene&&) noexcept;
   Scene& operator=(Scene&&) noexcept;
   ~Scene();
@@ -210,7 +215,7 @@ struct ConformanceResult {
   std::uint64_t bit_different = 0;      // pixels whose output bytes differ at all
   std::uint64_t primid_mismatches = 0, objid_mismatches = 0;
   int max_color_diff = 0;               // 0-255
-  double p999_color_diff = 0.0;         // 99.9th percentile of the per-pixel largest byte difference
+  double p999_color_diff = 0.0;         // 99.9th percentile of each pixel's largest byte diff
   std::uint64_t over_tolerance = 0;     // pixels whose colour differs past the tolerance
   double max_depth_rel_diff = 0.0;      // over pixels both hit
   double max_normal_diff = 0.0;         // largest component difference
@@ -223,10 +228,11 @@ struct ConformanceResult {
 
 // `smoothrt conform`: a Vulkan device against the CPU reference, scene by
 // scene, the device opened once. Throws RuntimeError when there is no usable
-// Vulkan device (settings.device picks one; backend is ignored).
+// Vulkan device (settings.device picks one; settings.backend is not read).
 class SMOOTHRT_API Conformance {
  public:
   explicit Conformance(const RenderSettings& settings = {});
+  // Movable; a moved-from Conformance may only be assigned to or destroyed.
   Conformance(Conformance&&) noexcept;
   Conformance& operator=(Conformance&&) noexcept;
   ~Conformance();

@@ -48,7 +48,8 @@ void check_smooth() {
     for (int k = 0; k < 3; ++k)
       for (int a = 0; a < 3; ++a) c[a] += m.positions[3 * m.triangles[3 * t + k] + a] / 3.0f;
     const float along = c[0] * kFaceAxis[f][0] + c[1] * kFaceAxis[f][1] + c[2] * kFaceAxis[f][2];
-    if (!(along > 0.5f)) check(false, "triangle " + std::to_string(t) + " lies on face " + std::to_string(f));
+    if (!(along > 0.5f))
+      check(false, "triangle " + std::to_string(t) + " lies on face " + std::to_string(f));
   }
   for (int f = 0; f < 6; ++f) check(per_face[f] == 32, "32 triangles of face " + std::to_string(f));
   for (std::size_t v = 0; v < m.normals.size(); v += 3) {
@@ -71,7 +72,8 @@ void check_errors() {
     (void)smoothrt::smooth(bad);
     check(false, "an index out of range is refused");
   } catch (const smoothrt::InputError& e) {
-    check(std::string(e.what()) == "mesh: face 1 uses vertex 9 of 8", std::string("message: ") + e.what());
+    check(std::string(e.what()) == "mesh: face 1 uses vertex 9 of 8",
+          std::string("message: ") + e.what());
   }
   try {
     (void)smoothrt::smooth(unit_cube(), {.level = 0});
@@ -83,7 +85,8 @@ void check_errors() {
     (void)smoothrt::Scene::load("no/such/scene.json");
     check(false, "a missing scene file is refused");
   } catch (const smoothrt::InputError& e) {
-    check(std::string(e.what()).find("no/such/scene.json") == 0, std::string("message: ") + e.what());
+    check(std::string(e.what()).find("no/such/scene.json") == 0,
+          std::string("message: ") + e.what());
   }
   try {
     (void)smoothrt::render(smoothrt::Scene::load("no/such/mesh.obj"), {.backend = "cpu"});
@@ -104,7 +107,8 @@ void check_render() {
   check(std::isfinite(image.depth[centre]) && image.depth[centre] > 0, "a finite depth there");
   check(image.objid[0] == -1 && std::isinf(image.depth[0]), "the corner pixel sees nothing");
   check(image.backend == "cpu", "rendered on the CPU");
-  check(image.stats_json.find("\"triangles\": 192") != std::string::npos, "stats name 192 triangles");
+  check(image.stats_json.find("\"triangles\": 192") != std::string::npos,
+        "stats name 192 triangles");
   smoothrt::save_image(image, "consumer.png");
   std::ifstream png("consumer.png", std::ios::binary);
   char magic[4] = {};

@@ -30,13 +30,20 @@ for kind in shared static; do
 done
 
 # pkg-config, no CMake: the README example from its one command line.
-export PKG_CONFIG_PATH=$(dirname "$(find "$prefix" -name smoothrt.pc)")
+pc=$(find "$prefix" -name smoothrt.pc)
+[ -n "$pc" ] || { echo "no smoothrt.pc installed"; exit 1; }
+export PKG_CONFIG_PATH=${pc%/*}
 # shellcheck disable=SC2046
 g++ -std=c++20 $sanitize "$source/examples/smooth_cube.cpp" -o "$work/smooth_cube_pc" \
   $(pkg-config --cflags --libs smoothrt)
 libdir=$(pkg-config --variable=libdir smoothrt)
 (cd "$work" && LD_LIBRARY_PATH=$libdir ./smooth_cube_pc | grep -qx "768 triangles, 386 vertices")
 echo "pkg-config build: ok"
+
+# The shared library exports the API and nothing else (cmake/libsmoothrt.map).
+others=$(nm -DC --defined-only "$libdir/libsmoothrt.so" | grep -v " smoothrt::\| for smoothrt::" || true)
+[ -z "$others" ] || { echo "libsmoothrt.so exports more than the API:"; echo "$others"; exit 1; }
+echo "dynamic symbols: $(nm -D --defined-only "$libdir/libsmoothrt.so" | wc -l), all the API's"
 
 "$prefix/bin/smoothrt" --version | grep -qx "smoothrt $(pkg-config --modversion smoothrt)"
 "$prefix/bin/smoothrt" render "$source/scenes/meshes/catmark_cube.obj" --backend cpu --width 64 --height 48 \
@@ -57,8 +64,10 @@ if [ -n "$sanitize" ]; then
   echo "the Python example: skipped, the sanitizer build has no Python module"
   exit 0
 fi
-module_dir=$(dirname "$(find "$prefix" -name 'smoothrt*.so' -path '*dist-packages*')")
-(cd "$work" && PYTHONPATH=$module_dir "$python" "$source/examples/smooth_and_render.py" | tee python.out)
-grep -q "^768 triangles; face of each: \[128 128 128 128 128 128\]" "$work/python.out"
-"$python" -c "from PIL import Image; im = Image.open('$work/cube.png'); assert im.size == (320, 240), im.size"
+module=$(find "$prefix" -name 'smoothrt*.so' -path '*dist-packages*')
+[ -n "$module" ] || { echo "no Python module installed"; exit 1; }
+mkdir -p "$work/python"  # its own folder: the C++ examples wrote a cube.png too
+(cd "$work/python" && PYTHONPATH=$(dirname "$module") "$python" "$source/examples/smooth_and_render.py" | tee python.out)
+grep -q "^768 triangles; face of each: \[128 128 128 128 128 128\]" "$work/python/python.out"
+"$python" -c "from PIL import Image; im = Image.open('$work/python/cube.png'); assert im.size == (320, 240), im.size"
 echo "Python example against the installed module: ok"

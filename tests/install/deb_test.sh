@@ -22,13 +22,15 @@ for wanted in libassimp5 libopenexr-3-1-30 libvulkan1 libstdc++6 python3-numpy; 
   case ", $depends," in *", $wanted"[\ ,]*) ;; *) echo "missing dependency $wanted"; exit 1 ;; esac
 done
 
-dpkg-deb --contents "$deb" | awk '{print $NF}' > "$work/contents.txt"
-for path in ./usr/bin/smoothrt ./usr/lib/libsmoothrt.so.0.2 ./usr/lib/libsmoothrt.a \
+# The path of each entry (a symlink's own, not its target's).
+dpkg-deb --contents "$deb" | sed 's/ -> .*//' | awk '{print $6}' > "$work/contents.txt"
+for path in ./usr/bin/smoothrt ./usr/lib/libsmoothrt.so.0.2 ./usr/lib/libsmoothrt.so.0.2.0 \
+            ./usr/lib/libsmoothrt.so ./usr/lib/libsmoothrt.a \
             ./usr/include/smoothrt/smoothrt.h ./usr/include/smoothrt/version.h \
             ./usr/lib/cmake/smoothrt/smoothrtConfig.cmake ./usr/lib/pkgconfig/smoothrt.pc \
             ./usr/share/man/man1/smoothrt.1.gz ./usr/share/bash-completion/completions/smoothrt \
             ./usr/share/doc/smoothrt/copyright; do
-  grep -q "^$path" "$work/contents.txt" || { echo "not in the package: $path"; exit 1; }
+  grep -qx "$path" "$work/contents.txt" || { echo "not in the package: $path"; exit 1; }
 done
 grep -q "^./usr/lib/python3/dist-packages/smoothrt\..*\.so$" "$work/contents.txt"
 # Nothing of the internals: no header but the public ones.

@@ -174,8 +174,8 @@ def test_smooth_file_keeps_the_creases_the_arrays_lose():
 
 
 def test_conform_on_the_vulkan_device():
-    if not smoothrt.devices():
-        pytest.skip("no Vulkan device")
+    if not any(d["usable"] for d in smoothrt.devices()):
+        pytest.skip("no usable Vulkan device")
     r = smoothrt.conform(os.path.join(MESHES, "bunny_hybrid.obj"), width=40, height=30,
                          level=3, bit_identical=True)
     assert r["passed"] and r["bit_different"] == 0 and r["pixels"] == 1200
