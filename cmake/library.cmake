@@ -13,15 +13,37 @@ endif()
 set(SMOOTHRT_LIBRARY_DEPENDENCIES tinyobjloader::tinyobjloader assimp::assimp OpenEXR::OpenEXR
     Threads::Threads ${CMAKE_DL_LIBS})
 
-foreach(kind shared static)
-  string(TOUPPER ${kind} KIND)
-  set(target smoothrt_${kind})
-  add_library(${target} ${KIND})
-  foreach(objects ${SMOOTHRT_LIBRARY_OBJECTS})
-    # $<BUILD_INTERFACE:>: the objects are linked in, and the export names no
-    # internal target.
-    target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:${objects}>)
-  endforeach()
+# The shared library links the objects.
+add_library(smoothrt_shared SHARED)
+foreach(objects ${SMOOTHRT_LIBRARY_OBJECTS})
+  # $<BUILD_INTERFACE:>: the objects are linked in, and the export names no
+  # internal target.
+  target_link_libraries(smoothrt_shared PRIVATE $<BUILD_INTERFACE:${objects}>)
+endforeach()
+
+# The archive holds one relocatable object: the objects joined by `ld -r`,
+# with the C symbols of the code compiled in (volk's vk* pointers and volk*
+# functions, stb's stbi*) made local. In a plain archive they would stay
+# global, hidden visibility or not, and clash with a program's own libvulkan
+# or stb. (Not --localize-hidden: inline and template instances are hidden
+# too, and a local symbol in a COMDAT group the final link discards breaks
+# the references to it.)
+set(SMOOTHRT_PRELINKED ${CMAKE_CURRENT_BINARY_DIR}/smoothrt_prelinked.o)
+set(SMOOTHRT_OBJECT_FILES)
+foreach(objects ${SMOOTHRT_LIBRARY_OBJECTS})
+  list(APPEND SMOOTHRT_OBJECT_FILES $<TARGET_OBJECTS:${objects}>)
+endforeach()
+add_custom_command(OUTPUT ${SMOOTHRT_PRELINKED}
+  COMMAND ${CMAKE_LINKER} -r -o ${SMOOTHRT_PRELINKED} ${SMOOTHRT_OBJECT_FILES}
+  COMMAND ${CMAKE_OBJCOPY} --wildcard --localize-symbol=vk* --localize-symbol=volk*
+          --localize-symbol=stbi* --localize-symbol=_Z*stbi_* ${SMOOTHRT_PRELINKED}
+  DEPENDS ${SMOOTHRT_OBJECT_FILES} ${SMOOTHRT_LIBRARY_OBJECTS}
+  COMMAND_EXPAND_LISTS VERBATIM
+  COMMENT "Joining libsmoothrt.a's objects, volk and stb made local")
+add_library(smoothrt_static STATIC ${SMOOTHRT_PRELINKED})
+set_target_properties(smoothrt_static PROPERTIES LINKER_LANGUAGE CXX)
+
+foreach(target smoothrt_shared smoothrt_static)
   target_link_libraries(${target} PRIVATE ${SMOOTHRT_LIBRARY_DEPENDENCIES})
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -44,6 +44,12 @@ echo "pkg-config build: ok"
 others=$(nm -DC --defined-only "$libdir/libsmoothrt.so" | grep -v " smoothrt::\| for smoothrt::" || true)
 [ -z "$others" ] || { echo "libsmoothrt.so exports more than the API:"; echo "$others"; exit 1; }
 echo "dynamic symbols: $(nm -D --defined-only "$libdir/libsmoothrt.so" | wc -l), all the API's"
+# The archive: the code compiled into it from elsewhere (volk, stb) was made
+# local when it was built, so every strong global it defines is smoothrt's
+# (the weak ones are template and inline instances any program may hold).
+others=$(nm -gC --defined-only "$libdir/libsmoothrt.a" | awk 'NF >= 3 && $2 ~ /^[TDBR]$/' \
+  | grep -v " smoothrt::\| for smoothrt::" || true)
+[ -z "$others" ] || { echo "libsmoothrt.a defines globals beyond the API:"; echo "$others" | head; exit 1; }
 
 "$prefix/bin/smoothrt" --version | grep -qx "smoothrt $(pkg-config --modversion smoothrt)"
 "$prefix/bin/smoothrt" render "$source/scenes/meshes/catmark_cube.obj" --backend cpu --width 64 --height 48 \
