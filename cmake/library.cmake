@@ -29,14 +29,19 @@ endforeach()
 # too, and a local symbol in a COMDAT group the final link discards breaks
 # the references to it.)
 set(SMOOTHRT_PRELINKED ${CMAKE_CURRENT_BINARY_DIR}/smoothrt_prelinked.o)
+# Each pattern also for the indicator AddressSanitizer defines beside every
+# global (__odr_asan.NAME) in the sanitizer build.
+set(SMOOTHRT_LOCALIZE)
+foreach(pattern vk* volk* stbi* _Z*stbi_*)
+  list(APPEND SMOOTHRT_LOCALIZE --localize-symbol=${pattern} --localize-symbol=__odr_asan.${pattern})
+endforeach()
 set(SMOOTHRT_OBJECT_FILES)
 foreach(objects ${SMOOTHRT_LIBRARY_OBJECTS})
   list(APPEND SMOOTHRT_OBJECT_FILES $<TARGET_OBJECTS:${objects}>)
 endforeach()
 add_custom_command(OUTPUT ${SMOOTHRT_PRELINKED}
   COMMAND ${CMAKE_LINKER} -r -o ${SMOOTHRT_PRELINKED} ${SMOOTHRT_OBJECT_FILES}
-  COMMAND ${CMAKE_OBJCOPY} --wildcard --localize-symbol=vk* --localize-symbol=volk*
-          --localize-symbol=stbi* --localize-symbol=_Z*stbi_* ${SMOOTHRT_PRELINKED}
+  COMMAND ${CMAKE_OBJCOPY} --wildcard ${SMOOTHRT_LOCALIZE} ${SMOOTHRT_PRELINKED}
   DEPENDS ${SMOOTHRT_OBJECT_FILES} ${SMOOTHRT_LIBRARY_OBJECTS}
   COMMAND_EXPAND_LISTS VERBATIM
   COMMENT "Joining libsmoothrt.a's objects, volk and stb made local")
