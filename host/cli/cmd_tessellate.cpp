@@ -56,8 +56,7 @@ void add_tessellate_command(CLI::App& app) {
     bar.clear();
     if (!args->quiet) {
       const SmoothReport& r = mesh.report;
-      for (const std::string& w : r.warnings)
-        std::cerr << "smoothrt: warning: " << args->input << ": " << w << "\n";
+      print_warnings(args->input, r.warnings);
       std::cerr << args->input << ": " << r.input_faces << " faces (" << r.triangles
                 << " triangles, " << r.quads << " quads, " << r.ngons << " n-gons) -> "
                 << mesh.triangles.size() / 3 << " triangles, " << mesh.positions.size() / 3

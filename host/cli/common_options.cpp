@@ -79,8 +79,8 @@ void add_gpu_math_option(CLI::App& cmd, GpuMathCliOption& option) {
       ->check(CLI::IsMember({"exact", "native"}));
 }
 
-void print_warnings(const std::string& input, const MeshDiagnostics& diagnostics) {
-  for (const std::string& w : diagnostics.warnings())
+void print_warnings(const std::string& input, const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings)
     std::cerr << "smoothrt: warning: " << input << ": " << w << "\n";
 }
 

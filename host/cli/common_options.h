@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -51,6 +52,6 @@ struct GpuMathCliOption {
 void add_gpu_math_option(CLI::App& cmd, GpuMathCliOption& option);
 
 // One line per tolerated problem of the input, on stderr.
-void print_warnings(const std::string& input, const MeshDiagnostics& diagnostics);
+void print_warnings(const std::string& input, const std::vector<std::string>& warnings);
 
 }  // namespace smoothrt::cli
