@@ -150,32 +150,39 @@ if(SMOOTHRT_VULKAN)
 endif()
 
 # --- the library: public API (include/smoothrt/) over the internals ----------
-file(GLOB SMOOTHRT_API_SOURCES CONFIGURE_DEPENDS host/api/*.cpp)
+# host/bench is `smoothrt bench`'s work (smoothrt::bench).
+file(GLOB SMOOTHRT_API_SOURCES CONFIGURE_DEPENDS host/api/*.cpp host/bench/*.cpp)
+list(REMOVE_ITEM SMOOTHRT_API_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/host/bench/embree_compare.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/host/bench/embree_builder.cpp)
 add_library(smoothrt_api OBJECT ${SMOOTHRT_API_SOURCES})
 target_compile_options(smoothrt_api PRIVATE ${SMOOTHRT_WARNINGS})
 target_link_libraries(smoothrt_api PUBLIC smoothrt_core)
 if(SMOOTHRT_VULKAN)
   target_link_libraries(smoothrt_api PUBLIC smoothrt_vulkan)
 endif()
-include(cmake/library.cmake)
-
-# --- command-line program ---------------------------------------------------
-file(GLOB SMOOTHRT_CLI_SOURCES CONFIGURE_DEPENDS host/cli/*.cpp)
-list(REMOVE_ITEM SMOOTHRT_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/host/cli/embree_compare.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/host/cli/embree_builder.cpp)
-add_executable(smoothrt ${SMOOTHRT_CLI_SOURCES})
 # `smoothrt bench` against Embree on the same triangles and rays (Debian's
 # libembree-dev 3.13.5); off by default, never needed to build or test.
 option(SMOOTHRT_EMBREE "Compare with Embree in smoothrt bench" OFF)
 if(SMOOTHRT_EMBREE)
   find_package(embree 3 REQUIRED)
-  target_sources(smoothrt PRIVATE host/cli/embree_compare.cpp host/cli/embree_builder.cpp)
-  target_link_libraries(smoothrt PRIVATE embree)
-  target_compile_definitions(smoothrt PRIVATE SMOOTHRT_HAVE_EMBREE=1)
+  target_sources(smoothrt_api PRIVATE host/bench/embree_compare.cpp host/bench/embree_builder.cpp)
+  target_link_libraries(smoothrt_api PUBLIC embree)
+  target_compile_definitions(smoothrt_api PRIVATE SMOOTHRT_HAVE_EMBREE=1)
 endif()
+include(cmake/library.cmake)
+
+# --- command-line program ---------------------------------------------------
+# The program is a user of the library: it links libsmoothrt.a, the archive
+# that is installed, and its sources include only the public headers, their
+# own (host/cli) and the generic helpers of host/util (tests/cli_public_api.sh
+# holds them to that). Static, so that the program needs no library path and
+# the one registry of files being written (util/atomic_file.h) is the
+# library's own.
+file(GLOB SMOOTHRT_CLI_SOURCES CONFIGURE_DEPENDS host/cli/*.cpp)
+add_executable(smoothrt ${SMOOTHRT_CLI_SOURCES})
+target_include_directories(smoothrt PRIVATE host)
 target_compile_options(smoothrt PRIVATE ${SMOOTHRT_WARNINGS})
-target_link_libraries(smoothrt PRIVATE CLI11::CLI11)
-smoothrt_link_internals(smoothrt)
+target_link_libraries(smoothrt PRIVATE smoothrt_static CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 include(cmake/package.cmake)
 

@@ -12,6 +12,11 @@ endif()
 # its users (the CMake package finds them again, smoothrtConfig.cmake.in).
 set(SMOOTHRT_LIBRARY_DEPENDENCIES tinyobjloader::tinyobjloader assimp::assimp OpenEXR::OpenEXR
     Threads::Threads ${CMAKE_DL_LIBS})
+# (A developer's SMOOTHRT_EMBREE build puts bench's Embree comparison in the
+# library; its CMake package then looks for embree too.)
+if(SMOOTHRT_EMBREE)
+  list(APPEND SMOOTHRT_LIBRARY_DEPENDENCIES embree)
+endif()
 
 # The shared library links the objects.
 add_library(smoothrt_shared SHARED)

@@ -40,13 +40,13 @@ Scene& Scene::operator=(Scene&&) noexcept = default;
 Scene::~Scene() = default;
 
 Scene Scene::load(const std::string& path, const std::function<void(double)>& progress) {
-  return Scene(std::make_unique<Desc>(Desc{load_scene_input(path, progress)}));
+  return Scene(std::make_unique<Desc>(Desc{load_scene_input(path, progress), path}));
 }
 
 Scene Scene::parse(const std::string& json_text, const std::string& base_dir,
                    const std::string& name) {
   const std::string path = (std::filesystem::path(base_dir) / name).string();
-  return Scene(std::make_unique<Desc>(Desc{parse_scene(json_text, path)}));
+  return Scene(std::make_unique<Desc>(Desc{parse_scene(json_text, path), {}}));
 }
 
 Scene Scene::from_mesh(const MeshArrays& mesh, const std::string& name) {
@@ -55,7 +55,14 @@ Scene Scene::from_mesh(const MeshArrays& mesh, const std::string& name) {
   (void)api::poly_mesh_from_arrays(mesh.positions, mesh.face_sizes, mesh.face_vertices, name);
   SceneDesc desc = default_scene_for_mesh(name);
   desc.objects.front().mesh_text = obj_text(mesh);
-  return Scene(std::make_unique<Desc>(Desc{std::move(desc)}));
+  return Scene(std::make_unique<Desc>(Desc{std::move(desc), {}}));
+}
+
+std::vector<Scene::File> Scene::files() const {
+  std::vector<File> files;
+  for (NamedPath& f : scene_input_files(desc_->path, desc_->scene))
+    files.push_back({std::move(f.role), std::move(f.path)});
+  return files;
 }
 
 }  // namespace smoothrt

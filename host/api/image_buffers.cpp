@@ -19,6 +19,8 @@ Image image_from_trace(const TraceResult& trace, Aov aov) {
   Image out;
   out.width = trace.width;
   out.height = trace.height;
+  out.first_row = trace.y0;
+  out.frame_height = trace.height;
   const bool all = aov == Aov::All;
   if (all || aov == Aov::Color) out.color = aov_values(trace, Aov::Color);
   if (all || aov == Aov::Depth) out.depth = aov_values(trace, Aov::Depth);
@@ -49,6 +51,7 @@ TraceResult trace_from_image(const Image& image) {
   TraceResult out;
   out.width = image.width;
   out.height = image.height;
+  out.y0 = image.first_row;
   out.pixels.assign(n, gpu::PixelOut{});
   for (std::size_t i = 0; i < n; ++i) {
     gpu::PixelOut& p = out.pixels[i];

@@ -8,6 +8,7 @@ namespace smoothrt {
 
 struct Scene::Desc {
   SceneDesc scene;
+  std::string path;  // what Scene::load read; empty for the demo, parse and from_mesh
 };
 
 }  // namespace smoothrt

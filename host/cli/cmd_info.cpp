@@ -3,7 +3,7 @@
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
-#include "scene/mesh_info.h"
+#include "smoothrt/smoothrt.h"
 
 namespace smoothrt::cli {
 
@@ -24,12 +24,7 @@ void add_info_command(CLI::App& app) {
   add_surface_options(*cmd, args->surface);
   cmd->add_flag("--json", args->json, "print the figures as one JSON object");
   cmd->callback([args] {
-    const SurfaceOptions options = args->surface.resolve(std::nullopt, std::nullopt);
-    const MeshInfo info = mesh_info(args->input, options);
-    if (args->json)
-      std::cout << mesh_info_json(info).dump(2) << "\n";
-    else
-      std::cout << format_mesh_info(info);
+    std::cout << describe_mesh(args->input, args->surface.settings(), args->json);
   });
 }
 

@@ -2,8 +2,6 @@
 
 #include <iostream>
 
-#include "util/errors.h"
-
 namespace smoothrt::cli {
 
 void add_sharp_edge_options(CLI::App& cmd, SharpEdgeCliOptions& o) {
@@ -17,18 +15,6 @@ void add_sharp_edge_options(CLI::App& cmd, SharpEdgeCliOptions& o) {
                  "interpolated (the paper's shading normals, default) | geometric (the "
                  "patches' true normals)")
       ->check(CLI::IsMember({"interpolated", "geometric"}));
-}
-
-void SharpEdgeCliOptions::apply(SurfaceOptions& out) const {
-  out.smooth.sharp.crease_angle_degrees = crease_angle;
-  out.smooth.sharp.smoothing_groups = !no_smoothing_groups;
-  if (normals) out.normals = parse_normals_mode(*normals).value_or(NormalsMode::Interpolated);
-}
-
-void SharpEdgeCliOptions::apply(SceneOverrides& out) const {
-  out.crease_angle = crease_angle;
-  out.no_smoothing_groups = no_smoothing_groups;
-  if (normals) out.normals = parse_normals_mode(*normals);
 }
 
 void add_surface_options(CLI::App& cmd, SurfaceCliOptions& o) {
@@ -46,7 +32,7 @@ void add_surface_options(CLI::App& cmd, SurfaceCliOptions& o) {
 
 SmoothSettings SurfaceCliOptions::settings() const {
   SmoothSettings out;
-  out.level = level.value_or(kDefaultLevel);
+  if (level) out.level = *level;
   if (smoothing) out.smoothing = *smoothing;
   out.normal_weighting = normal_weighting;
   out.crease_angle = sharp.crease_angle;
@@ -54,21 +40,6 @@ SmoothSettings SurfaceCliOptions::settings() const {
   if (sharp.normals) out.normals = *sharp.normals;
   out.weld = !no_weld;
   out.keep_duplicates = keep_duplicates;
-  return out;
-}
-
-SurfaceOptions SurfaceCliOptions::resolve(std::optional<SmoothingMode> scene_mode,
-                                          std::optional<std::uint32_t> scene_level) const {
-  SurfaceOptions out;
-  out.level = level.value_or(scene_level.value_or(kDefaultLevel));
-  out.smooth.mode = smoothing ? parse_smoothing_mode(*smoothing).value_or(SmoothingMode::Auto)
-                              : scene_mode.value_or(SmoothingMode::Auto);
-  out.smooth.weighting =
-      parse_normal_weighting(normal_weighting).value_or(NormalWeighting::Uniform);
-  out.weld = !no_weld;
-  out.keep_duplicates = keep_duplicates;
-  sharp.apply(out);
-  check_level(out.level);
   return out;
 }
 

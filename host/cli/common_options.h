@@ -7,20 +7,19 @@
 
 #include <CLI/CLI.hpp>
 
-#include "mesh/poly_mesh.h"
-#include "scene/scene_builder.h"
 #include "smoothrt/smoothrt.h"
-#include "tessellate/surface_pipeline.h"
 
 namespace smoothrt::cli {
+
+// --aov's values (render, conform).
+inline const std::vector<std::string> kAovNames = {"color",  "depth", "normal",
+                                                    "primid", "objid", "all"};
 
 // --- sharp edges and normals (SPEC section 8), on every command that smooths ---
 struct SharpEdgeCliOptions {
   std::optional<double> crease_angle;
   bool no_smoothing_groups = false;
   std::optional<std::string> normals;
-  void apply(SurfaceOptions& out) const;   // tessellate
-  void apply(SceneOverrides& out) const;   // render, bench, conform
 };
 void add_sharp_edge_options(CLI::App& cmd, SharpEdgeCliOptions& options);
 
@@ -32,11 +31,8 @@ struct SurfaceCliOptions {
   bool keep_duplicates = false;
   SharpEdgeCliOptions sharp;
 
-  // The public API's settings (tessellate).
+  // The public API's settings (tessellate, info).
   SmoothSettings settings() const;
-  // Command line first, then the scene's values, then the defaults.
-  SurfaceOptions resolve(std::optional<SmoothingMode> scene_mode,
-                         std::optional<std::uint32_t> scene_level) const;
 };
 
 void add_surface_options(CLI::App& cmd, SurfaceCliOptions& options);

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "smoothrt/smoothrt.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
 #include "util/memory_policy.h"
@@ -27,7 +28,7 @@ int main(int argc, char** argv) {
   smoothrt::keep_freed_memory();
 
   CLI::App app{"smoothrt: automatic smoothing of quad & triangle meshes, ray traced on Vulkan or the CPU"};
-  app.set_version_flag("--version", std::string("smoothrt ") + SMOOTHRT_VERSION);
+  app.set_version_flag("--version", std::string("smoothrt ") + smoothrt::version());
   app.require_subcommand(1);
   smoothrt::cli::add_render_command(app);
   smoothrt::cli::add_tessellate_command(app);

@@ -7,9 +7,6 @@
 
 #include "util/digest.h"
 #include "util/errors.h"
-#ifdef SMOOTHRT_HAVE_VULKAN
-#include "vulkan/vulkan_backend.h"
-#endif
 
 namespace smoothrt::cli {
 
@@ -24,8 +21,6 @@ std::string file_bytes(const std::string& path) {
 }
 
 }  // namespace
-
-std::string binary_digest() { return Digest().add(file_bytes("/proc/self/exe")).hex(); }
 
 std::string render_hash(const CLI::App& cmd, const std::vector<NamedPath>& input_files) {
   static const std::set<std::string> kPlacementAndEngine = {
@@ -49,27 +44,6 @@ std::string render_hash(const CLI::App& cmd, const std::vector<NamedPath>& input
   // The inputs by content, so that each machine may keep them anywhere.
   for (const NamedPath& file : input_files) digest.add_field(file_bytes(file.path));
   return digest.hex();
-}
-
-std::vector<std::string> bit_identity_caveats([[maybe_unused]] const TraceBackend& backend) {
-#ifdef SMOOTHRT_HAVE_VULKAN
-  if (const std::optional<VulkanMathReport> report = vulkan_math_report(backend))
-    return report->bit_identity_caveats;
-#endif
-  return {};
-}
-
-PartRecord part_record(const CLI::App& cmd, const std::vector<NamedPath>& input_files,
-                       const TraceBackend& backend, const GpuMathCliOption& gpu_math) {
-  PartRecord r;
-  r.version = SMOOTHRT_VERSION;
-  r.binary = binary_digest();
-  r.render_hash = render_hash(cmd, input_files);
-  r.backend = backend.name();
-  r.device = backend.device_name();
-  r.gpu_math = backend.name() == "vulkan" ? gpu_math.value : "";  // the CPU has one
-  r.caveats = bit_identity_caveats(backend);
-  return r;
 }
 
 }  // namespace smoothrt::cli

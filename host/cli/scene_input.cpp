@@ -3,48 +3,24 @@
 #include <chrono>
 
 #include "cli/progress.h"
-#include "scene/scene_input.h"
-#include "scene/scene_parser.h"
 
 namespace smoothrt::cli {
 
-namespace {
-
 // Parsing is linear but a scene of a million lights still takes seconds: a
 // progress line then, and none for the usual file that parses at once.
-template <typename Load>
-auto load_showing_progress(const std::string& input, bool quiet, Load&& load) {
+Scene load_scene(const std::string& input, bool quiet) {
   constexpr std::chrono::milliseconds kQuietFor(500);
   ProgressBar bar("loading " + input, quiet);
-  if (!bar.enabled()) return load(input, std::function<void(double)>{});
+  if (!bar.enabled()) return Scene::load(input);
   const auto start = std::chrono::steady_clock::now();
-  return load(input, std::function<void(double)>([&](double fraction) {
+  return Scene::load(input, [&](double fraction) {
     if (std::chrono::steady_clock::now() - start >= kQuietFor) bar.update(fraction);
-  }));
-}
-
-}  // namespace
-
-SceneDesc load_scene_input(const std::string& input, bool quiet) {
-  return load_showing_progress(input, quiet, [](const std::string& path, const auto& progress) {
-    return smoothrt::load_scene_input(path, progress);
   });
 }
 
-Scene load_scene(const std::string& input, bool quiet) {
-  return load_showing_progress(input, quiet, [](const std::string& path, const auto& progress) {
-    return Scene::load(path, progress);
-  });
-}
-
-std::vector<NamedPath> scene_input_files(const std::string& input, const SceneDesc& desc) {
+std::vector<NamedPath> scene_input_files(const Scene& scene) {
   std::vector<NamedPath> files;
-  if (!input.empty()) files.push_back({"the input", input});
-  for (std::size_t i = 0; i < desc.objects.size(); ++i) {
-    const ObjectDesc& object = desc.objects[i];
-    if (!object.mesh_text.empty() || object.mesh_path == input) continue;
-    files.push_back({"the mesh of /objects/" + std::to_string(i), object.mesh_path});
-  }
+  for (Scene::File& f : scene.files()) files.push_back({std::move(f.role), std::move(f.path)});
   return files;
 }
 
@@ -71,23 +47,6 @@ void add_scene_options(CLI::App& cmd, SceneCliOptions& o) {
                  "smooth patches themselves; --level has no effect), for every object")
       ->check(CLI::IsMember({"triangles", "patches"}));
   add_sharp_edge_options(cmd, o.sharp);
-}
-
-SceneOverrides SceneCliOptions::overrides(bool primary_only) const {
-  SceneOverrides out;
-  out.width = width;
-  out.height = height;
-  out.spp = spp;
-  out.level = level;
-  if (smoothing) out.smoothing = parse_smoothing_mode(*smoothing);
-  out.weighting = parse_normal_weighting(normal_weighting).value_or(NormalWeighting::Uniform);
-  out.no_weld = no_weld;
-  out.keep_duplicates = keep_duplicates;
-  out.primary_only = primary_only;
-  if (bvh) out.bvh_width = *bvh == "binary" ? 2u : gpu::kBvhWidth;
-  if (geometry) out.geometry = parse_geometry_kind(*geometry);
-  sharp.apply(out);
-  return out;
 }
 
 RenderSettings SceneCliOptions::settings() const {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "render/tiling.h"
+#include "smoothrt/smoothrt.h"
 
 namespace smoothrt {
 
@@ -33,8 +34,7 @@ struct PartRecord {
   std::vector<std::string> caveats;
 };
 
-// The record's file beside `image_path`.
-std::string part_record_path(const std::string& image_path);
+// The record's file beside `image_path`: part_record_path, in the public header.
 
 std::string encode_part_record(const PartRecord& record);
 // Throws InputError naming `name` for text that is not a complete record.

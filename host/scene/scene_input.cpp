@@ -28,4 +28,15 @@ SceneDesc load_scene_input(const std::string& input, const std::function<void(do
                        mesh_formats_list() + ")");
 }
 
+std::vector<NamedPath> scene_input_files(const std::string& input, const SceneDesc& desc) {
+  std::vector<NamedPath> files;
+  if (!input.empty()) files.push_back({"the input", input});
+  for (std::size_t i = 0; i < desc.objects.size(); ++i) {
+    const ObjectDesc& object = desc.objects[i];
+    if (!object.mesh_text.empty() || object.mesh_path == input) continue;
+    files.push_back({"the mesh of /objects/" + std::to_string(i), object.mesh_path});
+  }
+  return files;
+}
+
 }  // namespace smoothrt

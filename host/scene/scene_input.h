@@ -5,8 +5,10 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "scene/scene_desc.h"
+#include "util/file_overlap.h"
 
 namespace smoothrt {
 
@@ -15,5 +17,10 @@ namespace smoothrt {
 // parsed (scene_parser.h); it may be empty.
 SceneDesc load_scene_input(const std::string& input,
                            const std::function<void(double)>& progress = {});
+
+// The files a render of `desc` (loaded from `input`) reads: INPUT itself and
+// every mesh its objects name (a mesh held as text, like the demo's, is no
+// file), for check_outputs_distinct.
+std::vector<NamedPath> scene_input_files(const std::string& input, const SceneDesc& desc);
 
 }  // namespace smoothrt

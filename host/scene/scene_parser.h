@@ -6,6 +6,7 @@
 #include <string>
 
 #include "scene/scene_desc.h"
+#include "smoothrt/limits.h"
 
 namespace smoothrt {
 
@@ -14,8 +15,6 @@ namespace smoothrt {
 inline constexpr int kMaxSceneNesting = 64;
 
 // The ranges a scene file may ask for (the command line uses the same).
-inline constexpr std::uint32_t kMaxImageSide = 16384;  // width and height in [1, this]
-inline constexpr std::uint32_t kMaxSpp = 1024;         // spp in [1, this]
 inline constexpr std::uint32_t kMaxExponent = 10000;   // exponent in [0, this]
 inline constexpr std::uint32_t kMaxBounces = 64;       // max_bounces in [0, this]
 // level is in [1, kMaxLevel] of smooth/smoothing_options.h.

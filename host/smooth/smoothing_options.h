@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "smoothrt/limits.h"  // kMaxLevel
+
 namespace smoothrt {
 
 enum class SmoothingMode { Flat, Bezier, Pn, Auto };
@@ -15,7 +17,6 @@ enum class NormalWeighting { Uniform, Area, Angle };
 inline constexpr double kTangentScale = 0.3505466;
 
 // The finest uniform tessellation level accepted anywhere (SPEC section 3).
-inline constexpr std::uint32_t kMaxLevel = 256;
 
 // Which edges are sharp (SPEC section 8): each side of a sharp edge takes its
 // normals from its own faces, and the edge's one curve follows the crease.

@@ -23,6 +23,7 @@
 
 #include "smoothrt/errors.h"
 #include "smoothrt/export.h"
+#include "smoothrt/limits.h"
 #include "smoothrt/version.h"
 
 namespace smoothrt {
@@ -102,6 +103,13 @@ SMOOTHRT_API SmoothMesh smooth(const MeshArrays& mesh, const SmoothSettings& set
 // keep_duplicates.
 SMOOTHRT_API SmoothMesh smooth_file(const std::string& path, const SmoothSettings& settings = {});
 
+// `smoothrt info`: the mesh as loaded (after the repairs `settings` make),
+// its edges, OBJ sharpness tags and bounds, and the triangles and memory each
+// tessellation level would need: the text `info` prints or, with `json`,
+// `info --json`'s object.
+SMOOTHRT_API std::string describe_mesh(const std::string& path, const SmoothSettings& settings = {},
+                                       bool json = false);
+
 // Writes `mesh` as OBJ with normals (what `smoothrt tessellate` writes),
 // with `comment` as its first line; the file appears whole or not at all.
 SMOOTHRT_API void write_obj(const SmoothMesh& mesh, const std::string& path,
@@ -129,12 +137,31 @@ class SMOOTHRT_API Scene {
   Scene& operator=(Scene&&) noexcept;
   ~Scene();
 
+  // The files a render of it reads, so that no output overwrites one: the
+  // file it was loaded from, and every mesh file its objects name (not a
+  // mesh held in memory). `role` names each in messages: "the input", "the
+  // mesh of /objects/2".
+  struct File {
+    std::string role, path;
+  };
+  std::vector<File> files() const;
+
   struct Desc;  // the internal description (host/scene/scene_desc.h)
   const Desc& desc() const { return *desc_; }
 
  private:
   explicit Scene(std::unique_ptr<Desc> desc);
   std::unique_ptr<Desc> desc_;
+};
+
+// `smoothrt render`'s camera flags (SPEC section 8); unset values leave the
+// scene's camera. A bare mesh (or a scene without "camera") is framed from
+// `up` and `view`; a scene's own camera keeps its place and takes `vfov`.
+struct CameraSettings {
+  std::optional<std::string> up{};    // --up: x | y | z | -x | -y | -z (default y)
+  std::optional<std::string> view{};  // --view "AZIMUTH,ELEVATION" in degrees
+  std::optional<float> vfov{};        // --vfov, degrees
+  std::optional<std::uint32_t> frames{};  // --frames N: a turntable about the up axis
 };
 
 // `smoothrt render`'s options; unset values leave the scene's own.
@@ -157,14 +184,25 @@ struct RenderSettings {
   // what it needs and fills only its array; `all` (the default) fills every
   // array from one trace, as `render --aov all` does.
   std::string aov = "all";
+  CameraSettings camera{};
+  // none | edges | control: the input polygon edges or the control nets
+  // drawn over the colour, hidden lines hidden (colour AOVs only).
+  std::string overlay = "none";
+  // "K/N" (--tile): trace only band K (from 0, the top) of N horizontal
+  // bands of rows; the Image holds those rows.
+  std::optional<std::string> tile{};
   unsigned threads = 0;  // CPU threads; 0: every core
   bool quiet = true;     // false: the CPU fallback notice and warnings on stderr
-  std::function<void(double)> progress{};  // fraction done, from the calling thread
+  std::function<void(double)> progress{};  // fraction of a frame done, from the calling thread
+  // Told as reading, smoothing, tessellating and building begin.
+  std::function<void(const std::string&)> stage{};
 };
 
-// A rendered frame, rows top to bottom.
+// A rendered frame, or a band of one (RenderSettings::tile), rows top to bottom.
 struct Image {
   std::uint32_t width = 0, height = 0;
+  std::uint32_t first_row = 0;     // of the frame: 0 but for a band
+  std::uint32_t frame_height = 0;  // the whole frame's rows: height but for a band
   std::vector<float> color;   // linear RGB, 3 per pixel
   std::vector<float> depth;   // distance along the unit primary ray, +inf on a miss
   std::vector<float> normal;  // shading normal at the first hit, 3 per pixel (0 on a miss)
@@ -173,6 +211,49 @@ struct Image {
   std::string stats_json;       // what `render --stats` writes
 };
 
+// Opens the backend and builds the scene once (reading, smoothing and
+// tessellating its meshes, and the BVH), then renders frames of it: the
+// frames of a turntable (CameraSettings::frames), or the same frame again.
+class SMOOTHRT_API Renderer {
+ public:
+  Renderer(const Scene& scene, const RenderSettings& settings = {});
+  // Movable; a moved-from Renderer may only be assigned to or destroyed.
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
+  ~Renderer();
+
+  std::uint32_t frame_count() const;  // CameraSettings::frames, or 1
+  // Renders frame `frame` (0 to frame_count() - 1), or its band.
+  Image render(std::uint32_t frame = 0);
+
+  const std::string& backend() const;  // "cpu" or "vulkan"
+  const std::string& device() const;
+  // Why the backend, as set up, may give other bits than the CPU reference
+  // (the CPU itself, and a Vulkan device with exact math and declared float
+  // controls, promise them: empty).
+  const std::vector<std::string>& bit_identity_caveats() const;
+  // One line per tolerated problem of the scene's meshes.
+  const std::vector<std::string>& warnings() const;
+  // Writes `image` (a band of RenderSettings::tile, or a whole frame) as
+  // save_image does, and beside it the placement record stitch() reads:
+  // which rows of which frame it holds (`frame`, for a turntable), the engine
+  // that traced it, this program's version and binary, and `render_hash`.
+  // Parts join only when their hashes agree: make it identify the scene and
+  // every setting that shapes the pixels (`smoothrt render` hashes the
+  // scene's files and its options).
+  void save_part(const Image& image, const std::string& path, const std::string& aov,
+                 std::uint32_t frame, const std::string& render_hash) const;
+
+  // `render --stats` of every frame rendered so far: rays and times summed,
+  // the time counted from the Renderer's construction.
+  std::string stats_json() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// One frame: Renderer(scene, settings).render(0), its stats_json() in the Image.
 SMOOTHRT_API Image render(const Scene& scene, const RenderSettings& settings = {});
 
 // Writes one AOV of `image` (or `all`) in the format the path's extension
@@ -180,6 +261,49 @@ SMOOTHRT_API Image render(const Scene& scene, const RenderSettings& settings = {
 // colour as .png, .pfm or .exr, a single AOV as .pfm or .exr, `all` as .exr.
 SMOOTHRT_API void save_image(const Image& image, const std::string& path,
                              const std::string& aov = "color");
+// Throws the InputError save_image would for a path whose extension cannot
+// hold `aov`: a check to make before a long render.
+SMOOTHRT_API void check_image_path(const std::string& path, const std::string& aov = "color");
+
+// --- splitting a render across machines (`render --tile`, `stitch`) ----------
+
+// The placement record written beside a part: PATH.json.
+SMOOTHRT_API std::string part_record_path(const std::string& image_path);
+
+struct StitchedImage {
+  std::uint32_t width = 0, height = 0, parts = 0;
+  std::string aov, format;
+};
+
+// `smoothrt stitch`: joins the parts of one render (in any order) into the
+// image a one-machine render writes, byte for byte, in their format. Refuses
+// parts of different renders, a band missing or given twice, and parts
+// traced by engines that do not all promise the CPU reference's bits.
+SMOOTHRT_API StitchedImage stitch(const std::vector<std::string>& parts,
+                                  const std::string& output);
+
+// --- benchmarks ------------------------------------------------------------------
+
+// `smoothrt bench`'s options.
+struct BenchSettings {
+  // The scene flags and the engine. backend: cpu | vulkan | auto, or all:
+  // every backend this build has. threads 0: every core (the JSON records
+  // the count). aov, camera, overlay, tile and the callbacks are not read.
+  RenderSettings render{.backend = "cpu"};
+  unsigned repeat = 3;  // traces per figure, the fastest counting (1-100)
+  // --json: where the figures go as JSON ("": nowhere; bench() returns them too).
+  std::string json_output{};
+  // Told each line of the table as it is measured, the header first.
+  std::function<void(const std::string&)> print{};
+};
+
+// `smoothrt bench`: loading, smoothing, tessellation, the BVH and tracing of
+// each input timed on each backend (a depth render of camera rays, and the
+// full render), with the triangle tessellations beside a patch render and,
+// in a build with Embree, Embree on the same triangles and rays. Returns the
+// --json document: one run's SPEC section 7 keys at the top, every run in `runs`.
+SMOOTHRT_API std::string bench(const std::vector<std::string>& inputs,
+                               const BenchSettings& settings = {});
 
 // --- devices and conformance ---------------------------------------------------
 

@@ -1,4 +1,4 @@
-#include "cli/embree_compare.h"
+#include "bench/embree_compare.h"
 
 #include <embree3/rtcore.h>
 
@@ -13,7 +13,7 @@
 #include "cpu_ref/kernel_prelude.h"
 #include "util/errors.h"
 
-namespace smoothrt::cli {
+namespace smoothrt::benchmarks {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -126,27 +126,26 @@ EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, 
 }
 
 void report_embree_figures(const EmbreeFigures& e, double our_bvh_ms, double our_render_rate,
-                           nlohmann::json& j) {
-  std::printf("%-22s %-7s build %.1f ms (ours %.1f ms: %.2fx), primary %.2f Mrays/s "
+                           nlohmann::json& j, const LineSink& print) {
+  print_line(print, "%-22s %-7s build %.1f ms (ours %.1f ms: %.2fx), primary %.2f Mrays/s "
               "(our kernel on the same rays %.2f: %.2fx of Embree; our render %.2f: %.2fx), "
-              "same hit on %.3f%% of rays\n",
+              "same hit on %.3f%% of rays",
               "", "embree", e.build_ms, our_bvh_ms, our_bvh_ms / e.build_ms, e.mrays_per_s,
               e.our_kernel_mrays_per_s, e.our_kernel_mrays_per_s / e.mrays_per_s,
               our_render_rate, our_render_rate / e.mrays_per_s, 100.0 * e.hit_agreement);
   // The SAH build alone against Embree's own builder (rtcBuildBVH, binary,
   // leaves <= 4) on the same boxes and threads.
-  std::printf("%-22s %-7s rtcBuildBVH MEDIUM SAH %.2f in %.1f ms, ours %.2f in %.1f ms "
+  print_line(print, "%-22s %-7s rtcBuildBVH MEDIUM SAH %.2f in %.1f ms, ours %.2f in %.1f ms "
               "(%u threads; %.1f ms on 1): SAH %.3fx, build %.2fx of Embree; "
-              "HIGH (spatial splits, %.2f refs/tri) SAH %.2f in %.1f ms\n",
+              "HIGH (spatial splits, %.2f refs/tri) SAH %.2f in %.1f ms",
               "", "embree", e.embree_builder_sah, e.embree_builder_ms, e.our_sah,
               e.our_build_ms, e.builder_threads, e.our_build_ms_1thread,
               e.our_sah / e.embree_builder_sah, e.our_build_ms / e.embree_builder_ms,
               e.embree_builder_high_refs_per_prim, e.embree_builder_high_sah,
               e.embree_builder_high_ms);
-  std::printf("%-22s %-7s 4-wide: rtcBuildBVH MEDIUM branching 4 SAH %.2f, ours (collapsed) "
-              "%.2f: %.3fx\n",
+  print_line(print, "%-22s %-7s 4-wide: rtcBuildBVH MEDIUM branching 4 SAH %.2f, ours (collapsed) "
+              "%.2f: %.3fx",
               "", "embree", e.embree_bvh4_sah, e.our_wide_sah, e.our_wide_sah / e.embree_bvh4_sah);
-  std::fflush(stdout);
 
   const std::pair<const char*, double> figures[] = {
       {"embree_build_ms", e.build_ms},
@@ -177,4 +176,4 @@ void report_embree_figures(const EmbreeFigures& e, double our_bvh_ms, double our
   j["embree_builder_nodes"] = e.embree_builder_nodes;
 }
 
-}  // namespace smoothrt::cli
+}  // namespace smoothrt::benchmarks

@@ -28,10 +28,10 @@
 #include "bvh/bvh_builder.h"
 #include "bvh/bvh_collapse.h"
 #include "bvh/bvh_sah.h"
-#include "cli/embree_compare.h"
+#include "bench/embree_compare.h"
 #include "util/errors.h"
 
-namespace smoothrt::cli {
+namespace smoothrt::benchmarks {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -362,4 +362,4 @@ void add_embree_builder_figures(const PackedScene& scene, unsigned threads, unsi
   rtcReleaseDevice(device);
 }
 
-}  // namespace smoothrt::cli
+}  // namespace smoothrt::benchmarks

@@ -8,11 +8,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/bench_text.h"
 #include "render/trace_backend.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_desc.h"
 
-namespace smoothrt::cli {
+namespace smoothrt::benchmarks {
 
 // Primary-ray (AOV) images of one scene compared pixel by pixel.
 struct DepthAgreement {
@@ -23,11 +24,11 @@ DepthAgreement compare_depth(std::span<const gpu::PixelOut> a, std::span<const g
 
 // Builds and traces `desc` as triangles at each level (the rest of
 // `overrides` as given) with `trace_primary`, compares with the patches'
-// primary trace, prints a line per level and returns them as JSON.
+// primary trace, prints a line per level to `print` and returns them as JSON.
 // The triangle scenes are traced with the patches' camera (`patch_frame`).
 nlohmann::json compare_with_tessellation(
     const SceneDesc& desc, SceneOverrides overrides, const gpu::FrameParams& patch_frame,
     const TraceResult& patch_primary, std::size_t patch_device_bytes,
-    const std::function<TraceResult(const PackedScene&)>& trace_primary);
+    const std::function<TraceResult(const PackedScene&)>& trace_primary, const LineSink& print);
 
-}  // namespace smoothrt::cli
+}  // namespace smoothrt::benchmarks

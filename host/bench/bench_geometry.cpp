@@ -1,11 +1,11 @@
-#include "cli/bench_geometry.h"
+#include "bench/bench_geometry.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
-namespace smoothrt::cli {
+namespace smoothrt::benchmarks {
 
 DepthAgreement compare_depth(std::span<const gpu::PixelOut> a, std::span<const gpu::PixelOut> b) {
   DepthAgreement out;
@@ -43,7 +43,7 @@ void copy_camera(const gpu::FrameParams& from, gpu::FrameParams& to) {
 nlohmann::json compare_with_tessellation(
     const SceneDesc& desc, SceneOverrides overrides, const gpu::FrameParams& patch_frame,
     const TraceResult& patch_primary, std::size_t patch_device_bytes,
-    const std::function<TraceResult(const PackedScene&)>& trace_primary) {
+    const std::function<TraceResult(const PackedScene&)>& trace_primary, const LineSink& print) {
   nlohmann::json out = nlohmann::json::array();
   const double patch_mrays =
       patch_primary.trace_ms > 0 ? double(patch_primary.primary_rays) / patch_primary.trace_ms / 1e3
@@ -63,8 +63,8 @@ nlohmann::json compare_with_tessellation(
     const std::size_t tri_bytes = scene_device_bytes(scene);
     const DepthAgreement d = compare_depth(patch_primary.pixels, tri.pixels);
     const double agree = d.pixels > 0 ? double(d.hit_agree) / double(d.pixels) : 1.0;
-    std::printf("  vs triangles at level %-3u %10zu tris  patches/tris: speed %.2fx  bytes 1/%.1f"
-                "  hit agreement %.4f%%  depth rel p99 %.2e max %.2e\n",
+    print_line(print, "  vs triangles at level %-3u %10zu tris  patches/tris: speed %.2fx  bytes 1/%.1f"
+                "  hit agreement %.4f%%  depth rel p99 %.2e max %.2e",
                 level, stats.triangles, tri_mrays > 0 ? patch_mrays / tri_mrays : 0.0,
                 patch_device_bytes > 0 ? double(tri_bytes) / double(patch_device_bytes) : 0.0,
                 100.0 * agree, d.depth_rel_p99, d.depth_rel_max);
@@ -83,4 +83,4 @@ nlohmann::json compare_with_tessellation(
   return out;
 }
 
-}  // namespace smoothrt::cli
+}  // namespace smoothrt::benchmarks

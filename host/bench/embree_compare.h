@@ -7,9 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/bench_text.h"
 #include "render/packed_scene.h"
 
-namespace smoothrt::cli {
+namespace smoothrt::benchmarks {
 
 struct EmbreeFigures {
   double build_ms = 0.0;          // rtcCommitScene over the same triangles
@@ -51,10 +52,10 @@ EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, 
 void add_embree_builder_figures(const PackedScene& scene, unsigned threads, unsigned repeat,
                                 EmbreeFigures& figures);
 
-// Prints the two `embree` lines of `smoothrt bench` under the CPU line and
+// Prints the `embree` lines of `smoothrt bench` (under the CPU line) to `print` and
 // adds the figures and ratios to that run's JSON; `our_bvh_ms` is the whole
 // BVH stage, `our_render_rate` the primary render's Mrays/s.
 void report_embree_figures(const EmbreeFigures& e, double our_bvh_ms, double our_render_rate,
-                           nlohmann::json& j);
+                           nlohmann::json& j, const LineSink& print);
 
-}  // namespace smoothrt::cli
+}  // namespace smoothrt::benchmarks
