@@ -321,6 +321,9 @@ endif()
 add_test(NAME install.consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/consumer_test.sh ${CMAKE_BINARY_DIR}
           ${CMAKE_CURRENT_SOURCE_DIR} ${Python3_EXECUTABLE} "${SMOOTHRT_CONSUMER_FLAGS}")
+add_test(NAME install.cli_public_api
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/check_cli_public_api.py
+          ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 add_test(NAME install.readme_examples
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/check_readme_examples.py
           ${CMAKE_CURRENT_SOURCE_DIR})
@@ -341,7 +344,7 @@ else()
   endforeach()
 endif()
 set_tests_properties(install.consumer install.deb python.pytest install.readme_examples
-  PROPERTIES LABELS install TIMEOUT 600)
+  install.cli_public_api PROPERTIES LABELS install TIMEOUT 600)
 set_tests_properties(install.consumer PROPERTIES ENVIRONMENT "${SMOOTHRT_LSAN_ENV}")
 
 # --- micro-benchmarks (not part of ctest) -----------------------------------

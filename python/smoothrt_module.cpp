@@ -217,12 +217,15 @@ PYBIND11_MODULE(smoothrt, m) {
            std::optional<std::uint32_t> level, std::optional<std::string> smoothing,
            std::optional<std::string> geometry, std::optional<std::string> bvh,
            const std::string& gpu_math, std::optional<std::uint32_t> device, unsigned threads,
-           bool aovs, bool quiet, const std::string& base_dir) {
+           bool aovs, bool quiet, const std::string& base_dir, std::optional<std::string> up,
+           std::optional<std::string> view, std::optional<float> vfov,
+           const std::string& overlay) {
           const smoothrt::Scene s = scene_from(scene, base_dir);
           const smoothrt::RenderSettings settings{
               .backend = backend, .device = device, .gpu_math = gpu_math, .width = width,
               .height = height, .spp = spp, .level = level, .smoothing = smoothing,
               .geometry = geometry, .bvh = bvh, .aov = aovs ? "all" : "color",
+              .camera = {.up = up, .view = view, .vfov = vfov}, .overlay = overlay,
               .threads = threads, .quiet = quiet};
           smoothrt::Image image;
           {
@@ -237,10 +240,31 @@ PYBIND11_MODULE(smoothrt, m) {
         py::arg("geometry") = py::none(), py::arg("bvh") = py::none(),
         py::arg("gpu_math") = "exact", py::arg("device") = py::none(), py::arg("threads") = 0,
         py::arg("aovs") = false, py::arg("quiet") = true, py::arg("base_dir") = ".",
+        py::arg("up") = py::none(), py::arg("view") = py::none(), py::arg("vfov") = py::none(),
+        py::arg("overlay") = "none",
         "Ray traces a scene (smoothrt render): a path (.json scene or a mesh), a scene dict (mesh "
         "paths relative to base_dir), a (vertices, faces) tuple (the default scene around it) or "
-        "None (the demo). Returns (image (h, w, 3) float32 linear RGB, stats dict), and with "
-        "aovs=True a third item: {'depth', 'normal', 'primid', 'objid'} arrays.");
+        "None (the demo). up, view ('AZ,EL' degrees) and vfov place the camera as render's flags "
+        "do; overlay 'edges' or 'control' draws the input edges or control nets (colour only). "
+        "Returns (image (h, w, 3) float32 linear RGB, stats dict), and with aovs=True a third "
+        "item: {'depth', 'normal', 'primid', 'objid'} arrays.");
+
+  m.def("info",
+        [=](const std::string& path, std::uint32_t level, const std::string& smoothing,
+            bool weld, bool keep_duplicates) {
+          smoothrt::SmoothSettings settings = smooth_settings(
+              level, smoothing, "uniform", std::nullopt, "interpolated", weld, keep_duplicates);
+          std::string text;
+          {
+            py::gil_scoped_release unlocked;
+            text = smoothrt::describe_mesh(path, settings, /*json=*/true);
+          }
+          return py::module_::import("json").attr("loads")(text);
+        },
+        py::arg("path"), py::arg("level") = 8, py::arg("smoothing") = "auto",
+        py::arg("weld") = true, py::arg("keep_duplicates") = false,
+        "smoothrt info --json as a dict: the mesh's vertices, faces by kind, edges, sharpness "
+        "tags, bounds, and the triangles and memory of each tessellation level.");
 
   m.def("conform",
         [](const py::object& scene, std::optional<std::uint32_t> width,

@@ -184,3 +184,26 @@ def test_conform_on_the_vulkan_device():
     assert gpu_stats["backend"] == "vulkan" and cpu_stats["backend"] == "cpu"
     assert np.array_equal(gpu_rgb, cpu_rgb)
     assert np.array_equal(gpu_aovs["primid"], cpu_aovs["primid"])
+
+
+def test_camera_flags_and_overlay_are_the_cli_render(tmp_path):
+    mesh = os.path.join(MESHES, "bunny_hybrid.obj")
+    rgb, _ = smoothrt.render(mesh, backend="cpu", width=40, height=30, level=2,
+                             view="60,10", overlay="edges")
+    out = tmp_path / "cli.pfm"
+    subprocess.run([BINARY, "render", mesh, "--backend", "cpu", "--width", "40", "--height",
+                    "30", "--level", "2", "--view", "60,10", "--overlay", "edges", "--quiet",
+                    "-o", str(out)], check=True)
+    assert np.array_equal(rgb, read_pfm(out))
+    plain, _ = smoothrt.render(mesh, backend="cpu", width=40, height=30, level=2)
+    assert not np.array_equal(plain, rgb)
+    with pytest.raises(smoothrt.InputError, match="--view 'up'"):
+        smoothrt.render(mesh, backend="cpu", width=8, height=6, view="up")
+
+
+def test_info_counts_the_cube():
+    info = smoothrt.info(os.path.join(MESHES, "catmark_cube.obj"), level=2)
+    assert info["vertices"] == 8
+    assert info["faces"]["quads"] == 6
+    assert info["edges"]["total"] == 12
+    assert info["render"]["triangles"] == 48
