@@ -75,7 +75,7 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
 
 // A light as the kernel reads it (what build_scene packs), and the key light
 // of a scene without lights: directional, from the upper left, in front. A
-// turntable swaps the packed lights between frames (cli/cmd_render.cpp).
+// turntable swaps the packed lights between frames (api/frame_views.cpp).
 gpu::Light pack_light(const LightDesc& light);
 LightDesc default_key_light();
 
