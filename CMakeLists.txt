@@ -174,7 +174,7 @@ include(cmake/library.cmake)
 # --- command-line program ---------------------------------------------------
 # The program is a user of the library: it links libsmoothrt.a, the archive
 # that is installed, and its sources include only the public headers, their
-# own (host/cli) and the generic helpers of host/util (tests/cli_public_api.sh
+# own (host/cli) and the generic helpers of host/util (install.cli_public_api
 # holds them to that). Static, so that the program needs no library path and
 # the one registry of files being written (util/atomic_file.h) is the
 # library's own.

@@ -38,6 +38,7 @@ TEST(ApiRenderer, TurntableFramesTurnAndTheirStatsAddUp) {
   // Frame 0 of a turntable is the plain render's view; the next one has turned.
   EXPECT_EQ(first.color, render(scene, small()).color);
   EXPECT_NE(second.color, first.color);
+  EXPECT_EQ(second.frame, 1u);
   EXPECT_EQ(error_of([&] { (void)renderer.render(4); }), "frame 4: the render has frames 0 to 3");
 
   const nlohmann::json stats = nlohmann::json::parse(renderer.stats_json());
@@ -85,7 +86,7 @@ TEST(ApiRenderer, SavedPartsStitchIntoTheWholeImagesBytes) {
     settings.tile = tile;
     Renderer renderer(scene, settings);
     parts.push_back(dir.file(std::string("part") + tile[0] + ".png"));
-    renderer.save_part(renderer.render(), parts.back(), "color", 0, "hash-of-this-render");
+    renderer.save_part(renderer.render(), parts.back(), "hash-of-this-render");
   }
   const StitchedImage joined = stitch(parts, dir.file("joined.png"));
   EXPECT_EQ(joined.width, 40u);
@@ -97,11 +98,16 @@ TEST(ApiRenderer, SavedPartsStitchIntoTheWholeImagesBytes) {
   RenderSettings settings = small("color");
   settings.tile = "0/2";
   Renderer other(scene, settings);
-  other.save_part(other.render(), dir.file("other0.png"), "color", 0, "another render");
+  other.save_part(other.render(), dir.file("other0.png"), "another render");
   const std::string message =
       error_of([&] { (void)stitch({dir.file("other0.png"), parts[0]}, dir.file("mixed.png")); });
   EXPECT_NE(message.find("render hash"), std::string::npos) << message;
   EXPECT_FALSE(std::filesystem::exists(dir.file("mixed.png")));
+  // Only this render's own bands are its parts.
+  const Image whole = render(scene, small("color"));
+  EXPECT_NE(error_of([&] { other.save_part(whole, dir.file("w.png"), "h"); }).find("not a frame or band"),
+            std::string::npos);
+  EXPECT_EQ(error_of([] { (void)stitch({}, "x.png"); }), "stitch: no parts given");
 }
 
 TEST(ApiRenderer, OverlaysDrawOnTheColourOnly) {
@@ -118,6 +124,22 @@ TEST(ApiRenderer, OverlaysDrawOnTheColourOnly) {
   depth.overlay = "edges";
   EXPECT_EQ(error_of([&] { (void)render(scene, depth); }),
             "--overlay draws over the colour image; it cannot go with --aov depth");
+}
+
+TEST(ApiRenderer, SettingsAreCheckedWithoutAScene) {
+  RenderSettings bad_view{.camera = {.view = "30"}};
+  EXPECT_NE(error_of([&] { check_render_settings(bad_view); }).find("--view '30'"),
+            std::string::npos);
+  RenderSettings bad_tile{.tile = "2"};
+  EXPECT_NE(error_of([&] { check_render_settings(bad_tile); }).find("--tile"), std::string::npos);
+  RenderSettings overlay_on_depth{.aov = "depth", .overlay = "control"};
+  EXPECT_EQ(error_of([&] { check_render_settings(overlay_on_depth); }),
+            "--overlay draws over the colour image; it cannot go with --aov depth");
+  RenderSettings no_frames;
+  no_frames.camera.frames = 0;
+  EXPECT_EQ(error_of([&] { check_render_settings(no_frames); }),
+            "--frames 0 is outside 1 to 100000");
+  EXPECT_EQ(error_of([] { check_render_settings({}); }), "no error");
 }
 
 TEST(ApiRenderer, ImagePathsAreCheckedBeforeTheWork) {

@@ -83,13 +83,13 @@ ConformanceResult Conformance::compare(const Scene& scene, const ConformanceAovs
   out.max_depth_rel_diff = r.max_depth_rel_diff;
   out.max_normal_diff = r.max_normal_diff;
   out.ray_count_difference = std::int64_t(r.rays_a) - std::int64_t(r.rays_b);
-  out.vulkan = api::image_from_trace(on_gpu, Aov::All);
+  out.vulkan = api::image_from_trace(on_gpu, Aov::All, packed.frame.height);
   out.vulkan.backend = state_->gpu->name();
   out.vulkan.device = state_->device;
   // Each render's stats as `render --stats` gives them, the scene build counted in both.
   out.vulkan.stats_json = make_stats_json(out.vulkan.backend, out.vulkan.device, packed, stats,
                                           on_gpu, build_ms + gpu_ms).dump(2) + "\n";
-  out.cpu = api::image_from_trace(on_cpu, Aov::All);
+  out.cpu = api::image_from_trace(on_cpu, Aov::All, packed.frame.height);
   out.cpu.backend = "cpu";
   out.cpu.device = CpuBackend().device_name();
   out.cpu.stats_json = make_stats_json(out.cpu.backend, out.cpu.device, packed, stats, on_cpu,

@@ -1,5 +1,8 @@
 // The public API's split renders: a part written with its placement record,
 // and `smoothrt stitch`'s joining of the parts (SPEC section 8).
+#include <dlfcn.h>
+#include <link.h>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -122,15 +125,34 @@ std::string join(ImageFormat format, std::uint32_t width, const std::vector<cons
 
 }  // namespace
 
-std::string api::binary_digest() {
-  std::ifstream in("/proc/self/exe", std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (!in) throw RuntimeError("/proc/self/exe: cannot read it");
-  return Digest().add(bytes.str()).hex();
+// The file this code was loaded from: libsmoothrt.so where the library is
+// shared (the Python module, a program linking it), else the program that
+// holds it (the link map of the main program has no name).
+std::string library_file() {
+  Dl_info info{};
+  link_map* map = nullptr;
+  if (dladdr1(reinterpret_cast<void*>(&library_file), &info, reinterpret_cast<void**>(&map),
+              RTLD_DL_LINKMAP) != 0 &&
+      map != nullptr && map->l_name != nullptr && map->l_name[0] != '\0')
+    return map->l_name;
+  return "/proc/self/exe";
+}
+
+const std::string& api::binary_digest() {
+  // Once a process: a tiled turntable saves a part a frame.
+  static const std::string digest = [] {
+    const std::string path = library_file();
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    if (!in) throw RuntimeError(path + ": cannot read it");
+    return Digest().add(bytes.str()).hex();
+  }();
+  return digest;
 }
 
 StitchedImage stitch(const std::vector<std::string>& parts_given, const std::string& output) {
+  if (parts_given.empty()) throw InputError("stitch: no parts given");
   check_output_path(output);
   std::vector<NamedPath> inputs;
   for (const std::string& path : parts_given) {

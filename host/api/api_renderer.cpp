@@ -44,6 +44,7 @@ std::vector<glm::vec3> overlay_colors(const TraceResult& band, const gpu::FrameP
   return {first, first + std::ptrdiff_t(band.pixels.size())};
 }
 
+// The overlay asked for: only over the colour image.
 OverlayKind overlay_kind(const std::string& name, Aov aov, const std::string& aov_name) {
   const std::optional<OverlayKind> kind = parse_overlay(name);
   if (!kind) throw InputError("overlay: '" + name + "' is not one of none | edges | control");
@@ -62,6 +63,14 @@ std::vector<std::string> caveats_of([[maybe_unused]] const TraceBackend& backend
 }
 
 }  // namespace
+
+void check_render_settings(const RenderSettings& settings) {
+  api::check_backend(settings);
+  (void)overlay_kind(settings.overlay, api::render_aov(settings.aov), settings.aov);
+  if (settings.tile) (void)parse_tile(*settings.tile);
+  (void)api::orbit_view(settings.camera);
+  (void)api::scene_overrides(settings);
+}
 
 struct Renderer::State {
   std::chrono::steady_clock::time_point start;
@@ -82,7 +91,7 @@ struct Renderer::State {
   State(const Scene& s, const RenderSettings& r)
       : start(std::chrono::steady_clock::now()),
         settings(r),
-        aov((api::check_backend(r), api::render_aov(r.aov))),
+        aov((check_render_settings(r), api::render_aov(r.aov))),
         overlay(overlay_kind(r.overlay, aov, r.aov)),
         tile(r.tile ? std::optional(parse_tile(*r.tile)) : std::nullopt),
         views(r.camera, s.desc().scene) {}
@@ -138,34 +147,40 @@ Image Renderer::render(std::uint32_t frame) {
   s.totals.trace_ms += trace.trace_ms;
   s.last_frame = frame;
 
-  Image image = api::image_from_trace(trace, s.aov);
-  image.first_row = s.band ? s.band->y0 : 0;
-  image.frame_height = s.scene.frame.height;
+  Image image = api::image_from_trace(trace, s.aov, s.scene.frame.height);
+  image.frame = frame;
   image.backend = s.backend_name;
   image.device = s.device_name;
   return image;
 }
 
-void Renderer::save_part(const Image& image, const std::string& path, const std::string& aov,
-                         std::uint32_t frame, const std::string& render_hash) const {
+void Renderer::save_part(const Image& image, const std::string& path,
+                         const std::string& render_hash) const {
   const State& s = *state_;
-  const Aov kind = api::render_aov(aov);
+  const RowBand rows = s.band.value_or(RowBand{0, s.scene.frame.height});
+  if (image.width != s.scene.frame.width || image.first_row != rows.y0 ||
+      image.height != rows.rows() || image.frame >= s.views.count())
+    throw InputError(path, 0,
+                     "save_part: the image is not a frame or band of this render (rows " +
+                         std::to_string(image.first_row) + " to " +
+                         std::to_string(image.first_row + image.height) + ", " +
+                         std::to_string(image.width) + " wide)");
   PartRecord r;
   r.version = SMOOTHRT_VERSION;
   r.binary = api::binary_digest();
   r.render_hash = render_hash;
   r.tile = s.tile.value_or(TileIndex{});
-  r.rows = {image.first_row, image.first_row + image.height};
-  r.width = image.width;
-  r.height = image.frame_height;
-  if (s.views.turntable()) r.frame = frame;
-  r.aov = to_string(kind);
-  r.format = to_string(output_format(path, kind));
+  r.rows = rows;
+  r.width = s.scene.frame.width;
+  r.height = s.scene.frame.height;
+  if (s.views.turntable()) r.frame = image.frame;
+  r.aov = to_string(s.aov);
+  r.format = to_string(output_format(path, s.aov));
   r.backend = s.backend_name;
   r.device = s.device_name;
   r.gpu_math = s.backend_name == "vulkan" ? s.settings.gpu_math : "";  // the CPU has one
   r.caveats = s.caveats;
-  save_image(image, path, aov);
+  save_image(image, path, s.settings.aov);
   write_file_atomically(part_record_path(path), encode_part_record(r));
 }
 

@@ -30,31 +30,36 @@ void parse_view(const std::string& text, OrbitView& out) {
 
 }  // namespace
 
-FrameViews::FrameViews(const CameraSettings& o, const SceneDesc& desc) {
+OrbitView orbit_view(const CameraSettings& o) {
+  if (o.vfov && !(*o.vfov > 0.0f && *o.vfov < 180.0f))
+    throw InputError("--vfov " + std::to_string(*o.vfov) +
+                     ": the field of view must be between 0 and 180 degrees");
+  if (o.frames && (*o.frames < 1 || *o.frames > kMaxFrames))
+    throw InputError("--frames " + std::to_string(*o.frames) + " is outside 1 to " +
+                     std::to_string(kMaxFrames));
+  OrbitView orbit;
+  if (o.up) {
+    const std::optional<UpAxis> up = parse_up_axis(*o.up);
+    if (!up) throw InputError("--up '" + *o.up + "': expected x | y | z | -x | -y | -z");
+    orbit.up = *up;
+  }
+  if (o.view) parse_view(*o.view, orbit);
+  if (o.vfov) orbit.vfov_degrees = *o.vfov;
+  return orbit;
+}
+
+FrameViews::FrameViews(const CameraSettings& o, const SceneDesc& desc) : orbit_(orbit_view(o)) {
   scene_camera_ = desc.camera;
   default_lights_ = desc.lights.empty();
   touched_ = o.up || o.view || o.vfov || o.frames;
   turntable_ = o.frames.has_value();
   frames_ = o.frames.value_or(1);
-  if (o.vfov && !(*o.vfov > 0.0f && *o.vfov < 180.0f))
-    throw InputError("--vfov " + std::to_string(*o.vfov) +
-                     ": the field of view must be between 0 and 180 degrees");
   vfov_ = o.vfov;
-  if (o.frames && (*o.frames < 1 || *o.frames > kMaxFrames))
-    throw InputError("--frames " + std::to_string(*o.frames) + " is outside 1 to " +
-                     std::to_string(kMaxFrames));
   if (scene_camera_ && (o.up || o.view))
     throw InputError(desc.source, 0,
                      std::string(o.up ? "--up" : "--view") +
                          " places the camera of a bare mesh (or a scene without \"camera\"); "
                          "this scene has its own camera");
-  if (o.up) {
-    const std::optional<UpAxis> up = parse_up_axis(*o.up);
-    if (!up) throw InputError("--up '" + *o.up + "': expected x | y | z | -x | -y | -z");
-    orbit_.up = *up;
-  }
-  if (o.view) parse_view(*o.view, orbit_);
-  if (o.vfov) orbit_.vfov_degrees = *o.vfov;
 }
 
 void FrameViews::apply(std::uint32_t frame, PackedScene& scene, const SceneStats& stats) const {

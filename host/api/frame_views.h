@@ -13,7 +13,11 @@
 
 namespace smoothrt::api {
 
-inline constexpr std::uint32_t kMaxFrames = 100000;  // --frames
+
+// The orbit of a bare mesh's camera that `settings` ask for. Throws
+// InputError for a malformed --up, --view or --vfov and --frames out of
+// range: everything about them that needs no scene.
+OrbitView orbit_view(const CameraSettings& settings);
 
 // The camera (and, for a scene without lights, the key light) of every
 // frame of a render. A scene without a "camera" (a bare mesh) is framed by

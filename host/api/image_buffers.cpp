@@ -15,12 +15,12 @@ std::uint32_t id_from(std::int32_t id) { return id < 0 ? gpu::kNoPrim : std::uin
 
 }  // namespace
 
-Image image_from_trace(const TraceResult& trace, Aov aov) {
+Image image_from_trace(const TraceResult& trace, Aov aov, std::uint32_t frame_height) {
   Image out;
   out.width = trace.width;
   out.height = trace.height;
   out.first_row = trace.y0;
-  out.frame_height = trace.height;
+  out.frame_height = frame_height;
   const bool all = aov == Aov::All;
   if (all || aov == Aov::Color) out.color = aov_values(trace, Aov::Color);
   if (all || aov == Aov::Depth) out.depth = aov_values(trace, Aov::Depth);

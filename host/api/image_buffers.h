@@ -8,8 +8,9 @@
 
 namespace smoothrt::api {
 
-// Fills the arrays `aov` holds (every one for Aov::All).
-Image image_from_trace(const TraceResult& trace, Aov aov);
+// Fills the arrays `aov` holds (every one for Aov::All); the trace holds
+// its rows of a frame `frame_height` rows tall.
+Image image_from_trace(const TraceResult& trace, Aov aov, std::uint32_t frame_height);
 // The pixels again, from whichever arrays `image` has (the rest left zero).
 TraceResult trace_from_image(const Image& image);
 

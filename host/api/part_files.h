@@ -5,8 +5,9 @@
 
 namespace smoothrt::api {
 
-// The digest of the running executable's bytes, for a part's record: the
-// same binary, not just the same version number, gives the same bits.
-std::string binary_digest();
+// The digest of the bytes of the binary that holds smoothrt's code (the
+// program, or libsmoothrt.so), for a part's record: the same binary, not
+// just the same version number, gives the same bits.
+const std::string& binary_digest();
 
 }  // namespace smoothrt::api

@@ -11,7 +11,7 @@ void add_camera_options(CLI::App& cmd, CameraSettings& o) {
   cmd.add_option("--frames", o.frames,
                  "render a turntable of N frames around the up axis; -o holds a %d "
                  "(frame%04d.png)")
-      ->check(CLI::Range(1u, 100000u));
+      ->check(CLI::Range(1u, kMaxFrames));
 }
 
 }  // namespace smoothrt::cli

@@ -82,6 +82,17 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--quiet", args->quiet, "print nothing but errors");
   cmd->callback([args, cmd] {
     const std::string& aov = args->aov;
+    RenderSettings settings = args->scene.settings();
+    settings.backend = args->backend;
+    settings.device = args->device;
+    settings.gpu_math = args->gpu_math.value;
+    settings.aov = aov;
+    settings.camera = args->camera;
+    settings.overlay = args->overlay;
+    settings.tile = args->tile;
+    settings.threads = args->threads;
+    settings.quiet = args->quiet;
+    check_render_settings(settings);  // before any file is read
     const std::string output = !args->output.empty() ? args->output
                                : aov == "color"      ? "out.png"
                                : aov == "all"        ? "out.exr"
@@ -111,16 +122,6 @@ void add_render_command(CLI::App& app) {
     check_image_path(outputs.front(), aov);
     bar.clear();  // the backend's notice, if any, on a line of its own
 
-    RenderSettings settings = args->scene.settings();
-    settings.backend = args->backend;
-    settings.device = args->device;
-    settings.gpu_math = args->gpu_math.value;
-    settings.aov = aov;
-    settings.camera = args->camera;
-    settings.overlay = args->overlay;
-    settings.tile = args->tile;
-    settings.threads = args->threads;
-    settings.quiet = args->quiet;
     // One progress bar across the frames.
     std::size_t frames_done = 0;
     if (bar.enabled()) {
@@ -136,16 +137,20 @@ void add_render_command(CLI::App& app) {
       for (const std::string& w : renderer.warnings()) std::cerr << "smoothrt: warning: " << w << "\n";
     const std::string hash = args->tile ? render_hash(*cmd, input_files) : std::string();
 
-    // Each frame traced and written in turn; the figures of all frames are
-    // summed for --stats and the summary.
-    Image image;
+    // Each frame traced and written in turn (one frame's image held at a
+    // time); the figures of all frames are summed for --stats and the summary.
+    std::uint32_t first_row = 0, rows = 0, width = 0, height = 0;
     for (; frames_done < frames.size(); ++frames_done) {
       const std::size_t i = frames_done;
-      image = renderer.render(frames[i]);
+      const Image image = renderer.render(frames[i]);
       if (args->tile)
-        renderer.save_part(image, outputs[i], aov, frames[i], hash);
+        renderer.save_part(image, outputs[i], hash);
       else
         save_image(image, outputs[i], aov);
+      first_row = image.first_row;
+      rows = image.height;
+      width = image.width;
+      height = image.frame_height;
     }
     bar.clear();
 
@@ -155,11 +160,11 @@ void add_render_command(CLI::App& app) {
     if (!args->quiet)
       std::cerr << "smoothrt: " << (outputs.size() == 1 ? outputs.front() : output) << ": "
                 << (outputs.size() > 1 ? std::to_string(outputs.size()) + " frames of " : "")
-                << (args->tile ? "rows " + std::to_string(image.first_row) + "-" +
-                                     std::to_string(image.first_row + image.height - 1) +
-                                     " (tile " + *args->tile + ") of "
+                << (args->tile ? "rows " + std::to_string(first_row) + "-" +
+                                     std::to_string(first_row + rows - 1) + " (tile " +
+                                     *args->tile + ") of "
                                : "")
-                << image.width << "x" << image.frame_height << " " << aov << ", "
+                << width << "x" << height << " " << aov << ", "
                 << j["triangles"].get<std::size_t>() << " triangles, "
                 << j["rays"].get<std::uint64_t>() << " rays in " << j["trace_ms"].get<double>()
                 << " ms (" << j["mrays_per_s"].get<double>() << " Mrays/s) on "

@@ -203,20 +203,30 @@ struct Image {
   std::uint32_t width = 0, height = 0;
   std::uint32_t first_row = 0;     // of the frame: 0 but for a band
   std::uint32_t frame_height = 0;  // the whole frame's rows: height but for a band
+  std::uint32_t frame = 0;         // which frame of a turntable (Renderer::render(frame))
   std::vector<float> color;   // linear RGB, 3 per pixel
   std::vector<float> depth;   // distance along the unit primary ray, +inf on a miss
   std::vector<float> normal;  // shading normal at the first hit, 3 per pixel (0 on a miss)
   std::vector<std::int32_t> primid, objid;  // -1 on a miss
   std::string backend, device;  // what traced it: "cpu" or "vulkan", and the device's name
-  std::string stats_json;       // what `render --stats` writes
+  std::string stats_json;       // what `render --stats` writes (render(); Renderer: stats_json())
 };
+
+// Throws the InputError a Renderer would for settings wrong in themselves
+// (a value outside its choices, a malformed tile or view, a size out of
+// range), so that a caller can refuse them before loading a scene. What
+// needs the scene (--up on a scene with its own camera, more bands than
+// rows) waits for the Renderer.
+SMOOTHRT_API void check_render_settings(const RenderSettings& settings);
 
 // Opens the backend and builds the scene once (reading, smoothing and
 // tessellating its meshes, and the BVH), then renders frames of it: the
 // frames of a turntable (CameraSettings::frames), or the same frame again.
+// It keeps a copy of the settings, callbacks included: what they capture by
+// reference must outlive it.
 class SMOOTHRT_API Renderer {
  public:
-  Renderer(const Scene& scene, const RenderSettings& settings = {});
+  explicit Renderer(const Scene& scene, const RenderSettings& settings = {});
   // Movable; a moved-from Renderer may only be assigned to or destroyed.
   Renderer(Renderer&&) noexcept;
   Renderer& operator=(Renderer&&) noexcept;
@@ -234,15 +244,15 @@ class SMOOTHRT_API Renderer {
   const std::vector<std::string>& bit_identity_caveats() const;
   // One line per tolerated problem of the scene's meshes.
   const std::vector<std::string>& warnings() const;
-  // Writes `image` (a band of RenderSettings::tile, or a whole frame) as
-  // save_image does, and beside it the placement record stitch() reads:
-  // which rows of which frame it holds (`frame`, for a turntable), the engine
-  // that traced it, this program's version and binary, and `render_hash`.
-  // Parts join only when their hashes agree: make it identify the scene and
-  // every setting that shapes the pixels (`smoothrt render` hashes the
-  // scene's files and its options).
-  void save_part(const Image& image, const std::string& path, const std::string& aov,
-                 std::uint32_t frame, const std::string& render_hash) const;
+  // Writes `image`, a frame or band this Renderer rendered, as save_image
+  // does with the settings' aov, and beside it the placement record stitch()
+  // reads: which rows of which frame it holds, the engine that traced it,
+  // the version and binary of smoothrt, and `render_hash`. Parts join only
+  // when their hashes agree: make it identify the scene and every setting
+  // that shapes the pixels (`smoothrt render` hashes the scene's files and
+  // its options).
+  void save_part(const Image& image, const std::string& path,
+                 const std::string& render_hash) const;
 
   // `render --stats` of every frame rendered so far: rays and times summed,
   // the time counted from the Renderer's construction.
@@ -270,9 +280,11 @@ SMOOTHRT_API void check_image_path(const std::string& path, const std::string& a
 // The placement record written beside a part: PATH.json.
 SMOOTHRT_API std::string part_record_path(const std::string& image_path);
 
+// What stitch() wrote.
 struct StitchedImage {
-  std::uint32_t width = 0, height = 0, parts = 0;
-  std::string aov, format;
+  std::uint32_t width = 0, height = 0;  // the whole frame
+  std::uint32_t parts = 0;              // the bands joined
+  std::string aov, format;              // as render's --aov names it; png | pfm | exr
 };
 
 // `smoothrt stitch`: joins the parts of one render (in any order) into the

@@ -1,40 +1,89 @@
 #!/usr/bin/env python3
-"""The CLI is a user of the library (issue 19): its sources include only the
-public headers (smoothrt/...), their own (cli/...) and host/util's generic
-helpers, whose headers in turn include only each other and the public ones;
-and the program links libsmoothrt.a rather than the internal objects.
+"""The CLI is a user of the library (issue 19), checked three ways:
+
+- its sources include only the public headers (smoothrt/...), their own
+  (cli/...) and host/util's generic helpers, whose headers in turn include
+  only each other and the public ones;
+- every smoothrt symbol its objects use is the public API (a dynamic symbol
+  of libsmoothrt.so) or one of those util helpers (defined by a util object),
+  so that no internal function is reached by a declaration of its own;
+- the program links libsmoothrt.a rather than the internal objects.
 
 Usage: check_cli_public_api.py SOURCE_DIR BUILD_DIR
 """
+import os
 import pathlib
 import re
+import subprocess
 import sys
 
 ALLOWED_FROM_CLI = ("smoothrt/", "cli/", "util/")
 ALLOWED_FROM_UTIL = ("smoothrt/", "util/")
-INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
+# Quoted includes, and angle-bracket ones that name a folder of host/.
+INCLUDE = re.compile(r'^\s*#\s*include\s*(?:"([^"]+)"|<([^>]+)>)', re.M)
+INTERNAL_OBJECTS = re.compile(r"smoothrt_(?:core|api|vulkan|volk|thirdparty)\.dir")
 
 
-def quoted_includes(path):
-    return INCLUDE.findall(path.read_text())
+def project_includes(path, host):
+    """The includes of `path` that resolve under host/ or include/, normalised."""
+    out = []
+    for quoted, angled in INCLUDE.findall(path.read_text()):
+        name = os.path.normpath(quoted or angled)
+        first = name.split("/")[0]
+        if quoted or (host / first).is_dir() or first == "smoothrt":
+            out.append(name.replace(os.sep, "/"))
+    return out
+
+
+def symbols(args, files):
+    if not files:
+        return set()
+    result = subprocess.run(["nm", *args, *map(str, files)], capture_output=True, text=True,
+                            check=True)
+    names = set()
+    for line in result.stdout.splitlines():
+        fields = line.split()
+        if len(fields) >= 2 and not line.endswith(":"):
+            names.add(fields[-1])
+    return names
+
+
+def demangle(names):
+    if not names:
+        return []
+    out = subprocess.run(["c++filt"], input="\n".join(names), capture_output=True, text=True)
+    return out.stdout.splitlines()
+
+
+def link_line(build):
+    link = build / "CMakeFiles" / "smoothrt.dir" / "link.txt"
+    if link.exists():
+        return link.read_text()
+    ninja = build / "build.ninja"
+    if ninja.exists():
+        text = ninja.read_text()
+        match = re.search(r"^build smoothrt: .*$(?:\n  .*)*", text, re.M)
+        if match:
+            return match.group(0)
+    return None
 
 
 def main():
     source, build = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
     host = source / "host"
     problems = []
-    seen_util = set()
-    pending = []
+
+    # 1. Includes.
     cli_files = sorted((host / "cli").glob("*.[ch]*"))
     if not cli_files:
         problems.append("no sources found in host/cli")
+    pending, seen_util = [], set()
     for path in cli_files:
-        for inc in quoted_includes(path):
+        for inc in project_includes(path, host):
             if not inc.startswith(ALLOWED_FROM_CLI):
-                problems.append(f"{path.relative_to(source)} includes \"{inc}\", an internal header")
+                problems.append(f"{path.relative_to(source)} includes {inc}, an internal header")
             elif inc.startswith("util/"):
                 pending.append(inc)
-    # The util headers the CLI reaches, and everything they include.
     while pending:
         inc = pending.pop()
         if inc in seen_util:
@@ -44,22 +93,45 @@ def main():
         if not header.exists():
             problems.append(f"{inc}: no such header under host/")
             continue
-        for sub in quoted_includes(header):
+        for sub in project_includes(header, host):
             if not sub.startswith(ALLOWED_FROM_UTIL):
-                problems.append(f"host/{inc} (included by the CLI) includes \"{sub}\"")
+                problems.append(f"host/{inc} (included by the CLI) includes {sub}")
             elif sub.startswith("util/"):
                 pending.append(sub)
 
-    link = build / "CMakeFiles" / "smoothrt.dir" / "link.txt"
-    if link.exists():
-        line = link.read_text()
-        if "libsmoothrt.a" not in line:
-            problems.append(f"{link}: the program does not link libsmoothrt.a")
-        internal = sorted(set(re.findall(r"smoothrt_(?:core|api|vulkan|volk)\.dir", line)))
-        if internal:
-            problems.append(f"{link}: the program links internal objects: {', '.join(internal)}")
+    # 2. Symbols: what the CLI's objects use of smoothrt's.
+    # The objects of today's sources (a moved file's old object may linger).
+    cli_objects = [build / "CMakeFiles" / "smoothrt.dir" / "host" / "cli" / (p.name + ".o")
+                   for p in cli_files if p.suffix == ".cpp"]
+    missing = [o for o in cli_objects if not o.exists()]
+    if missing:
+        problems.append(f"not built: {', '.join(map(str, missing))}")
+        cli_objects = [o for o in cli_objects if o.exists()]
+    util_objects = sorted((build / "CMakeFiles" / "smoothrt_core.dir" / "host" / "util").glob("*.o"))
+    library = next(iter(sorted(build.glob("libsmoothrt.so.*.*"))), None)
+    if not cli_objects or not util_objects or library is None:
+        problems.append(f"objects or libsmoothrt.so not found under {build}")
     else:
-        print(f"note: {link} not found (not a Makefile build); link line not checked")
+        used = {s for s in symbols(["-u"], cli_objects) if "8smoothrt" in s}
+        own = symbols(["--defined-only"], cli_objects)
+        public = symbols(["-D", "--defined-only"], [library])
+        util = symbols(["--defined-only"], util_objects)
+        internal = sorted(s for s in used - own - public - util if "N8smoothrt3cli" not in s)
+        for name in demangle(internal):
+            problems.append(f"the CLI uses {name}, neither public API nor a util helper")
+        print(f"{len(used)} smoothrt symbols used by the CLI's objects: "
+              f"{len(used & public)} public, {len(used & util - public)} util helpers")
+
+    # 3. The link line.
+    line = link_line(build)
+    if line is None:
+        problems.append("the program's link line was not found (neither Makefiles nor Ninja)")
+    else:
+        if "libsmoothrt.a" not in line:
+            problems.append("the program does not link libsmoothrt.a")
+        internal = sorted(set(INTERNAL_OBJECTS.findall(line)))
+        if internal:
+            problems.append(f"the program links internal objects: {', '.join(internal)}")
 
     for p in problems:
         print("FAIL:", p)
