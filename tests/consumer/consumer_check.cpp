@@ -116,6 +116,33 @@ void check_render() {
   check(std::string(magic + 1, 3) == "PNG", "a PNG written");
 }
 
+// A two-band turntable through the Renderer, its parts stitched: the
+// whole of `render --tile` and `stitch` from outside.
+void check_split_turntable() {
+  const smoothrt::Scene scene = smoothrt::Scene::from_mesh(unit_cube(), "cube");
+  smoothrt::RenderSettings settings{.backend = "cpu", .width = 24, .height = 16, .level = 2,
+                                    .aov = "color"};
+  settings.camera.frames = 3;
+  std::vector<std::string> parts;
+  std::vector<float> rows;
+  for (const char* tile : {"0/2", "1/2"}) {
+    settings.tile = tile;
+    smoothrt::Renderer renderer(scene, settings);
+    check(renderer.frame_count() == 3, "three frames");
+    const smoothrt::Image band = renderer.render(2);
+    check(band.height == 8 && band.frame_height == 16 && band.frame == 2, "band of frame 2");
+    rows.insert(rows.end(), band.color.begin(), band.color.end());
+    parts.push_back(std::string("consumer_part") + tile[0] + ".png");
+    renderer.save_part(band, parts.back(), "consumer");
+  }
+  const smoothrt::StitchedImage joined = smoothrt::stitch(parts, "consumer_joined.png");
+  check(joined.width == 24 && joined.height == 16 && joined.parts == 2, "two bands joined");
+  settings.tile.reset();
+  smoothrt::Renderer whole(scene, settings);
+  check(whole.render(2).color == rows, "the bands are the frame's rows");
+  check(whole.render(0).color != rows, "frame 0 is another view");
+}
+
 }  // namespace
 
 int main() {
@@ -124,6 +151,7 @@ int main() {
     check_smooth();
     check_errors();
     check_render();
+    check_split_turntable();
   } catch (const std::exception& e) {
     std::printf("consumer: FAILED: unexpected exception: %s\n", e.what());
     return 1;
