@@ -211,22 +211,41 @@ PYBIND11_MODULE(smoothrt, m) {
         "smooth() from a mesh file, with what only a file has: OBJ smoothing groups and crease "
         "tags, line numbers in errors. face_ids index the faces of read_mesh(path).");
 
+  // render() and Renderer() take the same keywords: these, in this order.
+#define SMOOTHRT_RENDER_ARGS                                                                    \
+  py::arg("scene") = py::none(), py::arg("backend") = "auto", py::arg("width") = py::none(),    \
+      py::arg("height") = py::none(), py::arg("spp") = py::none(),                              \
+      py::arg("level") = py::none(), py::arg("smoothing") = py::none(),                         \
+      py::arg("geometry") = py::none(), py::arg("bvh") = py::none(),                            \
+      py::arg("gpu_math") = "exact", py::arg("device") = py::none(), py::arg("threads") = 0,    \
+      py::arg("aovs") = false, py::arg("quiet") = true, py::arg("base_dir") = ".",              \
+      py::arg("up") = py::none(), py::arg("view") = py::none(), py::arg("vfov") = py::none(),   \
+      py::arg("overlay") = "none"
+  using OptU32 = std::optional<std::uint32_t>;
+  using OptStr = std::optional<std::string>;
+  auto render_settings = [](const std::string& backend, OptU32 width, OptU32 height, OptU32 spp,
+                            OptU32 level, OptStr smoothing, OptStr geometry, OptStr bvh,
+                            const std::string& gpu_math, OptU32 device, unsigned threads,
+                            bool aovs, bool quiet, OptStr up, OptStr view,
+                            std::optional<float> vfov, const std::string& overlay) {
+    return smoothrt::RenderSettings{
+        .backend = backend, .device = device, .gpu_math = gpu_math, .width = width,
+        .height = height, .spp = spp, .level = level, .smoothing = smoothing,
+        .geometry = geometry, .bvh = bvh, .aov = aovs ? "all" : "color",
+        .camera = {.up = up, .view = view, .vfov = vfov}, .overlay = overlay,
+        .threads = threads, .quiet = quiet};
+  };
+
   m.def("render",
-        [](const py::object& scene, const std::string& backend, std::optional<std::uint32_t> width,
-           std::optional<std::uint32_t> height, std::optional<std::uint32_t> spp,
-           std::optional<std::uint32_t> level, std::optional<std::string> smoothing,
-           std::optional<std::string> geometry, std::optional<std::string> bvh,
-           const std::string& gpu_math, std::optional<std::uint32_t> device, unsigned threads,
-           bool aovs, bool quiet, const std::string& base_dir, std::optional<std::string> up,
-           std::optional<std::string> view, std::optional<float> vfov,
-           const std::string& overlay) {
+        [=](const py::object& scene, const std::string& backend, OptU32 width, OptU32 height,
+            OptU32 spp, OptU32 level, OptStr smoothing, OptStr geometry, OptStr bvh,
+            const std::string& gpu_math, OptU32 device, unsigned threads, bool aovs, bool quiet,
+            const std::string& base_dir, OptStr up, OptStr view, std::optional<float> vfov,
+            const std::string& overlay) {
           const smoothrt::Scene s = scene_from(scene, base_dir);
-          const smoothrt::RenderSettings settings{
-              .backend = backend, .device = device, .gpu_math = gpu_math, .width = width,
-              .height = height, .spp = spp, .level = level, .smoothing = smoothing,
-              .geometry = geometry, .bvh = bvh, .aov = aovs ? "all" : "color",
-              .camera = {.up = up, .view = view, .vfov = vfov}, .overlay = overlay,
-              .threads = threads, .quiet = quiet};
+          const smoothrt::RenderSettings settings =
+              render_settings(backend, width, height, spp, level, smoothing, geometry, bvh,
+                              gpu_math, device, threads, aovs, quiet, up, view, vfov, overlay);
           smoothrt::Image image;
           {
             py::gil_scoped_release unlocked;
@@ -234,20 +253,60 @@ PYBIND11_MODULE(smoothrt, m) {
           }
           return image_to_python(std::move(image), aovs);
         },
-        py::arg("scene") = py::none(), py::arg("backend") = "auto", py::arg("width") = py::none(),
-        py::arg("height") = py::none(), py::arg("spp") = py::none(),
-        py::arg("level") = py::none(), py::arg("smoothing") = py::none(),
-        py::arg("geometry") = py::none(), py::arg("bvh") = py::none(),
-        py::arg("gpu_math") = "exact", py::arg("device") = py::none(), py::arg("threads") = 0,
-        py::arg("aovs") = false, py::arg("quiet") = true, py::arg("base_dir") = ".",
-        py::arg("up") = py::none(), py::arg("view") = py::none(), py::arg("vfov") = py::none(),
-        py::arg("overlay") = "none",
+        SMOOTHRT_RENDER_ARGS,
         "Ray traces a scene (smoothrt render): a path (.json scene or a mesh), a scene dict (mesh "
         "paths relative to base_dir), a (vertices, faces) tuple (the default scene around it) or "
         "None (the demo). up, view ('AZ,EL' degrees) and vfov place the camera as render's flags "
         "do; overlay 'edges' or 'control' draws the input edges or control nets (colour only). "
         "Returns (image (h, w, 3) float32 linear RGB, stats dict), and with aovs=True a third "
         "item: {'depth', 'normal', 'primid', 'objid'} arrays.");
+
+  // The scene built once, frames of it rendered in turn (a turntable, or one
+  // band of rows of each: tile="K/N").
+  struct PyRenderer {
+    smoothrt::Renderer renderer;
+    bool aovs;
+  };
+  py::class_<PyRenderer>(m, "Renderer",
+                         "smoothrt.Renderer(scene, ..., frames=None, tile=None): render()'s "
+                         "keywords, the scene built once; .render(frame) per frame.")
+      .def(py::init([=](const py::object& scene, const std::string& backend, OptU32 width,
+                        OptU32 height, OptU32 spp, OptU32 level, OptStr smoothing,
+                        OptStr geometry, OptStr bvh, const std::string& gpu_math,
+                        OptU32 device, unsigned threads, bool aovs, bool quiet,
+                        const std::string& base_dir, OptStr up, OptStr view,
+                        std::optional<float> vfov, const std::string& overlay, OptU32 frames,
+                        OptStr tile) {
+             const smoothrt::Scene s = scene_from(scene, base_dir);
+             smoothrt::RenderSettings settings =
+                 render_settings(backend, width, height, spp, level, smoothing, geometry, bvh,
+                                 gpu_math, device, threads, aovs, quiet, up, view, vfov, overlay);
+             settings.camera.frames = frames;
+             settings.tile = tile;
+             py::gil_scoped_release unlocked;
+             return std::make_unique<PyRenderer>(PyRenderer{smoothrt::Renderer(s, settings), aovs});
+           }),
+           SMOOTHRT_RENDER_ARGS, py::arg("frames") = py::none(), py::arg("tile") = py::none())
+      .def_property_readonly("frame_count",
+                             [](const PyRenderer& r) { return r.renderer.frame_count(); })
+      .def_property_readonly("backend", [](const PyRenderer& r) { return r.renderer.backend(); })
+      .def_property_readonly("device", [](const PyRenderer& r) { return r.renderer.device(); })
+      .def_property_readonly("warnings",
+                             [](const PyRenderer& r) { return r.renderer.warnings(); })
+      .def("render",
+           [](PyRenderer& r, std::uint32_t frame) {
+             smoothrt::Image image;
+             {
+               py::gil_scoped_release unlocked;
+               image = r.renderer.render(frame);
+               image.stats_json = r.renderer.stats_json();
+             }
+             return image_to_python(std::move(image), r.aovs);
+           },
+           py::arg("frame") = 0,
+           "Frame `frame` (or its band): (rgb, stats) as render() gives, the stats summed over "
+           "every frame rendered so far; with aovs=True a third item.");
+#undef SMOOTHRT_RENDER_ARGS
 
   m.def("info",
         [=](const std::string& path, std::uint32_t level, const std::string& smoothing,

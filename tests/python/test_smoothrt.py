@@ -207,3 +207,22 @@ def test_info_counts_the_cube():
     assert info["faces"]["quads"] == 6
     assert info["edges"]["total"] == 12
     assert info["render"]["triangles"] == 48
+
+
+def test_renderer_builds_once_and_renders_frames_and_bands():
+    mesh = os.path.join(MESHES, "bunny_hybrid.obj")
+    kw = dict(backend="cpu", width=40, height=30, level=2)
+    whole, one = smoothrt.render(mesh, **kw)
+    turntable = smoothrt.Renderer(mesh, frames=3, **kw)
+    assert turntable.frame_count == 3 and turntable.backend == "cpu"
+    first, _ = turntable.render(0)
+    second, stats = turntable.render(1)
+    assert np.array_equal(first, whole)  # frame 0 is the plain view
+    assert not np.array_equal(second, first)
+    assert stats["frames"] == 3
+    assert stats["primary_rays"] == 2 * one["primary_rays"]
+    band, _, aovs = smoothrt.Renderer(mesh, tile="1/2", aovs=True, **kw).render()
+    assert band.shape == (15, 40, 3) and aovs["depth"].shape == (15, 40)
+    assert np.array_equal(band, whole[15:])
+    with pytest.raises(smoothrt.InputError, match="frames 0 to 2"):
+        turntable.render(3)
