@@ -13,7 +13,6 @@ void check_image_path(const std::string& path, const std::string& aov) {
 void save_image(const Image& image, const std::string& path, const std::string& aov_name) {
   const Aov aov = api::render_aov(aov_name);
   output_format(path, aov);  // the extension must hold the AOV: InputError before any work
-  const TraceResult trace = api::trace_from_image(image);
   auto require = [&](bool present, const char* what) {
     if (!present)
       throw InputError(path, 0, std::string("the image has no ") + what +
@@ -25,7 +24,7 @@ void save_image(const Image& image, const std::string& path, const std::string& 
   if (all || aov == Aov::Normal) require(!image.normal.empty(), "normal");
   if (all || aov == Aov::Primid) require(!image.primid.empty(), "primid");
   if (all || aov == Aov::Objid) require(!image.objid.empty(), "objid");
-  write_file_atomically(path, encode_aov(trace, aov, path));
+  write_file_atomically(path, encode_aov(api::trace_from_image(image), aov, path));
 }
 
 }  // namespace smoothrt

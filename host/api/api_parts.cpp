@@ -25,7 +25,6 @@ namespace smoothrt {
 
 namespace {
 
-
 struct Part {
   std::string path;
   PartRecord record;
@@ -123,8 +122,6 @@ std::string join(ImageFormat format, std::uint32_t width, const std::vector<cons
   return {};
 }
 
-}  // namespace
-
 // The file this code was loaded from: libsmoothrt.so where the library is
 // shared (the Python module, a program linking it), else the program that
 // holds it (the link map of the main program has no name).
@@ -137,6 +134,8 @@ std::string library_file() {
     return map->l_name;
   return "/proc/self/exe";
 }
+
+}  // namespace
 
 const std::string& api::binary_digest() {
   // Once a process: a tiled turntable saves a part a frame.

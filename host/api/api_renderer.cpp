@@ -78,6 +78,7 @@ struct Renderer::State {
   Aov aov = Aov::All;
   OverlayKind overlay = OverlayKind::None;
   std::optional<TileIndex> tile;
+  SceneOverrides overrides;  // the settings' values for every object
   std::optional<RowBand> band;
   std::unique_ptr<TraceBackend> backend;
   std::string backend_name, device_name;
@@ -85,28 +86,27 @@ struct Renderer::State {
   api::FrameViews views;
   SceneStats stats;
   PackedScene scene;
-  std::optional<std::uint32_t> last_frame;
   TraceResult totals;  // rays and times of every frame so far
 
   State(const Scene& s, const RenderSettings& r)
       : start(std::chrono::steady_clock::now()),
         settings(r),
-        aov((check_render_settings(r), api::render_aov(r.aov))),
+        aov((api::check_backend(r), api::render_aov(r.aov))),
         overlay(overlay_kind(r.overlay, aov, r.aov)),
         tile(r.tile ? std::optional(parse_tile(*r.tile)) : std::nullopt),
+        overrides(api::scene_overrides(r)),
         views(r.camera, s.desc().scene) {}
 };
 
 Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     : state_(std::make_unique<State>(scene, settings)) {
   State& s = *state_;
-  SceneOverrides overrides = api::scene_overrides(settings);
-  overrides.overlay = s.overlay;
-  overrides.stage = settings.stage;
+  s.overrides.overlay = s.overlay;
+  s.overrides.stage = settings.stage;
   s.backend = create_backend(settings.backend, settings.device, settings.quiet,
                              settings.gpu_math == "exact");
-  overrides.check_size = scene_size_check(s.backend, settings.backend == "auto", settings.quiet);
-  s.scene = build_scene(scene.desc().scene, overrides, s.stats);
+  s.overrides.check_size = scene_size_check(s.backend, settings.backend == "auto", settings.quiet);
+  s.scene = build_scene(scene.desc().scene, s.overrides, s.stats);
   if (s.tile) s.band = tile_rows(*s.tile, s.scene.frame.height);
   s.backend_name = s.backend->name();
   s.device_name = s.backend->device_name();
@@ -139,13 +139,10 @@ Image Renderer::render(std::uint32_t frame) {
         overlay_colors(trace, s.scene.frame, s.stats.overlay_lines, s.overlay);
     for (std::size_t p = 0; p < shown.size(); ++p) trace.pixels[p].color = shown[p];
   }
-  s.totals.width = trace.width;
-  s.totals.height = trace.height;
   s.totals.rays += trace.rays;
   s.totals.primary_rays += trace.primary_rays;
   s.totals.upload_ms += trace.upload_ms;
   s.totals.trace_ms += trace.trace_ms;
-  s.last_frame = frame;
 
   Image image = api::image_from_trace(trace, s.aov, s.scene.frame.height);
   image.frame = frame;

@@ -49,6 +49,7 @@ std::string bench(const std::vector<std::string>& inputs, const BenchSettings& s
   RenderSettings engine = r;
   if (engine.backend == "all") engine.backend = "cpu";  // cpu and, where built, vulkan
   api::check_backend(engine);
+  const SceneOverrides overrides = api::scene_overrides(r);  // bad values before any device
   if (settings.repeat < 1 || settings.repeat > 100)
     throw InputError("repeat: " + std::to_string(settings.repeat) + " is outside 1 to 100");
   const bool exact_math = r.gpu_math == "exact";
@@ -94,7 +95,6 @@ std::string bench(const std::vector<std::string>& inputs, const BenchSettings& s
     const SceneDesc desc = load_scene_input(input);
     check_outputs_distinct(scene_input_files(input, desc), {{"--json", settings.json_output}});
     SceneStats stats;
-    const SceneOverrides overrides = api::scene_overrides(r);
     const PackedScene scene = build_scene(desc, overrides, stats);
     const double prep_ms = ms_since(start);
     PackedScene primary = scene;

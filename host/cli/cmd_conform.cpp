@@ -46,7 +46,7 @@ void add_conform_command(CLI::App& app) {
   cmd->add_option("--out-dir", args->out_dir, "where NAME.gpu.png, NAME.cpu.png, NAME.diff.png go");
   cmd->add_option("--device", args->device, "Vulkan device index");
   cmd->add_option("--aov", args->aovs, "AOVs compared: color depth normal primid objid (default all)")
-      ->check(CLI::IsMember({"color", "depth", "normal", "primid", "objid"}));
+      ->check(CLI::IsMember(kAovNames));
   add_scene_options(*cmd, args->scene);
   add_gpu_math_option(*cmd, args->gpu_math);
   cmd->add_flag("--bit-identical", args->bit_identical,

@@ -65,7 +65,11 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--aov", args->aov,
                   "color | depth | normal | primid | objid | all (every one, as channels of "
                   "one .exr) (default color)")
-      ->check(CLI::IsMember(kAovNames));
+      ->check(CLI::IsMember([] {
+        std::vector<std::string> names = kAovNames;
+        names.push_back("all");  // every one, as channels of one .exr
+        return names;
+      }()));
   cmd->add_option("--overlay", args->overlay,
                   "none | edges | control: draw the input polygon edges or the control nets "
                   "over the colour image, hidden lines hidden (default none)")
@@ -139,7 +143,6 @@ void add_render_command(CLI::App& app) {
 
     // Each frame traced and written in turn (one frame's image held at a
     // time); the figures of all frames are summed for --stats and the summary.
-    std::uint32_t first_row = 0, rows = 0, width = 0, height = 0;
     for (; frames_done < frames.size(); ++frames_done) {
       const std::size_t i = frames_done;
       const Image image = renderer.render(frames[i]);
@@ -147,10 +150,6 @@ void add_render_command(CLI::App& app) {
         renderer.save_part(image, outputs[i], hash);
       else
         save_image(image, outputs[i], aov);
-      first_row = image.first_row;
-      rows = image.height;
-      width = image.width;
-      height = image.frame_height;
     }
     bar.clear();
 
@@ -160,11 +159,12 @@ void add_render_command(CLI::App& app) {
     if (!args->quiet)
       std::cerr << "smoothrt: " << (outputs.size() == 1 ? outputs.front() : output) << ": "
                 << (outputs.size() > 1 ? std::to_string(outputs.size()) + " frames of " : "")
-                << (args->tile ? "rows " + std::to_string(first_row) + "-" +
-                                     std::to_string(first_row + rows - 1) + " (tile " +
-                                     *args->tile + ") of "
+                << (args->tile ? "rows " + std::to_string(j["rows"][0].get<std::uint32_t>()) +
+                                     "-" + std::to_string(j["rows"][1].get<std::uint32_t>() - 1) +
+                                     " (tile " + *args->tile + ") of "
                                : "")
-                << width << "x" << height << " " << aov << ", "
+                << j["width"].get<std::uint32_t>() << "x" << j["height"].get<std::uint32_t>()
+                << " " << aov << ", "
                 << j["triangles"].get<std::size_t>() << " triangles, "
                 << j["rays"].get<std::uint64_t>() << " rays in " << j["trace_ms"].get<double>()
                 << " ms (" << j["mrays_per_s"].get<double>() << " Mrays/s) on "

@@ -11,9 +11,9 @@
 
 namespace smoothrt::cli {
 
-// --aov's values (render, conform).
-inline const std::vector<std::string> kAovNames = {"color",  "depth", "normal",
-                                                    "primid", "objid", "all"};
+// The AOVs by --aov's names (conform's choices; render's add "all").
+inline const std::vector<std::string> kAovNames = {"color", "depth", "normal", "primid",
+                                                    "objid"};
 
 // --- sharp edges and normals (SPEC section 8), on every command that smooths ---
 struct SharpEdgeCliOptions {
@@ -42,7 +42,6 @@ void add_surface_options(CLI::App& cmd, SurfaceCliOptions& options);
 // (default) or with the device's own operations.
 struct GpuMathCliOption {
   std::string value = "exact";
-  bool exact() const { return value == "exact"; }
 };
 
 void add_gpu_math_option(CLI::App& cmd, GpuMathCliOption& option);
