@@ -5,6 +5,8 @@
 #pragma once
 
 #include <array>
+#include <bit>
+#include <cstddef>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -34,15 +36,32 @@ inline glm::vec4 store4(__m128 m) {
   _mm_storeu_ps(&v.x, m);
   return v;
 }
-inline glm::vec4 mul_sub4(const glm::vec4& a, float s, float t) {
-  return store4(_mm_sub_ps(_mm_mul_ps(load4(a), _mm_set1_ps(s)), _mm_set1_ps(t)));
-}
 // Lane i (< 4) of v through a copy of its 16 bytes, which compiles to one
 // indexed load, where indexing from &v.x would step outside the member.
 inline std::uint32_t lane(const glm::uvec4& v, std::uint32_t i) {
   std::uint32_t lanes[4];
   std::memcpy(lanes, &v, sizeof lanes);
   return lanes[i];
+}
+inline glm::vec4 mul_sub4(const glm::vec4& a, const glm::vec4& s, const glm::vec4& t) {
+  return store4(_mm_sub_ps(_mm_mul_ps(load4(a), load4(s)), load4(t)));
+}
+// K_NODE_PLANE: an axis's lo plane (upper 0) or hi plane (upper 1) as one
+// load at a per-ray offset, where a select costs a compare and a branch per
+// axis and node. hi follows lo in WideNode.
+inline glm::vec4 node_plane(const glm::vec4& lo, std::uint32_t upper) {
+  static_assert(offsetof(WideNode, hi_x) == offsetof(WideNode, lo_x) + sizeof(glm::vec4));
+  static_assert(offsetof(WideNode, hi_y) == offsetof(WideNode, lo_y) + sizeof(glm::vec4));
+  static_assert(offsetof(WideNode, hi_z) == offsetof(WideNode, lo_z) + sizeof(glm::vec4));
+  const char* plane = reinterpret_cast<const char*>(&lo) + sizeof(glm::vec4) * upper;
+  return store4(_mm_loadu_ps(reinterpret_cast<const float*>(plane)));
+}
+// octant_order() as one byte load: order_lo and order_hi are adjacent
+// little-endian words, so octant o's order is byte o from order_lo.
+inline std::uint32_t octant_order_byte(const WideNode& node, std::uint32_t octant) {
+  static_assert(offsetof(WideNode, order_hi) == offsetof(WideNode, order_lo) + 4);
+  static_assert(std::endian::native == std::endian::little);
+  return reinterpret_cast<const unsigned char*>(&node.order_lo)[octant];
 }
 inline glm::vec4 sub4(const glm::vec4& a, const glm::vec4& b) {
   return store4(_mm_sub_ps(load4(a), load4(b)));
@@ -84,30 +103,6 @@ inline KernelContext kernel_context(const PackedScene& s) {
                        s.lights.data(),    s.samples.data(),  s.frame};
 }
 
-// Asks for the nodes and leaf triangles of the children in `todo` (positions
-// of `order`, as in traverse.glsl) to be read into the cache: a hint, with
-// no effect on any value.
-inline void prefetch_children(const KernelContext& ctx, const WideNode& node, std::uint32_t todo,
-                              std::uint32_t order) {
-  for (std::uint32_t p = 0; p < 4; ++p) {
-    if ((todo >> p & 1u) == 0) continue;
-    const std::uint32_t child = node.child[(order >> (2 * p)) & 3u];
-    const char* at;
-    std::uint32_t bytes;
-    if (is_sub_patch_leaf(child)) {
-      at = reinterpret_cast<const char*>(ctx.sub_patches + leaf_first(child));
-      bytes = leaf_count(child) * std::uint32_t(sizeof(SubPatch));
-    } else if (is_leaf_child(child)) {
-      at = reinterpret_cast<const char*>(ctx.tri_geom + leaf_first(child));
-      bytes = leaf_count(child) * std::uint32_t(sizeof(TriGeom));
-    } else {
-      at = reinterpret_cast<const char*>(ctx.nodes + child);
-      bytes = sizeof(WideNode);
-    }
-    for (std::uint32_t b = 0; b < bytes; b += 64) __builtin_prefetch(at + b);
-  }
-}
-
 #define IN(T) const T&
 // A struct read from a buffer: bound in place in C++ (a 128-byte node copy
 // was a tenth of the walk's instructions), a copy in GLSL.
@@ -131,8 +126,9 @@ inline void prefetch_children(const KernelContext& ctx, const WideNode& node, st
 #define LIGHT(i) ctx.lights[i]
 #define SAMPLE(i) ctx.samples[i]
 #define K_NATIVE_SQRT(x) std::sqrt(x)
-#define PREFETCH_CHILDREN(node, todo, order) prefetch_children(ctx, node, todo, order)
 #define K_MUL_SUB4(a, s, t) mul_sub4(a, s, t)
+#define K_OCTANT_ORDER(node, octant) octant_order_byte(node, octant)
+#define K_NODE_PLANE(n, lo, hi, upper) node_plane((n).lo, upper)
 #define K_SUB4(a, b) sub4(a, b)
 #define K_SCALE4(a, s) scale4(a, s)
 #define K_ADD_SCALED4(acc, a, s) add_scaled4(acc, a, s)
@@ -201,8 +197,9 @@ inline std::uint32_t positions_after_lookup(std::uint32_t order, std::uint32_t s
 #undef LIGHT
 #undef SAMPLE
 #undef K_NATIVE_SQRT
-#undef PREFETCH_CHILDREN
 #undef K_MUL_SUB4
+#undef K_OCTANT_ORDER
+#undef K_NODE_PLANE
 #undef K_SUB4
 #undef K_SCALE4
 #undef K_ADD_SCALED4

@@ -37,16 +37,28 @@ float k_safe_reciprocal(float d) {
   return k_div(1.0f, safe);
 }
 
-Ray make_ray(IN(vec3) origin, IN(vec3) dir) {
+// The ray without its sheared frame: all a box test needs. The walk adds
+// the frame (add_ray_frame) only on reaching its first leaf, so a ray that
+// leaves at the root's boxes (most camera rays around a small object) never
+// pays for it.
+Ray make_box_ray(IN(vec3) origin, IN(vec3) dir) {
   Ray r;
   r.origin = origin;
   r.dir = dir;
   r.inv_dir = vec3(k_safe_reciprocal(dir.x), k_safe_reciprocal(dir.y), k_safe_reciprocal(dir.z));
   precise vec3 term = origin * r.inv_dir;
   r.origin_term = term;
-  float ax = k_abs(dir.x);
-  float ay = k_abs(dir.y);
-  float az = k_abs(dir.z);
+  r.shear_col_x = vec4(0.0f);
+  r.shear_col_y = vec4(0.0f);
+  r.shear_col_z = vec4(0.0f);
+  return r;
+}
+
+// Sets the frame of the watertight triangle test from dir and inv_dir.
+void add_ray_frame(INOUT(Ray) r) {
+  float ax = k_abs(r.dir.x);
+  float ay = k_abs(r.dir.y);
+  float az = k_abs(r.dir.z);
   // (x, y, z) -> (y, z, x) for kz = x, (z, x, y) for kz = y, (x, y, z) for kz = z.
   // The shear factors multiply by 1/dir[kz] (already in inv_dir: dir[kz] is
   // the largest component, never replaced by the tiny value) rather than
@@ -56,24 +68,30 @@ Ray make_ray(IN(vec3) origin, IN(vec3) dir) {
   vec4 x_axis = vec4(1.0f, 0.0f, 0.0f, 0.0f);
   vec4 y_axis = vec4(0.0f, 1.0f, 0.0f, 0.0f);
   if (ax >= ay && ax >= az) {
-    precise float sx = dir.y * r.inv_dir.x;
-    precise float sy = dir.z * r.inv_dir.x;
+    precise float sx = r.dir.y * r.inv_dir.x;
+    precise float sy = r.dir.z * r.inv_dir.x;
     r.shear_col_x = vec4(-sx, -sy, r.inv_dir.x, 0.0f);
     r.shear_col_y = x_axis;
     r.shear_col_z = y_axis;
   } else if (ay >= az) {
-    precise float sx = dir.z * r.inv_dir.y;
-    precise float sy = dir.x * r.inv_dir.y;
+    precise float sx = r.dir.z * r.inv_dir.y;
+    precise float sy = r.dir.x * r.inv_dir.y;
     r.shear_col_x = y_axis;
     r.shear_col_y = vec4(-sx, -sy, r.inv_dir.y, 0.0f);
     r.shear_col_z = x_axis;
   } else {
-    precise float sx = dir.x * r.inv_dir.z;
-    precise float sy = dir.y * r.inv_dir.z;
+    precise float sx = r.dir.x * r.inv_dir.z;
+    precise float sy = r.dir.y * r.inv_dir.z;
     r.shear_col_x = x_axis;
     r.shear_col_y = y_axis;
     r.shear_col_z = vec4(-sx, -sy, r.inv_dir.z, 0.0f);
   }
+}
+
+// The whole ray, frame included.
+Ray make_ray(IN(vec3) origin, IN(vec3) dir) {
+  Ray r = make_box_ray(origin, dir);
+  add_ray_frame(r);
   return r;
 }
 

@@ -7,22 +7,50 @@
 #include "patch_intersect.glsl"
 #include "tri_intersect.glsl"
 
+// The ray as the box test reads it: 1/dir and origin/dir on all four lanes,
+// so each slab distance is a four-lane multiply and subtract (C++ would
+// otherwise broadcast the six scalars again at every node), and which plane
+// of each axis is the near one (1: hi), for K_NODE_PLANE.
+struct BoxRay {
+  vec4 inv_x;
+  vec4 inv_y;
+  vec4 inv_z;
+  vec4 term_x;
+  vec4 term_y;
+  vec4 term_z;
+  uint near_x;  // 0 when dir.x >= 0 (lo_x is met first), else 1
+  uint near_y;
+  uint near_z;
+};
+
+BoxRay make_box_lanes(IN(Ray) r) {
+  BoxRay b;
+  b.inv_x = vec4(r.inv_dir.x);
+  b.inv_y = vec4(r.inv_dir.y);
+  b.inv_z = vec4(r.inv_dir.z);
+  b.term_x = vec4(r.origin_term.x);
+  b.term_y = vec4(r.origin_term.y);
+  b.term_z = vec4(r.origin_term.z);
+  b.near_x = r.inv_dir.x >= 0.0f ? 0u : 1u;
+  b.near_y = r.inv_dir.y >= 0.0f ? 0u : 1u;
+  b.near_z = r.inv_dir.z >= 0.0f ? 0u : 1u;
+  return b;
+}
+
 // Which of the node's children's boxes the ray meets within [0, t_max]: bit
-// s for slot s; t_near gets each box's entry distance. The near plane on each axis is picked by the direction's sign
-// instead of a min per lane: the same distances as min(t_lo, t_hi) (1/dir is
-// never zero, see k_safe_reciprocal), one operation fewer. The four-lane
-// operations are the preludes' K_*4 (SSE in C++, vector built-ins in GLSL),
-// each exactly what its scalar form computes lane by lane.
-uint child_hits(IN(Ray) r, IN(WideNode) n, float t_max, OUT(vec4) t_near) {
-  bool px = r.inv_dir.x >= 0.0f;
-  bool py = r.inv_dir.y >= 0.0f;
-  bool pz = r.inv_dir.z >= 0.0f;
-  vec4 near_x = K_MUL_SUB4(px ? n.lo_x : n.hi_x, r.inv_dir.x, r.origin_term.x);
-  vec4 far_x = K_MUL_SUB4(px ? n.hi_x : n.lo_x, r.inv_dir.x, r.origin_term.x);
-  vec4 near_y = K_MUL_SUB4(py ? n.lo_y : n.hi_y, r.inv_dir.y, r.origin_term.y);
-  vec4 far_y = K_MUL_SUB4(py ? n.hi_y : n.lo_y, r.inv_dir.y, r.origin_term.y);
-  vec4 near_z = K_MUL_SUB4(pz ? n.lo_z : n.hi_z, r.inv_dir.z, r.origin_term.z);
-  vec4 far_z = K_MUL_SUB4(pz ? n.hi_z : n.lo_z, r.inv_dir.z, r.origin_term.z);
+// s for slot s; t_near gets each box's entry distance. The near plane on each
+// axis is picked by the direction's sign instead of a min per lane: the same
+// distances as min(t_lo, t_hi) (1/dir is never zero, see k_safe_reciprocal),
+// one operation fewer. The four-lane operations are the preludes' K_*4 (SSE
+// in C++, vector built-ins in GLSL), each exactly what its scalar form
+// computes lane by lane.
+uint child_hits(IN(BoxRay) r, IN(WideNode) n, float t_max, OUT(vec4) t_near) {
+  vec4 near_x = K_MUL_SUB4(K_NODE_PLANE(n, lo_x, hi_x, r.near_x), r.inv_x, r.term_x);
+  vec4 far_x = K_MUL_SUB4(K_NODE_PLANE(n, lo_x, hi_x, 1u - r.near_x), r.inv_x, r.term_x);
+  vec4 near_y = K_MUL_SUB4(K_NODE_PLANE(n, lo_y, hi_y, r.near_y), r.inv_y, r.term_y);
+  vec4 far_y = K_MUL_SUB4(K_NODE_PLANE(n, lo_y, hi_y, 1u - r.near_y), r.inv_y, r.term_y);
+  vec4 near_z = K_MUL_SUB4(K_NODE_PLANE(n, lo_z, hi_z, r.near_z), r.inv_z, r.term_z);
+  vec4 far_z = K_MUL_SUB4(K_NODE_PLANE(n, lo_z, hi_z, 1u - r.near_z), r.inv_z, r.term_z);
   t_near = K_MAX4(K_MAX4(near_x, near_y), K_MAX4(near_z, vec4(0.0f)));
   vec4 t_far = K_MIN4(K_MIN4(far_x, far_y), K_MIN4(far_z, vec4(t_max)));
   // Unused slots hold boxes from +inf to -inf (bvh_flatten.cpp): never met.
@@ -42,6 +70,8 @@ uint octant_order(IN(WideNode) n, uint octant) {
   uint word = octant < 4u ? n.order_lo : n.order_hi;
   return (word >> (8u * (octant & 3u))) & 255u;
 }
+// The walk reads it through K_OCTANT_ORDER: in C++ that byte's load (the
+// words are little-endian, so octant o's byte is byte o of order_lo, order_hi).
 
 // Slot hits (bit s: slot s) as position hits (bit p: the p-th slot of `order`).
 // The walk calls it through K_ORDERED_HITS: in C++ a 4 KB table of this
@@ -113,8 +143,11 @@ Hit walk_hit(IN(WalkState) w) {
 // triangles. In SIMD execution (llvmpipe runs 8 rays a vector) the rays'
 // triangle tests then run together instead of each node step paying for a
 // neighbour's leaf.
-void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget) {
-  Ray r = make_ray(w.origin, w.dir);
+void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget_left) {
+  Ray r = make_box_ray(w.origin, w.dir);
+  BoxRay box_ray = make_box_lanes(r);
+  bool framed = false;  // whether r has its sheared frame (add_ray_frame) yet
+  int budget = budget_left;  // a local: C++ would store through the reference every step
   Hit hit = walk_hit(w);
   uint octant = ray_octant(r);
   uint at = FRAME.node_count == 0u ? kWalkDone : w.next_node;
@@ -139,15 +172,12 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget) {
         children = node.child;
         up = node.up;
         cached = node_index;
-        order = octant_order(node, octant);
-        todo = K_ORDERED_HITS(child_hits(r, node, hit.t, t_near), order);
+        order = K_OCTANT_ORDER(node, octant);
+        todo = K_ORDERED_HITS(child_hits(box_ray, node, hit.t, t_near), order);
         uint resume = at >> kWalkResumeShift;
         if (resume != 0u) {
           todo = todo & K_POSITIONS_AFTER(order, resume - 1u);
         }
-        // The walk is bound by memory: start reading every child it is
-        // about to visit, not only the next (C++; GLSL has no prefetch).
-        PREFETCH_CHILDREN(node, todo, order);
       }
       if (todo == 0u) {
         // Back up, past every ancestor already known to have no child left:
@@ -163,7 +193,7 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget) {
         continue;
       }
       uint position = K_LOWEST_BIT(todo);
-      todo = todo & ~(1u << position);
+      todo = todo & (todo - 1u);  // clears that lowest bit
       uint slot = (order >> (2u * position)) & 3u;
       uint child = K_LANE(children, slot);
       if (is_leaf_child(child)) {
@@ -181,6 +211,10 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget) {
     uint first = leaf_first(leaf);
     bool pieces = is_sub_patch_leaf(leaf);
     budget = budget - int(count) * (pieces ? kSubPatchCost : 1);
+    if (count != 0u && !framed) {
+      add_ray_frame(r);
+      framed = true;
+    }
     for (uint k = 0u; k < count; ++k) {
       bool met = pieces ? intersect_sub_patch(KCTX r, first + k, hit)
                         : intersect_triangle(r, TRI_GEOM(first + k), first + k, hit);
@@ -190,6 +224,7 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget) {
       }
     }
   }
+  budget_left = budget;
   w.next_node = at;
   w.done_above = done_above;
   w.hit_t = hit.t;
