@@ -4,6 +4,7 @@
 #include <string>
 
 #include "gpu_layout/gpu_layout.h"
+#include "util/huge_pages.h"
 
 namespace smoothrt {
 
@@ -32,7 +33,9 @@ WideTree collapse_bvh(const BvhTree& tree, std::uint32_t width) {
     std::uint32_t binary, wide;
   };
   std::vector<Work> work{{0, 0}};
-  wide.nodes.reserve(tree.nodes.size() + 1);  // never more than the binary tree's, plus a root
+  const std::size_t most = tree.nodes.size() + 1;  // never more than the binary tree's, plus a root
+  wide.nodes.reserve(most);
+  advise_huge_pages(wide.nodes.data(), most * sizeof(WideTreeNode));
   wide.nodes.emplace_back();
   while (!work.empty()) {
     const Work w = work.back();
@@ -41,22 +44,32 @@ WideTree collapse_bvh(const BvhTree& tree, std::uint32_t width) {
       throw std::invalid_argument("collapse_bvh: the binary tree's links form a cycle");
     }
     const BvhTreeNode& b = binary(w.binary);
+    // The children so far, and for each the area that ranks it for opening:
+    // its surface area if interior, -1 (never chosen) if a leaf.
     std::array<std::uint32_t, 4> kids{};
+    std::array<float, 4> rank{};
+    auto opening_rank = [&](std::uint32_t i) {
+      const BvhTreeNode& c = binary(i);
+      return c.count == 0 ? c.bounds.surface_area() : -1.0f;
+    };
     std::uint32_t n = 0;
     if (b.count > 0) {
-      kids[n++] = w.binary;  // the root is a leaf: one child
+      kids[n] = w.binary;  // the root is a leaf: one child
+      rank[n++] = -1.0f;
     } else {
-      kids[n++] = b.left;
-      kids[n++] = b.right;
+      kids[n] = b.left;
+      rank[n++] = opening_rank(b.left);
+      kids[n] = b.right;
+      rank[n++] = opening_rank(b.right);
     }
     while (n < width) {
+      // The interior child of largest area, the first of equals.
       std::uint32_t open = n;
-      float open_area = -1.0f;
+      float open_rank = -1.0f;
       for (std::uint32_t k = 0; k < n; ++k) {
-        const BvhTreeNode& c = binary(kids[k]);
-        if (c.count == 0 && c.bounds.surface_area() > open_area) {
+        if (rank[k] > open_rank) {
           open = k;
-          open_area = c.bounds.surface_area();
+          open_rank = rank[k];
         }
       }
       if (open == n) {
@@ -67,9 +80,12 @@ WideTree collapse_bvh(const BvhTree& tree, std::uint32_t width) {
       const BvhTreeNode& c = binary(kids[open]);
       for (std::uint32_t k = n; k > open + 1; --k) {
         kids[k] = kids[k - 1];
+        rank[k] = rank[k - 1];
       }
       kids[open] = c.left;
+      rank[open] = opening_rank(c.left);
       kids[open + 1] = c.right;
+      rank[open + 1] = opening_rank(c.right);
       ++n;
     }
     WideTreeNode& node = wide.nodes[w.wide];

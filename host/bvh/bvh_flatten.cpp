@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -12,14 +13,36 @@
 #include "util/huge_pages.h"
 
 namespace smoothrt {
+namespace {
+
+// Lane `slot` (< 4) of a plane, as one store or load: GLM's operator[] is a
+// switch, and flattening a million-triangle tree writes 5 million lanes.
+void set_lane(glm::vec4& plane, std::uint32_t slot, float value) {
+  std::memcpy(reinterpret_cast<char*>(&plane) + sizeof(float) * slot, &value, sizeof value);
+}
+double lane(const glm::vec4& plane, std::uint32_t slot) {
+  float value;
+  std::memcpy(&value, reinterpret_cast<const char*>(&plane) + sizeof(float) * slot, sizeof value);
+  return value;
+}
+
+// Every slot unused (clear_child), at once.
+void clear_children(gpu::WideNode& n) {
+  const glm::vec4 inf(std::numeric_limits<float>::infinity());
+  n.lo_x = n.lo_y = n.lo_z = inf;
+  n.hi_x = n.hi_y = n.hi_z = -inf;
+  n.child = glm::uvec4(0u);
+}
+
+}  // namespace
 
 void set_child_box(gpu::WideNode& n, std::uint32_t slot, const Aabb& box) {
-  n.lo_x[slot] = box.lo.x;
-  n.hi_x[slot] = box.hi.x;
-  n.lo_y[slot] = box.lo.y;
-  n.hi_y[slot] = box.hi.y;
-  n.lo_z[slot] = box.lo.z;
-  n.hi_z[slot] = box.hi.z;
+  set_lane(n.lo_x, slot, box.lo.x);
+  set_lane(n.hi_x, slot, box.hi.x);
+  set_lane(n.lo_y, slot, box.lo.y);
+  set_lane(n.hi_y, slot, box.hi.y);
+  set_lane(n.lo_z, slot, box.lo.z);
+  set_lane(n.hi_z, slot, box.hi.z);
 }
 
 void clear_child(gpu::WideNode& n, std::uint32_t slot) {
@@ -32,9 +55,9 @@ std::uint64_t octant_orders(const gpu::WideNode& node) {
   // Twice each box centre (lo + hi is exact in double).
   std::array<glm::dvec3, 4> centre{};
   for (std::uint32_t s = 0; s < node.child_count && s < 4; ++s) {
-    centre[s] = glm::dvec3(double(node.lo_x[s]) + double(node.hi_x[s]),
-                           double(node.lo_y[s]) + double(node.hi_y[s]),
-                           double(node.lo_z[s]) + double(node.hi_z[s]));
+    centre[s] = glm::dvec3(lane(node.lo_x, s) + lane(node.hi_x, s),
+                           lane(node.lo_y, s) + lane(node.hi_y, s),
+                           lane(node.lo_z, s) + lane(node.hi_z, s));
   }
   const std::uint32_t used = std::min(node.child_count, 4u);
   std::uint64_t orders = 0;
@@ -111,9 +134,7 @@ FlatBvh flatten_wide(const WideTree& tree) {
     gpu::WideNode& out = flat.nodes.emplace_back();
     out.up = e.up;
     out.child_count = t.child_count;
-    for (std::uint32_t s = 0; s < 4; ++s) {
-      clear_child(out, s);
-    }
+    clear_children(out);
     // Leaves take their triangles now; interior children are pushed in
     // reverse so that slot 0's subtree comes next in the array.
     for (std::uint32_t s = 0; s < t.child_count; ++s) {
