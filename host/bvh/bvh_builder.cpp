@@ -140,6 +140,18 @@ void run_tasks(const std::vector<std::size_t>& order, std::uint32_t threads,
   }
 }
 
+// A node as it goes from a local array to the tree, where local node j
+// (j >= 1) lands at base + j - 1. Only a node that was split links to
+// children: a leaf's links, and those of a node still waiting to be built
+// (left == 0), stay as they are.
+BvhTreeNode relocated(BvhTreeNode node, std::uint32_t base) {
+  if (node.count == 0 && node.left != 0) {
+    node.left = base + node.left - 1;
+    node.right = base + node.right - 1;
+  }
+  return node;
+}
+
 // Builds each task's subtree into its own region of scratch memory, where the
 // task's root is local node 0, then stitches them into `nodes` in task order:
 // a root replaces its placeholder, and local node j (j >= 1) is appended as
@@ -177,17 +189,70 @@ void build_tasks_in_parallel(PrimRef* refs, const SplitSettings& s,
   for (std::size_t k = 0; k < tasks.size(); ++k) {
     const BvhTreeNode* local = region + offset[k];
     const auto base = static_cast<std::uint32_t>(nodes.size());
-    auto relocate = [base](BvhTreeNode node) {
-      if (node.count == 0) {
-        node.left = base + node.left - 1;
-        node.right = base + node.right - 1;
-      }
-      return node;
-    };
-    nodes[tasks[k].node] = relocate(local[0]);
+    nodes[tasks[k].node] = relocated(local[0], base);
     for (std::uint32_t j = 1; j < count[k]; ++j) {
-      nodes.push_back(relocate(local[j]));
+      nodes.push_back(relocated(local[j], base));
     }
+  }
+}
+
+// The top of the tree, above the tasks, into `nodes` (whose node 0 is the
+// root, bounds set) and `tasks`, as build_subtree with `deferred` makes it on
+// one thread: the root is split here, and its two halves are built at once,
+// each into an array of its own and with half the threads (so the halves of
+// halves go on in parallel too). A half's nodes and tasks are appended in the
+// order one thread makes them (the root's pair, then everything below the
+// left child, then below the right), so the tree is the same bits. Built on
+// one thread, the top was the build's serial part: five levels over all
+// of half a million primitives, more than half the time on two threads.
+void build_top(PrimRef* refs, const SplitSettings& s, const NodeRange& all,
+               std::uint32_t threads, std::vector<BvhTreeNode>& nodes,
+               std::vector<WorkItem>& tasks) {
+  VectorNodes tree_nodes{nodes};
+  NodeRange halves[2];
+  if (threads < 2 || all.end - all.begin <= 2 * kTaskGrain ||
+      !bvh_detail::split_node(refs, all, s, halves[0], halves[1])) {
+    build_subtree(refs, s, WorkItem{0, all}, tree_nodes, &tasks);
+    return;
+  }
+  nodes.resize(3);
+  nodes[0].left = 1;
+  nodes[0].right = 2;
+  struct Half {
+    std::vector<BvhTreeNode> nodes;  // local node 0 is the half's root
+    std::vector<WorkItem> tasks;
+    std::exception_ptr error;
+  };
+  Half part[2];
+  auto build_half = [&](int h) {
+    try {
+      part[h].nodes.resize(1);
+      part[h].nodes[0].bounds = halves[h].bounds.aabb();
+      const std::uint32_t share = h == 0 ? threads / 2 : threads - threads / 2;
+      build_top(refs, s, halves[h], share, part[h].nodes, part[h].tasks);
+    } catch (...) {
+      part[h].error = std::current_exception();
+    }
+  };
+  {
+    std::thread right;
+    try {
+      right = std::thread(build_half, 1);
+    } catch (const std::system_error&) {
+      build_half(1);  // no thread to be had: this one builds both
+    }
+    build_half(0);
+    if (right.joinable()) right.join();
+  }
+  for (int h = 0; h < 2; ++h) {
+    if (part[h].error) std::rethrow_exception(part[h].error);
+    const auto base = static_cast<std::uint32_t>(nodes.size());
+    const auto root = static_cast<std::uint32_t>(1 + h);
+    auto global = [&](std::uint32_t j) { return j == 0 ? root : base + j - 1; };
+    nodes[root] = relocated(part[h].nodes[0], base);
+    for (std::size_t j = 1; j < part[h].nodes.size(); ++j)
+      nodes.push_back(relocated(part[h].nodes[j], base));
+    for (const WorkItem& task : part[h].tasks) tasks.push_back(WorkItem{global(task.node), task.range});
   }
 }
 
@@ -235,14 +300,14 @@ BvhTree build_bvh(std::span<const Aabb> prim_bounds, const BvhBuildOptions& opti
   advise_huge_pages(tree.nodes.data(), tree.nodes.capacity() * sizeof(BvhTreeNode));
   tree.nodes.resize(1);
   tree.nodes[0].bounds = all.bounds.aabb();
-  std::vector<WorkItem> tasks;
-  VectorNodes tree_nodes{tree.nodes};
-  build_subtree(refs.data(), s, WorkItem{0, all}, tree_nodes, &tasks);
-
   std::uint32_t threads = options.threads;
   if (threads == 0) {
     threads = std::max(1u, std::thread::hardware_concurrency());
   }
+  std::vector<WorkItem> tasks;
+  build_top(refs.data(), s, all, threads, tree.nodes, tasks);
+
+  VectorNodes tree_nodes{tree.nodes};
   if (threads == 1 || tasks.size() == 1) {
     // One task after another, straight into the tree: local node j of a task
     // lands at base + j - 1, exactly where the stitching would put it.
