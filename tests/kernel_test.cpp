@@ -252,11 +252,14 @@ TEST(Kernel, CameraFollowsTheSpecFormula) {
 }
 
 TEST(Kernel, OctantIsTheSignsOfTheDirectionZerosCountingAsPositive) {
-  EXPECT_EQ(kernel::ray_octant(kernel::make_ray(glm::vec3(0), glm::vec3(1, 1, 1))), 0u);
-  EXPECT_EQ(kernel::ray_octant(kernel::make_ray(glm::vec3(0), glm::vec3(-1, 1, 1))), 1u);
-  EXPECT_EQ(kernel::ray_octant(kernel::make_ray(glm::vec3(0), glm::vec3(1, -1, 1))), 2u);
-  EXPECT_EQ(kernel::ray_octant(kernel::make_ray(glm::vec3(0), glm::vec3(1, 1, -1))), 4u);
-  EXPECT_EQ(kernel::ray_octant(kernel::make_ray(glm::vec3(0), glm::vec3(-0.0f, 0, -1))), 4u);
+  auto octant = [](glm::vec3 dir) {
+    return kernel::ray_octant(kernel::make_box_lanes(kernel::make_ray(glm::vec3(0), dir)));
+  };
+  EXPECT_EQ(octant(glm::vec3(1, 1, 1)), 0u);
+  EXPECT_EQ(octant(glm::vec3(-1, 1, 1)), 1u);
+  EXPECT_EQ(octant(glm::vec3(1, -1, 1)), 2u);
+  EXPECT_EQ(octant(glm::vec3(1, 1, -1)), 4u);
+  EXPECT_EQ(octant(glm::vec3(-0.0f, 0, -1)), 4u);
 }
 
 TEST(Kernel, PositionsAfterASlotFollowTheOrder) {

@@ -58,11 +58,9 @@ uint child_hits(IN(BoxRay) r, IN(WideNode) n, float t_max, OUT(vec4) t_near) {
 }
 
 // The ray's octant: bit 0 for dir.x < 0, bit 1 for y, bit 2 for z (the
-// signs of 1/dir, which keep dir's, zeros included).
-uint ray_octant(IN(Ray) r) {
-  return (r.inv_dir.x < 0.0f ? 1u : 0u) | (r.inv_dir.y < 0.0f ? 2u : 0u) |
-         (r.inv_dir.z < 0.0f ? 4u : 0u);
-}
+// signs of 1/dir; a zero component counts as positive, see
+// k_safe_reciprocal), which are the box test's near-plane choices.
+uint ray_octant(IN(BoxRay) b) { return b.near_x | (b.near_y << 1u) | (b.near_z << 2u); }
 
 // The node's near-first child order for an octant: four 2-bit slots, the
 // slot to visit first in the low bits.
@@ -149,7 +147,7 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget_left
   bool framed = false;  // whether r has its sheared frame (add_ray_frame) yet
   int budget = budget_left;  // a local: C++ would store through the reference every step
   Hit hit = walk_hit(w);
-  uint octant = ray_octant(r);
+  uint octant = ray_octant(box_ray);
   uint at = FRAME.node_count == 0u ? kWalkDone : w.next_node;
   // The node last read: its index, child order, children's entry distances
   // and the positions still to visit.
