@@ -97,7 +97,7 @@ TraceResult CpuBackend::trace(const PackedScene& scene, const TraceOptions& opti
   result.trace_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   result.rays = rays.load();
-  const std::uint64_t samples = frame.mode == gpu::kModeColor ? frame.spp : 1;
+  const std::uint64_t samples = gpu::samples_per_pixel(frame.mode, frame.spp);
   result.primary_rays = std::uint64_t(frame.width) * band.rows() * samples;
   return result;
 }

@@ -76,6 +76,8 @@ SMOOTHRT_CONST uint kModePrimary = 1u;  // AOVs only: primary rays, no shading
 // AOVs without the normal (--aov depth, primid, objid): the hit's distance and
 // ids, no surface point, so no shading-normal read and no root a pixel
 SMOOTHRT_CONST uint kModeDepthIds = 2u;
+// Camera rays a pixel traces: spp in colour, one for the AOV modes.
+SMOOTHRT_FN uint samples_per_pixel(uint mode, uint spp) { return mode == kModeColor ? spp : 1u; }
 
 // Light::type
 SMOOTHRT_CONST uint kLightPoint = 0u;

@@ -82,7 +82,7 @@ void check_scene_consistency(const PackedScene& s) {
          std::to_string(s.lights.size()) + " lights");
   if (f.mode != gpu::kModeColor && f.mode != gpu::kModePrimary && f.mode != gpu::kModeDepthIds)
     fail("frame.mode " + std::to_string(f.mode));
-  const std::size_t samples = f.mode == gpu::kModeColor ? f.spp : 1;
+  const std::size_t samples = gpu::samples_per_pixel(f.mode, f.spp);
   if (s.samples.size() < samples)
     fail(std::to_string(samples) + " samples per pixel but " + std::to_string(s.samples.size()) +
          " sample offsets");

@@ -131,7 +131,7 @@ class VulkanBackend final : public TraceBackend {
     result.width = frame.width;
     result.height = band.rows();
     result.y0 = band.y0;
-    const std::uint64_t samples = frame.mode == gpu::kModeColor ? frame.spp : 1;
+    const std::uint64_t samples = gpu::samples_per_pixel(frame.mode, frame.spp);
     result.primary_rays = std::uint64_t(frame.width) * band.rows() * samples;
     if (frame.width == 0 || frame.height == 0) return result;
 

@@ -73,7 +73,7 @@ void start_walk(INOUT(PixelState) st, IN(vec3) origin, IN(vec3) dir, float t_max
 void finish_sample(KCTX_DECL INOUT(PixelState) st) {
   st.sample_sum = st.sample_sum + st.radiance;
   st.sample_index = st.sample_index + 1u;
-  uint samples = FRAME_MODE == kModeColor ? FRAME.spp : 1u;
+  uint samples = samples_per_pixel(FRAME_MODE, FRAME.spp);
   if (st.sample_index < samples) {
     st.phase = kPhaseCamera;
     return;
