@@ -47,13 +47,13 @@ inline glm::vec4 mul_sub4(const glm::vec4& a, const glm::vec4& s, const glm::vec
   return store4(_mm_sub_ps(_mm_mul_ps(load4(a), load4(s)), load4(t)));
 }
 // K_NODE_PLANE: an axis's lo plane (upper 0) or hi plane (upper 1) as one
-// load at a per-ray offset, where a select costs a compare and a branch per
-// axis and node. hi follows lo in WideNode.
-inline glm::vec4 node_plane(const glm::vec4& lo, std::uint32_t upper) {
+// load at a per-ray offset into the node, where a select costs a compare and
+// a branch per axis and node. hi follows lo in WideNode.
+inline glm::vec4 node_plane(const WideNode& node, std::size_t lo_offset, std::uint32_t upper) {
   static_assert(offsetof(WideNode, hi_x) == offsetof(WideNode, lo_x) + sizeof(glm::vec4));
   static_assert(offsetof(WideNode, hi_y) == offsetof(WideNode, lo_y) + sizeof(glm::vec4));
   static_assert(offsetof(WideNode, hi_z) == offsetof(WideNode, lo_z) + sizeof(glm::vec4));
-  const char* plane = reinterpret_cast<const char*>(&lo) + sizeof(glm::vec4) * upper;
+  const char* plane = reinterpret_cast<const char*>(&node) + lo_offset + sizeof(glm::vec4) * upper;
   return store4(_mm_loadu_ps(reinterpret_cast<const float*>(plane)));
 }
 // octant_order() as one byte load: order_lo and order_hi are adjacent
@@ -61,7 +61,7 @@ inline glm::vec4 node_plane(const glm::vec4& lo, std::uint32_t upper) {
 inline std::uint32_t octant_order_byte(const WideNode& node, std::uint32_t octant) {
   static_assert(offsetof(WideNode, order_hi) == offsetof(WideNode, order_lo) + 4);
   static_assert(std::endian::native == std::endian::little);
-  return reinterpret_cast<const unsigned char*>(&node.order_lo)[octant];
+  return reinterpret_cast<const unsigned char*>(&node)[offsetof(WideNode, order_lo) + octant];
 }
 inline glm::vec4 sub4(const glm::vec4& a, const glm::vec4& b) {
   return store4(_mm_sub_ps(load4(a), load4(b)));
@@ -128,7 +128,7 @@ inline KernelContext kernel_context(const PackedScene& s) {
 #define K_NATIVE_SQRT(x) std::sqrt(x)
 #define K_MUL_SUB4(a, s, t) mul_sub4(a, s, t)
 #define K_OCTANT_ORDER(node, octant) octant_order_byte(node, octant)
-#define K_NODE_PLANE(n, lo, hi, upper) node_plane((n).lo, upper)
+#define K_NODE_PLANE(n, lo, hi, upper) node_plane(n, offsetof(WideNode, lo), upper)
 #define K_SUB4(a, b) sub4(a, b)
 #define K_SCALE4(a, s) scale4(a, s)
 #define K_ADD_SCALED4(acc, a, s) add_scaled4(acc, a, s)

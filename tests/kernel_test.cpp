@@ -262,6 +262,25 @@ TEST(Kernel, OctantIsTheSignsOfTheDirectionZerosCountingAsPositive) {
   EXPECT_EQ(octant(glm::vec3(-0.0f, 0, -1)), 4u);
 }
 
+TEST(Kernel, ThePreludesNodeReadsAreTheKernelsOwn) {
+  // The C++ prelude reads a node's octant order as one byte and a plane at a
+  // per-ray offset (K_OCTANT_ORDER, K_NODE_PLANE); GLSL reads the fields.
+  gpu::WideNode node{};
+  node.order_lo = 0x44332211u;
+  node.order_hi = 0x88776655u;
+  node.lo_x = glm::vec4(1, 2, 3, 4);
+  node.hi_x = glm::vec4(5, 6, 7, 8);
+  node.lo_z = glm::vec4(-1, -2, -3, -4);
+  node.hi_z = glm::vec4(-5, -6, -7, -8);
+  for (std::uint32_t octant = 0; octant < 8; ++octant) {
+    EXPECT_EQ(kernel::octant_order_byte(node, octant), kernel::octant_order(node, octant));
+    EXPECT_EQ(kernel::octant_order_byte(node, octant), 0x11u * (octant + 1));
+  }
+  EXPECT_EQ(kernel::node_plane(node, offsetof(gpu::WideNode, lo_x), 0), node.lo_x);
+  EXPECT_EQ(kernel::node_plane(node, offsetof(gpu::WideNode, lo_x), 1), node.hi_x);
+  EXPECT_EQ(kernel::node_plane(node, offsetof(gpu::WideNode, lo_z), 1), node.hi_z);
+}
+
 TEST(Kernel, PositionsAfterASlotFollowTheOrder) {
   const std::uint32_t order = 2u | 0u << 2 | 3u << 4 | 1u << 6;  // slots 2, 0, 3, 1
   EXPECT_EQ(kernel::positions_after(order, 2u), 0b1110u);

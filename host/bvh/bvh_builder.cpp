@@ -2,10 +2,11 @@
 // bounded by memory rather than by the call stack, and subtrees handed to
 // threads. The per-node decision lives in bvh_split.cpp.
 //
-// The top of the tree is built on one thread until a node holds at most
-// kTaskGrain primitives; each such subtree is then built on its own, on any
-// thread, into its own region of scratch memory, and the regions are stitched
-// together in the order the top level met them. Which nodes become tasks depends only on
+// The top of the tree, down to nodes of at most kTaskGrain primitives, is
+// built by build_top, its halves on threads of their own; each such subtree
+// is then built on its own, on any thread, into its own region of scratch
+// memory, and the regions are stitched together in the order the top level
+// met them. Which nodes become tasks depends only on
 // the input, never on the thread count, so the output is the same bits for any number of
 // threads.
 #include "bvh/bvh_builder.h"
@@ -293,7 +294,7 @@ BvhTree build_bvh(std::span<const Aabb> prim_bounds, const BvhBuildOptions& opti
     all.centroids.grow(r.centroid());
   }
 
-  // Build the top levels on this thread, setting aside the subtrees. A tree
+  // Build the top levels (build_top), setting aside the subtrees. A tree
   // has at most 2n - 1 nodes; reserving that much costs only address space,
   // since pages never written are never touched.
   tree.nodes.reserve(2 * n - 1);

@@ -132,7 +132,7 @@ Hit walk_hit(IN(WalkState) w) {
 // min(exit, t) for t <= t_old), so a walk stopped by its budget and resumed
 // from next_node alone makes the same choices.
 //
-// Each node visited and each triangle tested costs one unit of `budget`, a
+// Each node visited and each triangle tested costs one unit of `budget_left`, a
 // patch piece kSubPatchCost; the walk stops when it is spent (a leaf is
 // finished first, so by at most kMaxLeafSize * kSubPatchCost more). With any_hit the first intersection ends the walk.
 //
