@@ -6,8 +6,8 @@
 
 #include <array>
 #include <bit>
-#include <cstddef>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 
@@ -126,9 +126,9 @@ inline KernelContext kernel_context(const PackedScene& s) {
 #define LIGHT(i) ctx.lights[i]
 #define SAMPLE(i) ctx.samples[i]
 #define K_NATIVE_SQRT(x) std::sqrt(x)
-#define K_MUL_SUB4(a, s, t) mul_sub4(a, s, t)
 #define K_OCTANT_ORDER(node, octant) octant_order_byte(node, octant)
 #define K_NODE_PLANE(n, lo, hi, upper) node_plane(n, offsetof(WideNode, lo), upper)
+#define K_MUL_SUB4(a, s, t) mul_sub4(a, s, t)
 #define K_SUB4(a, b) sub4(a, b)
 #define K_SCALE4(a, s) scale4(a, s)
 #define K_ADD_SCALED4(acc, a, s) add_scaled4(acc, a, s)
@@ -197,9 +197,9 @@ inline std::uint32_t positions_after_lookup(std::uint32_t order, std::uint32_t s
 #undef LIGHT
 #undef SAMPLE
 #undef K_NATIVE_SQRT
-#undef K_MUL_SUB4
 #undef K_OCTANT_ORDER
 #undef K_NODE_PLANE
+#undef K_MUL_SUB4
 #undef K_SUB4
 #undef K_SCALE4
 #undef K_ADD_SCALED4

@@ -160,12 +160,12 @@ PatchNormals read_patch_normals(uint p) {
 #define LIGHT(i) lights[i]
 #define SAMPLE(i) sample_offsets[i]
 #define K_NATIVE_SQRT(x) sqrt(x)
+#define K_OCTANT_ORDER(node, octant) octant_order(node, octant)
+#define K_NODE_PLANE(n, lo, hi, upper) ((upper) == 0u ? (n).lo : (n).hi)
 // Four lanes at once, each lane exactly its scalar form: a * s - t, a - b,
 // a * s and acc + a * s unfused, a < b ? a : b, a > b ? a : b (mix with a
 // bvec selects, it does not blend), and a mask of a <= b.
 #define K_MUL_SUB4(a, s, t) k_mul_sub4(a, s, t)
-#define K_OCTANT_ORDER(node, octant) octant_order(node, octant)
-#define K_NODE_PLANE(n, lo, hi, upper) ((upper) == 0u ? (n).lo : (n).hi)
 #define K_SUB4(a, b) k_sub4(a, b)
 #define K_SCALE4(a, s) k_scale4(a, s)
 #define K_ADD_SCALED4(acc, a, s) k_add_scaled4(acc, a, s)

@@ -6,9 +6,8 @@
 // built by build_top, its halves on threads of their own; each such subtree
 // is then built on its own, on any thread, into its own region of scratch
 // memory, and the regions are stitched together in the order the top level
-// met them. Which nodes become tasks depends only on
-// the input, never on the thread count, so the output is the same bits for any number of
-// threads.
+// met them. Which nodes become tasks depends only on the input, never on the
+// thread count, so the output is the same bits for any number of threads.
 #include "bvh/bvh_builder.h"
 
 #include <algorithm>
@@ -253,7 +252,8 @@ void build_top(PrimRef* refs, const SplitSettings& s, const NodeRange& all,
     nodes[root] = relocated(part[h].nodes[0], base);
     for (std::size_t j = 1; j < part[h].nodes.size(); ++j)
       nodes.push_back(relocated(part[h].nodes[j], base));
-    for (const WorkItem& task : part[h].tasks) tasks.push_back(WorkItem{global(task.node), task.range});
+    for (const WorkItem& task : part[h].tasks)
+      tasks.push_back(WorkItem{global(task.node), task.range});
   }
 }
 

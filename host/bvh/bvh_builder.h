@@ -21,8 +21,8 @@ struct BvhBuildOptions {
   // Worker threads: the top levels' halves are built on threads of their own,
   // and the subtrees below them (of at most 16K primitives) shared out; 0
   // means one per hardware thread, the default. The tree is bit-identical for
-  // every value. On the two-core development machine two
-  // threads build 970k triangles in 200-250 ms against 270-330 ms on one.
+  // every value. On the two-core development machine two threads build 970k
+  // triangles in 200-250 ms against 270-330 ms on one.
   std::uint32_t threads = 0;
 };
 

@@ -63,13 +63,13 @@ uint child_hits(IN(BoxRay) r, IN(WideNode) n, float t_max, OUT(vec4) t_near) {
 uint ray_octant(IN(BoxRay) b) { return b.near_x | (b.near_y << 1u) | (b.near_z << 2u); }
 
 // The node's near-first child order for an octant: four 2-bit slots, the
-// slot to visit first in the low bits.
+// slot to visit first in the low bits. The walk reads it through
+// K_OCTANT_ORDER: in C++ one byte's load (the words are little-endian, so
+// octant o's byte is byte o from order_lo).
 uint octant_order(IN(WideNode) n, uint octant) {
   uint word = octant < 4u ? n.order_lo : n.order_hi;
   return (word >> (8u * (octant & 3u))) & 255u;
 }
-// The walk reads it through K_OCTANT_ORDER: in C++ that byte's load (the
-// words are little-endian, so octant o's byte is byte o of order_lo, order_hi).
 
 // Slot hits (bit s: slot s) as position hits (bit p: the p-th slot of `order`).
 // The walk calls it through K_ORDERED_HITS: in C++ a 4 KB table of this
@@ -132,9 +132,10 @@ Hit walk_hit(IN(WalkState) w) {
 // min(exit, t) for t <= t_old), so a walk stopped by its budget and resumed
 // from next_node alone makes the same choices.
 //
-// Each node visited and each triangle tested costs one unit of `budget_left`, a
-// patch piece kSubPatchCost; the walk stops when it is spent (a leaf is
-// finished first, so by at most kMaxLeafSize * kSubPatchCost more). With any_hit the first intersection ends the walk.
+// Each node visited and each triangle tested costs one unit of `budget_left`,
+// a patch piece kSubPatchCost; the walk stops when it is spent (a leaf is
+// finished first, so by at most kMaxLeafSize * kSubPatchCost more). With
+// any_hit the first intersection ends the walk.
 //
 // Written as two loops (Aila & Laine 2009, "while-while"): the inner one
 // walks nodes until the next hit leaf, the outer one tests that leaf's
