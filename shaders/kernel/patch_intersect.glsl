@@ -33,6 +33,13 @@ const float kDomainMargin = 2.44140625e-4f;  // 2^-12
 // the sheared coordinates of a point round in proportion to how far it is
 // from the ray's origin.
 const float kResidualPerDistance = 32.0f * 5.96046448e-8f;
+// How many steps in a row may try to leave the box the iterate is kept in
+// before the piece is given up: by then the ray crosses the surface's
+// continuation outside the piece, and the iteration would slide along the
+// box's edge to kNewtonSteps without converging (on the quad bunny, 62 % of
+// all evaluations were spent so, on rays that meet a piece's box and miss
+// the piece). One such step is often a grazing ray's overshoot and is kept.
+const uint kOutwardStepsToGiveUp = 2u;
 // Budget units (kernel/traverse.glsl) one piece costs: about what its
 // Newton steps cost against a triangle test.
 const int kSubPatchCost = 8;
@@ -110,6 +117,7 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
   vec3 best_q = vec3(0.0f);
   float best_residual = 0.0f;
   float best_extent = 0.0f;
+  uint outward_steps = 0u;
   for (uint k = 0u; k < kNewtonSteps; ++k) {
     precise float u = piece.u0 + piece.size * s;
     precise float v = piece.v0 + piece.size * t;
@@ -151,6 +159,11 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
     // nearly singular) is cut back to the domain's edge: the root may still
     // be inside; NaN ends the search.
     if (!(k_abs(s_next - 0.5f) <= 4.0f && k_abs(t_next - 0.5f) <= 4.0f)) {
+      break;
+    }
+    bool outward = s_next < -0.25f || s_next > 1.25f || t_next < -0.25f || t_next > 1.25f;
+    outward_steps = outward ? outward_steps + 1u : 0u;
+    if (outward_steps == kOutwardStepsToGiveUp) {
       break;
     }
     s = k_min(k_max(s_next, -0.25f), 1.25f);
