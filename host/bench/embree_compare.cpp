@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cstdio>
+#include <limits>
 #include <chrono>
 #include <thread>
 #include <utility>
@@ -44,6 +45,32 @@ double best_parallel_ms(std::size_t count, unsigned threads, unsigned repeat, Tr
   }
   return best;
 }
+
+// One closest-hit query (a context per call: Embree may write into it).
+RTCRayHit embree_closest_hit(RTCScene rtc_scene, const kernel::Ray& ray) {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh{};
+  rh.ray.org_x = ray.origin.x;
+  rh.ray.org_y = ray.origin.y;
+  rh.ray.org_z = ray.origin.z;
+  rh.ray.dir_x = ray.dir.x;
+  rh.ray.dir_y = ray.dir.y;
+  rh.ray.dir_z = ray.dir.z;
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = kernel::kFar;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(rtc_scene, &context, &rh);
+  return rh;
+}
+
+// What Embree's depth render writes per pixel: our depth AOV's depth and ids.
+struct EmbreeDepthPixel {
+  float depth;
+  std::uint32_t primid;
+  std::uint32_t objid;
+};
 
 }  // namespace
 
@@ -95,24 +122,25 @@ EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, 
   figures.our_kernel_trace_ms = best_parallel_ms(pixels, n_threads, repeat, [&](std::size_t i) {
     ours[i] = kernel::trace_closest(ctx, rays[i], kernel::kFar).prim;
   });
-  // ... and rtcIntersect1 (a context per call: Embree may write into it).
+  // ... and rtcIntersect1 on them.
   figures.trace_ms = best_parallel_ms(pixels, n_threads, repeat, [&](std::size_t i) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    RTCRayHit rh{};
-    rh.ray.org_x = rays[i].origin.x;
-    rh.ray.org_y = rays[i].origin.y;
-    rh.ray.org_z = rays[i].origin.z;
-    rh.ray.dir_x = rays[i].dir.x;
-    rh.ray.dir_y = rays[i].dir.y;
-    rh.ray.dir_z = rays[i].dir.z;
-    rh.ray.tnear = 0.0f;
-    rh.ray.tfar = kernel::kFar;
-    rh.ray.mask = 0xFFFFFFFFu;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(rtc_scene, &context, &rh);
+    const RTCRayHit rh = embree_closest_hit(rtc_scene, rays[i]);
     theirs[i] = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? gpu::kNoPrim : rh.hit.primID;
   });
+  // Embree doing what our depth render does: the camera ray made per pixel,
+  // closest hit, depth and ids written.
+  std::vector<EmbreeDepthPixel> depth_image(pixels);
+  const glm::vec2 offset = scene.samples[0];
+  figures.render_ms = best_parallel_ms(pixels, n_threads, repeat, [&](std::size_t i) {
+    const std::uint32_t x = std::uint32_t(i % frame.width), y = std::uint32_t(i / frame.width);
+    const kernel::Ray ray = kernel::camera_ray(frame, float(x) + offset.x, float(y) + offset.y);
+    const RTCRayHit rh = embree_closest_hit(rtc_scene, ray);
+    const bool hit = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+    depth_image[i] = {hit ? rh.ray.tfar : std::numeric_limits<float>::infinity(),
+                      hit ? rh.hit.primID : gpu::kNoPrim, hit ? rh.hit.geomID : gpu::kNoPrim};
+  });
+  figures.render_mrays_per_s =
+      figures.render_ms > 0 ? double(pixels) / figures.render_ms / 1000.0 : 0.0;
   std::size_t agree = 0;
   for (std::size_t i = 0; i < pixels; ++i) agree += ours[i] == theirs[i];
   figures.hit_agreement = pixels ? double(agree) / double(pixels) : 1.0;
@@ -127,12 +155,13 @@ EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, 
 
 void report_embree_figures(const EmbreeFigures& e, double our_bvh_ms, double our_render_rate,
                            nlohmann::json& j, const LineSink& print) {
-  print_line(print, "%-22s %-7s build %.1f ms (ours %.1f ms: %.2fx), primary %.2f Mrays/s "
-              "(our kernel on the same rays %.2f: %.2fx of Embree; our render %.2f: %.2fx), "
+  print_line(print, "%-22s %-7s build %.1f ms (ours %.1f ms: %.2fx); depth render %.2f Mrays/s "
+              "(ours %.2f: %.2fx); precomputed rays %.2f Mrays/s (our kernel %.2f: %.2fx), "
               "same hit on %.3f%% of rays",
-              "", "embree", e.build_ms, our_bvh_ms, our_bvh_ms / e.build_ms, e.mrays_per_s,
-              e.our_kernel_mrays_per_s, e.our_kernel_mrays_per_s / e.mrays_per_s,
-              our_render_rate, our_render_rate / e.mrays_per_s, 100.0 * e.hit_agreement);
+              "", "embree", e.build_ms, our_bvh_ms, our_bvh_ms / e.build_ms,
+              e.render_mrays_per_s, our_render_rate, our_render_rate / e.render_mrays_per_s,
+              e.mrays_per_s, e.our_kernel_mrays_per_s, e.our_kernel_mrays_per_s / e.mrays_per_s,
+              100.0 * e.hit_agreement);
   // The SAH build alone against Embree's own builder (rtcBuildBVH, binary,
   // leaves <= 4) on the same boxes and threads.
   print_line(print, "%-22s %-7s rtcBuildBVH MEDIUM SAH %.2f in %.1f ms, ours %.2f in %.1f ms "
@@ -155,7 +184,9 @@ void report_embree_figures(const EmbreeFigures& e, double our_bvh_ms, double our
       {"our_kernel_trace_ms", e.our_kernel_trace_ms},
       {"our_kernel_primary_mrays_per_s", e.our_kernel_mrays_per_s},
       {"ratio_trace_ours_over_embree", e.our_kernel_mrays_per_s / e.mrays_per_s},
-      {"ratio_render_ours_over_embree", our_render_rate / e.mrays_per_s},
+      {"embree_render_ms", e.render_ms},
+      {"embree_render_mrays_per_s", e.render_mrays_per_s},
+      {"ratio_render_ours_over_embree", our_render_rate / e.render_mrays_per_s},
       {"ratio_build_ours_over_embree", our_bvh_ms / e.build_ms},
       {"our_sah", e.our_sah},
       {"our_sah_build_ms", e.our_build_ms},

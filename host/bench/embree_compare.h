@@ -16,6 +16,10 @@ struct EmbreeFigures {
   double build_ms = 0.0;          // rtcCommitScene over the same triangles
   double trace_ms = 0.0;          // rtcIntersect1 on every primary ray, same threads
   double mrays_per_s = 0.0;
+  // Embree's depth render: per pixel the kernel's camera_ray, rtcIntersect1,
+  // depth and ids written; the same work as our kModeDepthIds render.
+  double render_ms = 0.0;
+  double render_mrays_per_s = 0.0;
   double hit_agreement = 0.0;     // fraction of rays whose hit triangle (or miss) matches ours
   // Our kernel's trace_closest on the same rays, threads and batches.
   double our_kernel_trace_ms = 0.0;
@@ -42,7 +46,8 @@ struct EmbreeFigures {
 
 // Builds an Embree scene from scene.tri_geom, traces one ray per pixel
 // through the pixel centre (sample 0, the kernel's own camera_ray) on
-// `threads` threads (0 = all cores), best of `repeat`.
+// `threads` threads (0 = all cores), best of `repeat`: once on precomputed
+// rays beside our kernel, once as a depth render.
 // Fills in the builder fields too (add_embree_builder_figures).
 EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, unsigned repeat);
 
