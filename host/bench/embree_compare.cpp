@@ -4,8 +4,10 @@
 
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <chrono>
+#include <string>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -46,6 +48,16 @@ double best_parallel_ms(std::size_t count, unsigned threads, unsigned repeat, Tr
   return best;
 }
 
+// The device's threads, and SMOOTHRT_EMBREE_ISA (e.g. sse4.2, avx2) when set:
+// Embree picks its widest ISA (BVH8 and 8-wide triangle tests with AVX2),
+// and pinning it to SSE4.2 compares it on the 4-wide SSE our kernel uses.
+std::string embree_device_config(unsigned threads) {
+  std::string config = "threads=" + std::to_string(threads);
+  const char* isa = std::getenv("SMOOTHRT_EMBREE_ISA");
+  if (isa != nullptr && *isa != '\0') config += std::string(",isa=") + isa;
+  return config;
+}
+
 // One closest-hit query (a context per call: Embree may write into it).
 RTCRayHit embree_closest_hit(RTCScene rtc_scene, const kernel::Ray& ray) {
   RTCIntersectContext context;
@@ -76,10 +88,12 @@ struct EmbreeDepthPixel {
 
 EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, unsigned repeat) {
   const unsigned n_threads = cpu_threads(threads);
-  const std::string config = "threads=" + std::to_string(n_threads);
+  const std::string config = embree_device_config(n_threads);
   RTCDevice device = rtcNewDevice(config.c_str());
   if (!device) throw RuntimeError("Embree: rtcNewDevice failed");
   EmbreeFigures figures;
+  if (const char* isa = std::getenv("SMOOTHRT_EMBREE_ISA"); isa != nullptr && *isa != '\0')
+    figures.isa = isa;
 
   // The same triangles: three vertices each, straight from v0 + edges.
   const std::size_t tris = scene.tri_geom.size();
@@ -203,6 +217,7 @@ void report_embree_figures(const EmbreeFigures& e, double our_bvh_ms, double our
       {"ratio_wide_sah_ours_over_embree_bvh4", e.our_wide_sah / e.embree_bvh4_sah},
   };
   for (const auto& [key, value] : figures) j[key] = value;
+  j["embree_isa"] = e.isa;
   j["embree_builder_threads"] = e.builder_threads;
   j["embree_builder_nodes"] = e.embree_builder_nodes;
 }

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +14,7 @@
 namespace smoothrt::benchmarks {
 
 struct EmbreeFigures {
+  std::string isa = "default";    // SMOOTHRT_EMBREE_ISA, where set
   double build_ms = 0.0;          // rtcCommitScene over the same triangles
   double trace_ms = 0.0;          // rtcIntersect1 on every primary ray, same threads
   double mrays_per_s = 0.0;
