@@ -73,8 +73,18 @@ float k_clamp01(float x) { return k_min(k_max(x, 0.0f), 1.0f); }
 vec2 sub_patch_start(IN(Ray) r, IN(SubPatch) piece, uint kind, IN(PatchPoints) points) {
   precise float u1 = piece.u0 + piece.size;
   precise float v1 = piece.v0 + piece.size;
-  vec3 a = sheared_vertex(r, eval_patch_point(kind, points, piece.u0, piece.v0));
-  vec3 b = sheared_vertex(r, eval_patch_point(kind, points, u1, piece.v0));
+  vec3 a;
+  vec3 b;
+  if (kind == kPatchQuad) {
+    // The first two corners share v0, so the net's columns are blended
+    // along t once for both (the same operations as quad_patch_point).
+    NetColumns cols = blend_columns(points, bernstein3(piece.v0));
+    a = sheared_vertex(r, blend_along_s(cols, bernstein3(piece.u0)));
+    b = sheared_vertex(r, blend_along_s(cols, bernstein3(u1)));
+  } else {
+    a = sheared_vertex(r, eval_patch_point(kind, points, piece.u0, piece.v0));
+    b = sheared_vertex(r, eval_patch_point(kind, points, u1, piece.v0));
+  }
   vec3 c = sheared_vertex(r, eval_patch_point(kind, points, piece.u0, v1));
   vec2 w;
   if (!plane_weights(a, b, c, w)) {
