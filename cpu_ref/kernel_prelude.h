@@ -144,6 +144,9 @@ inline KernelContext kernel_context(const PackedScene& s) {
 // routines are compiled too, for tests/exact_math_test.cpp.
 #define K_EXACT_MATH false
 #define K_IMPRECISE_ULPS 0u
+// Every scene may hold both kinds of leaf (GLSL specialises per scene).
+#define K_HAS_TRIANGLES true
+#define K_HAS_SUB_PATCHES true
 
 // Each translation unit that includes the kernel gets its own copy (GLSL has
 // no `inline`); which of them a unit does not call is no one's concern.
@@ -211,6 +214,8 @@ inline std::uint32_t positions_after_lookup(std::uint32_t order, std::uint32_t s
 #undef K_LANE
 #undef K_LOWEST_BIT
 #undef K_EXACT_MATH
+#undef K_HAS_TRIANGLES
+#undef K_HAS_SUB_PATCHES
 #undef K_IMPRECISE_ULPS
 
 }  // namespace smoothrt::kernel

@@ -20,6 +20,8 @@ layout(constant_id = kSpecMode) const uint kFrameMode = kModeColor;
 // --gpu-math exact|native, and SMOOTHRT_VK_IMPRECISE (kernel/math.glsl).
 layout(constant_id = kSpecExactMath) const bool kExactMath = true;
 layout(constant_id = kSpecImpreciseUlps) const uint kImpreciseUlps = 0u;
+// The scene's leaf kinds (kLeafKind* bits).
+layout(constant_id = kSpecLeafKinds) const uint kLeafKinds = kLeafKindsAll;
 
 layout(std430, set = 0, binding = kBindingFrame) readonly buffer FrameBlock {
   FrameParams frame_params;
@@ -198,6 +200,8 @@ uint k_le_mask4(vec4 a, vec4 b) {
 #define K_LANE(v, i) (v)[i]
 #define K_LOWEST_BIT(m) uint(findLSB(m))
 #define K_EXACT_MATH kExactMath
+#define K_HAS_TRIANGLES ((kLeafKinds & kLeafKindTriangles) != 0u)
+#define K_HAS_SUB_PATCHES ((kLeafKinds & kLeafKindSubPatches) != 0u)
 #define K_IMPRECISE_ULPS kImpreciseUlps
 
 #include "kernel/render_pixel.glsl"

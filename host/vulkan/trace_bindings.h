@@ -63,6 +63,13 @@ SMOOTHRT_CONST kSpecMode = 2u;
 // SMOOTHRT_VK_IMPRECISE's ulps (0: none), see shaders/kernel/math.glsl.
 SMOOTHRT_CONST kSpecExactMath = 3u;
 SMOOTHRT_CONST kSpecImpreciseUlps = 4u;
+// Which kinds of leaf the scene has (kLeafKind* bits): a scene of triangles
+// compiles the patch pieces' intersection and shading away, which llvmpipe
+// ran under an empty mask at every leaf (primary rays 1.6x slower).
+SMOOTHRT_CONST kSpecLeafKinds = 5u;
+SMOOTHRT_CONST kLeafKindTriangles = 1u;
+SMOOTHRT_CONST kLeafKindSubPatches = 2u;
+SMOOTHRT_CONST kLeafKindsAll = 3u;
 
 #undef SMOOTHRT_START_BINDINGS
 #undef SMOOTHRT_END_BINDINGS

@@ -89,7 +89,7 @@ void TracePipeline::create() {
   device.check(vkCreateShaderModule(vk_device, &module_info, nullptr, &module_),
                "vkCreateShaderModule");
 
-  use_variant(1, gpu::kModeColor);
+  use_variant(1, gpu::kModeColor, kLeafKindsAll);
 
   const std::array<VkDescriptorPoolSize, 3> sizes = {{
       {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, storage},
@@ -109,14 +109,15 @@ void TracePipeline::create() {
   device.check(vkAllocateDescriptorSets(vk_device, &alloc, &set_), "vkAllocateDescriptorSets");
 }
 
-VkPipeline TracePipeline::create_pipeline(std::uint32_t chunk_count, std::uint32_t mode) const {
+VkPipeline TracePipeline::create_pipeline(std::uint32_t chunk_count, std::uint32_t mode,
+                                          std::uint32_t leaf_kinds) const {
   struct Constants {
     std::uint32_t chunk_shift, chunk_count, mode;
     VkBool32 exact_math;
-    std::uint32_t imprecise_ulps;
+    std::uint32_t imprecise_ulps, leaf_kinds;
   } constants{chunk_shift_, chunk_count, mode, math_.exact ? VK_TRUE : VK_FALSE,
-              math_.imprecise_ulps};
-  const std::array<VkSpecializationMapEntry, 5> entries = {{
+              math_.imprecise_ulps, leaf_kinds};
+  const std::array<VkSpecializationMapEntry, 6> entries = {{
       {.constantID = kSpecChunkShift,
        .offset = offsetof(Constants, chunk_shift),
        .size = sizeof(std::uint32_t)},
@@ -129,6 +130,9 @@ VkPipeline TracePipeline::create_pipeline(std::uint32_t chunk_count, std::uint32
        .size = sizeof(VkBool32)},
       {.constantID = kSpecImpreciseUlps,
        .offset = offsetof(Constants, imprecise_ulps),
+       .size = sizeof(std::uint32_t)},
+      {.constantID = kSpecLeafKinds,
+       .offset = offsetof(Constants, leaf_kinds),
        .size = sizeof(std::uint32_t)},
   }};
   const VkSpecializationInfo specialization{.mapEntryCount = std::uint32_t(entries.size()),
@@ -150,13 +154,17 @@ VkPipeline TracePipeline::create_pipeline(std::uint32_t chunk_count, std::uint32
   return pipeline;
 }
 
-bool TracePipeline::use_variant(std::uint32_t chunk_count, std::uint32_t mode) {
-  if (chunk_count < 1 || chunk_count > kMaxChunks || mode >= kModes)
+bool TracePipeline::use_variant(std::uint32_t chunk_count, std::uint32_t mode,
+                                std::uint32_t leaf_kinds) {
+  if (chunk_count < 1 || chunk_count > kMaxChunks || mode >= kModes || leaf_kinds < 1 ||
+      leaf_kinds > kLeafKindsAll)
     throw std::invalid_argument("TracePipeline: chunk count " + std::to_string(chunk_count) +
-                                ", mode " + std::to_string(mode));
-  VkPipeline& pipeline = pipelines_[mode * kMaxChunks + chunk_count - 1];
+                                ", mode " + std::to_string(mode) + ", leaf kinds " +
+                                std::to_string(leaf_kinds));
+  VkPipeline& pipeline =
+      pipelines_[((leaf_kinds - 1) * kModes + mode) * kMaxChunks + chunk_count - 1];
   const bool created = pipeline == VK_NULL_HANDLE;
-  if (created) pipeline = create_pipeline(chunk_count, mode);
+  if (created) pipeline = create_pipeline(chunk_count, mode, leaf_kinds);
   current_ = pipeline;
   return created;
 }

@@ -1,7 +1,8 @@
 // The compute pipeline (trace.comp with its chunk shift, chunk count, frame
-// mode and kernel math specialised; one per count and mode, made when a scene
-// first needs it; the SPIR-V declares the device's float controls), its
-// descriptor set layout and the single descriptor set the tracer rewrites.
+// mode, leaf kinds and kernel math specialised; one per count, mode and kinds,
+// made when a scene first needs it; the SPIR-V declares the device's float
+// controls), its descriptor set layout and the single descriptor set the
+// tracer rewrites.
 #pragma once
 
 #include <array>
@@ -40,11 +41,11 @@ class TracePipeline {
   TracePipeline(const TracePipeline&) = delete;
   TracePipeline& operator=(const TracePipeline&) = delete;
 
-  // Makes the pipeline for scenes of `chunk_count` chunks (1 to kMaxChunks)
-  // and FrameParams.mode `mode` the one bind_pipeline binds, creating it on
-  // first use; returns whether it is new (lavapipe compiles at the first
-  // dispatch, so warm it up).
-  bool use_variant(std::uint32_t chunk_count, std::uint32_t mode);
+  // Makes the pipeline for scenes of `chunk_count` chunks (1 to kMaxChunks),
+  // FrameParams.mode `mode` and leaf kinds `leaf_kinds` (kLeafKind* bits, not
+  // 0) the one bind_pipeline binds, creating it on first use; returns whether
+  // it is new (lavapipe compiles at the first dispatch, so warm it up).
+  bool use_variant(std::uint32_t chunk_count, std::uint32_t mode, std::uint32_t leaf_kinds);
 
   // Rewrites the descriptor set; no submitted work may still use it.
   void write(const TraceDescriptors& descriptors) const;
@@ -56,7 +57,8 @@ class TracePipeline {
 
  private:
   void create();
-  VkPipeline create_pipeline(std::uint32_t chunk_count, std::uint32_t mode) const;
+  VkPipeline create_pipeline(std::uint32_t chunk_count, std::uint32_t mode,
+                             std::uint32_t leaf_kinds) const;
   void destroy();
 
   static constexpr std::uint32_t kModes = 3;  // kModeColor, kModePrimary, kModeDepthIds
@@ -68,7 +70,8 @@ class TracePipeline {
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkShaderModule module_ = VK_NULL_HANDLE;
-  std::array<VkPipeline, kModes * kMaxChunks> pipelines_{};  // [mode * kMaxChunks + count - 1]
+  // [((kinds - 1) * kModes + mode) * kMaxChunks + count - 1]
+  std::array<VkPipeline, kLeafKindsAll * kModes * kMaxChunks> pipelines_{};
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
 };

@@ -52,6 +52,12 @@ VkDeviceSize scene_upload_bytes(const PackedScene& s) {
   return VkDeviceSize(scene_device_bytes(s));
 }
 
+std::uint32_t leaf_kinds(const PackedScene& scene) {
+  const std::uint32_t kinds = (scene.tri_geom.empty() ? 0u : kLeafKindTriangles) |
+                              (scene.sub_patches.empty() ? 0u : kLeafKindSubPatches);
+  return kinds == 0u ? kLeafKindsAll : kinds;
+}
+
 std::uint32_t max_chunk_shift(std::uint32_t max_texel_buffer_elements,
                               VkDeviceSize max_allocation_size) {
   VkDeviceSize limit = VkDeviceSize(max_texel_buffer_elements) * kTexelBytes;

@@ -152,9 +152,11 @@ class VulkanBackend final : public TraceBackend {
     scene_.fill(descriptors, dummy_.handle(), dummy_texels_.handle());
     dispatcher_.fill(descriptors);
     pipeline_.write(descriptors);
-    // A scene in another number of chunks or mode than before may need a
-    // pipeline of its own; compile it now so that trace_ms stays tracing only.
-    if (pipeline_.use_variant(scene_.chunk_count(), frame.mode)) dispatcher_.warm_up();
+    // A scene in another number of chunks, mode or leaf kinds than before may
+    // need a pipeline of its own; compile it now so that trace_ms stays
+    // tracing only.
+    if (pipeline_.use_variant(scene_.chunk_count(), frame.mode, vk::leaf_kinds(scene)))
+      dispatcher_.warm_up();
     result.upload_ms = ms_since(upload_start);
 
     const auto trace_start = Clock::now();

@@ -125,9 +125,16 @@ SurfacePoint patch_surface_point(KCTX_DECL IN(vec3) dir, IN(Hit) h) {
   return sp;
 }
 
+// Whether hit primitive `prim` (Hit::prim) is on a patch. K_HAS_TRIANGLES and
+// K_HAS_SUB_PATCHES are the scene's leaf kinds, constants (a specialization
+// constant in GLSL), so a scene of one kind compiles the other's branch away.
+bool hit_on_patch(uint prim) {
+  return K_HAS_SUB_PATCHES && (!K_HAS_TRIANGLES || is_patch_hit(prim));
+}
+
 // The hit's prim_id and object (SurfacePoint's), without the rest.
 uvec2 hit_ids(KCTX_DECL IN(Hit) h) {
-  if (is_patch_hit(h.prim)) {
+  if (hit_on_patch(h.prim)) {
     PatchHeader header = PATCH_HEADER(hit_patch(h.prim));
     return uvec2(header.prim_id, header.object);
   }
@@ -136,7 +143,7 @@ uvec2 hit_ids(KCTX_DECL IN(Hit) h) {
 }
 
 SurfacePoint surface_point(KCTX_DECL IN(vec3) dir, IN(Hit) h) {
-  if (is_patch_hit(h.prim)) {
+  if (hit_on_patch(h.prim)) {
     return patch_surface_point(KCTX dir, h);
   }
   return triangle_surface_point(KCTX dir, h);
@@ -145,7 +152,7 @@ SurfacePoint surface_point(KCTX_DECL IN(vec3) dir, IN(Hit) h) {
 // The rounding bound of the surface point of primitive `prim` (Hit::prim),
 // for rays leaving it.
 vec3 spawn_error_at(KCTX_DECL uint prim) {
-  if (is_patch_hit(prim)) {
+  if (hit_on_patch(prim)) {
     return vec3(PATCH_HEADER(hit_patch(prim)).spawn_error);
   }
   return triangle_error(TRI_GEOM(prim));
@@ -156,7 +163,7 @@ vec3 spawn_error_at(KCTX_DECL uint prim) {
 // normal leans from the true one right here (the sine), so it varies as
 // smoothly as the normals do and neighbouring patches agree at their edge.
 float shadow_skip_at(KCTX_DECL IN(SurfacePoint) sp) {
-  if (is_patch_hit(sp.prim)) {
+  if (hit_on_patch(sp.prim)) {
     float lean = k_length(k_cross(sp.shading_normal, sp.geometric_normal));
     return PATCH_HEADER(hit_patch(sp.prim)).shadow_skip * lean;
   }

@@ -215,8 +215,10 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget_left
       framed = true;
     }
     for (uint k = 0u; k < count; ++k) {
-      bool met = pieces ? intersect_sub_patch(KCTX r, first + k, hit)
-                        : intersect_triangle(r, TRI_GEOM(first + k), first + k, hit);
+      // K_HAS_*: constants, so a scene of one kind compiles the other's
+      // test away (llvmpipe would run it under an empty mask).
+      bool met = pieces ? K_HAS_SUB_PATCHES && intersect_sub_patch(KCTX r, first + k, hit)
+                        : K_HAS_TRIANGLES && intersect_triangle(r, TRI_GEOM(first + k), first + k, hit);
       if (met && any_hit) {
         at = kWalkDone;
         break;
