@@ -89,8 +89,6 @@ void TracePipeline::create() {
   device.check(vkCreateShaderModule(vk_device, &module_info, nullptr, &module_),
                "vkCreateShaderModule");
 
-  use_variant(1, gpu::kModeColor, kLeafKindsAll);
-
   const std::array<VkDescriptorPoolSize, 3> sizes = {{
       {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, storage},
       {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, dynamic},
@@ -242,6 +240,7 @@ void TracePipeline::write(const TraceDescriptors& d) const {
 }
 
 void TracePipeline::bind_pipeline(VkCommandBuffer commands) const {
+  if (current_ == VK_NULL_HANDLE) throw std::logic_error("TracePipeline: no variant chosen yet");
   vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, current_);
 }
 

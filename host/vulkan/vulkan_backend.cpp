@@ -87,17 +87,9 @@ class VulkanBackend final : public TraceBackend {
                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
                vk::MemoryUse::kDeviceLocal, "placeholder"),
         dummy_texels_(device_, dummy_.handle(), kDummyBytes) {
-    // Bind placeholders everywhere and compile the shader (lavapipe runs LLVM
-    // at the first dispatch) so that trace_ms measures tracing only.
-    vk::TraceDescriptors descriptors;
-    descriptors.frame = descriptors.materials = descriptors.lights = descriptors.samples = {
-        dummy_.handle(), VK_WHOLE_SIZE};
-    descriptors.nodes.fill(dummy_texels_.handle());
-    descriptors.tri_geom = descriptors.tri_shade = descriptors.patches = descriptors.sub_patches =
-        descriptors.nodes;
-    dispatcher_.fill(descriptors);
-    pipeline_.write(descriptors);
-    dispatcher_.warm_up();
+    // No pipeline yet: each trace makes (and warms up) the variant its scene
+    // needs, so a render compiles the shader once, not once more for a
+    // default variant it may not use (a second or so on lavapipe).
   }
 
   ~VulkanBackend() override { vkDeviceWaitIdle(device_.handle()); }
