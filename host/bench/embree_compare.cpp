@@ -48,14 +48,12 @@ double best_parallel_ms(std::size_t count, unsigned threads, unsigned repeat, Tr
   return best;
 }
 
-// The device's threads, and SMOOTHRT_EMBREE_ISA (e.g. sse4.2, avx2) when set:
-// Embree picks its widest ISA (BVH8 and 8-wide triangle tests with AVX2),
-// and pinning it to SSE4.2 compares it on the 4-wide SSE our kernel uses.
-std::string embree_device_config(unsigned threads) {
-  std::string config = "threads=" + std::to_string(threads);
+// SMOOTHRT_EMBREE_ISA (e.g. sse4.2, avx2), or "" to let Embree pick its
+// widest ISA (BVH8 and 8-wide triangle tests with AVX2); pinning it to SSE4.2
+// compares it on the 4-wide SSE our kernel uses.
+std::string embree_isa_override() {
   const char* isa = std::getenv("SMOOTHRT_EMBREE_ISA");
-  if (isa != nullptr && *isa != '\0') config += std::string(",isa=") + isa;
-  return config;
+  return isa != nullptr ? isa : "";
 }
 
 // One closest-hit query (a context per call: Embree may write into it).
@@ -88,12 +86,13 @@ struct EmbreeDepthPixel {
 
 EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, unsigned repeat) {
   const unsigned n_threads = cpu_threads(threads);
-  const std::string config = embree_device_config(n_threads);
+  const std::string isa = embree_isa_override();
+  const std::string config =
+      "threads=" + std::to_string(n_threads) + (isa.empty() ? "" : ",isa=" + isa);
   RTCDevice device = rtcNewDevice(config.c_str());
   if (!device) throw RuntimeError("Embree: rtcNewDevice failed");
   EmbreeFigures figures;
-  if (const char* isa = std::getenv("SMOOTHRT_EMBREE_ISA"); isa != nullptr && *isa != '\0')
-    figures.isa = isa;
+  if (!isa.empty()) figures.isa = isa;
 
   // The same triangles: three vertices each, straight from v0 + edges.
   const std::size_t tris = scene.tri_geom.size();

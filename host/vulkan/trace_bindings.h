@@ -65,7 +65,7 @@ SMOOTHRT_CONST kSpecExactMath = 3u;
 SMOOTHRT_CONST kSpecImpreciseUlps = 4u;
 // Which kinds of leaf the scene has (kLeafKind* bits): a scene of triangles
 // compiles the patch pieces' intersection and shading away, which llvmpipe
-// ran under an empty mask at every leaf (primary rays 1.6x slower).
+// ran under an empty mask at every leaf (primary rays up to 2x slower).
 SMOOTHRT_CONST kSpecLeafKinds = 5u;
 SMOOTHRT_CONST kLeafKindTriangles = 1u;
 SMOOTHRT_CONST kLeafKindSubPatches = 2u;
