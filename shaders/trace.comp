@@ -22,6 +22,8 @@ layout(constant_id = kSpecExactMath) const bool kExactMath = true;
 layout(constant_id = kSpecImpreciseUlps) const uint kImpreciseUlps = 0u;
 // The scene's leaf kinds (kLeafKind* bits).
 layout(constant_id = kSpecLeafKinds) const uint kLeafKinds = kLeafKindsAll;
+// A later round of dispatches (each pixel resumes its saved state), or the first.
+layout(constant_id = kSpecResumeRound) const bool kResumeRound = false;
 
 layout(std430, set = 0, binding = kBindingFrame) readonly buffer FrameBlock {
   FrameParams frame_params;
@@ -214,7 +216,7 @@ void main() {
   // The buffers hold this tile only (bound at a dynamic offset).
   uint slot = local_px.y * tile.width + local_px.x;
   PixelState st;
-  if (tile.resume == 0u) {
+  if (!kResumeRound) {
     st = begin_pixel(tile.x0 + local_px.x, tile.y0 + local_px.y);
   } else {
     if (states[slot].phase >= kPhaseDone) {

@@ -236,9 +236,9 @@ struct TileParams {
   uint width;   // offset  8
   uint height;  // offset 12
   int budget;   // offset 16: loop iterations each pixel may run in this dispatch
-  uint resume;  // offset 20: 0: start every pixel; 1: continue from the saved state
-  uint pad0;    // offset 24
-  uint pad1;    // offset 28
+  uint pad0;    // offset 20 (the round is a specialization constant, kSpecResumeRound)
+  uint pad1;    // offset 24
+  uint pad2;    // offset 28
 };              // total 32 bytes
 
 // A ray part-way through the BVH. The walk is stackless, so the next node,
@@ -332,7 +332,7 @@ static_assert(sizeof(PixelOut) == 48 && offsetof(PixelOut, primid) == 12 &&
               offsetof(PixelOut, normal) == 16 && offsetof(PixelOut, depth) == 28 &&
               offsetof(PixelOut, objid) == 32 && offsetof(PixelOut, rays) == 36);
 static_assert(sizeof(TileParams) == 32 && offsetof(TileParams, budget) == 16 &&
-              offsetof(TileParams, resume) == 20);
+              offsetof(TileParams, pad0) == 20);
 static_assert(sizeof(WalkState) == 48 && offsetof(WalkState, dir) == 16 &&
               offsetof(WalkState, next_node) == 28 && offsetof(WalkState, hit_t) == 32 &&
               offsetof(WalkState, hit_v) == 44);

@@ -70,6 +70,10 @@ SMOOTHRT_CONST kSpecLeafKinds = 5u;
 SMOOTHRT_CONST kLeafKindTriangles = 1u;
 SMOOTHRT_CONST kLeafKindSubPatches = 2u;
 SMOOTHRT_CONST kLeafKindsAll = 3u;
+// Whether the dispatch is a later round (pixels resume their saved state) or
+// the first (every pixel starts): llvmpipe ran the masked-off resume read of
+// the 256-byte state in every first round (primary rays 1.1-1.2x slower).
+SMOOTHRT_CONST kSpecResumeRound = 6u;
 
 #undef SMOOTHRT_START_BINDINGS
 #undef SMOOTHRT_END_BINDINGS

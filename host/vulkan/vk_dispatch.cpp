@@ -33,7 +33,7 @@ void memory_barrier(VkCommandBuffer commands, VkPipelineStageFlags src_stage,
 
 }  // namespace
 
-TileDispatcher::TileDispatcher(const Device& device, const TracePipeline& pipeline,
+TileDispatcher::TileDispatcher(const Device& device, TracePipeline& pipeline,
                                std::uint32_t tile_size, std::uint32_t max_tiles_per_batch)
     : device_(device),
       pipeline_(pipeline),
@@ -91,7 +91,7 @@ void TileDispatcher::record_tile(VkCommandBuffer commands, const gpu::TileParams
 
 void TileDispatcher::warm_up() const {
   device_.submit_and_wait([&](VkCommandBuffer commands) {
-    pipeline_.bind_pipeline(commands);
+    pipeline_.bind_pipeline(commands, false);
     pipeline_.bind_set(commands, 0, 0);
     const gpu::TileParams empty{0, 0, 0, 0, 0, 0, 0, 0};  // every invocation returns at once
     vkCmdPushConstants(commands, pipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0,
@@ -127,12 +127,8 @@ std::uint32_t TileDispatcher::run(std::uint32_t width, RowBand band, int loop_bu
                        VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT,
                        VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                        VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
-        pipeline_.bind_pipeline(commands);
-        for (std::uint32_t slot = 0; slot < count; ++slot) {
-          gpu::TileParams tile = tiles[next + slot];
-          tile.resume = round > 0 ? 1u : 0u;
-          record_tile(commands, tile, slot);
-        }
+        pipeline_.bind_pipeline(commands, round > 0);
+        for (std::uint32_t slot = 0; slot < count; ++slot) record_tile(commands, tiles[next + slot], slot);
         memory_barrier(commands, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
                        VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
         const VkBufferCopy pixel_copy{0, 0, pixel_stride_ * count};

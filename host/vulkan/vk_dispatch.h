@@ -19,7 +19,7 @@ namespace smoothrt::vk {
 class TileDispatcher {
  public:
   // Throws InputError when the tile size does not suit the device.
-  TileDispatcher(const Device& device, const TracePipeline& pipeline, std::uint32_t tile_size,
+  TileDispatcher(const Device& device, TracePipeline& pipeline, std::uint32_t tile_size,
                  std::uint32_t max_tiles_per_batch);
 
   // The output bindings (one slot's range; the offset is dynamic).
@@ -44,7 +44,7 @@ class TileDispatcher {
                    std::uint32_t slot) const;
 
   const Device& device_;
-  const TracePipeline& pipeline_;
+  TracePipeline& pipeline_;  // binds (and may make) a round's pipeline
   std::uint32_t tile_size_, slots_;
   VkDeviceSize pixel_stride_, state_stride_;  // bytes per slot, aligned for dynamic offsets
   Buffer pixels_, states_, status_, pixels_readback_, status_readback_;

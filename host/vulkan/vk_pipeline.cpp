@@ -107,15 +107,20 @@ void TracePipeline::create() {
   device.check(vkAllocateDescriptorSets(vk_device, &alloc, &set_), "vkAllocateDescriptorSets");
 }
 
-VkPipeline TracePipeline::create_pipeline(std::uint32_t chunk_count, std::uint32_t mode,
-                                          std::uint32_t leaf_kinds) const {
+VkPipeline TracePipeline::create_pipeline(const PipelineVariant& variant) const {
   struct Constants {
     std::uint32_t chunk_shift, chunk_count, mode;
     VkBool32 exact_math;
     std::uint32_t imprecise_ulps, leaf_kinds;
-  } constants{chunk_shift_, chunk_count, mode, math_.exact ? VK_TRUE : VK_FALSE,
-              math_.imprecise_ulps, leaf_kinds};
-  const std::array<VkSpecializationMapEntry, 6> entries = {{
+    VkBool32 resume_round;
+  } constants{chunk_shift_,
+              variant.chunk_count,
+              variant.mode,
+              math_.exact ? VK_TRUE : VK_FALSE,
+              math_.imprecise_ulps,
+              variant.leaf_kinds,
+              variant.resume_round ? VK_TRUE : VK_FALSE};
+  const std::array<VkSpecializationMapEntry, 7> entries = {{
       {.constantID = kSpecChunkShift,
        .offset = offsetof(Constants, chunk_shift),
        .size = sizeof(std::uint32_t)},
@@ -132,6 +137,9 @@ VkPipeline TracePipeline::create_pipeline(std::uint32_t chunk_count, std::uint32
       {.constantID = kSpecLeafKinds,
        .offset = offsetof(Constants, leaf_kinds),
        .size = sizeof(std::uint32_t)},
+      {.constantID = kSpecResumeRound,
+       .offset = offsetof(Constants, resume_round),
+       .size = sizeof(VkBool32)},
   }};
   const VkSpecializationInfo specialization{.mapEntryCount = std::uint32_t(entries.size()),
                                             .pMapEntries = entries.data(),
@@ -159,12 +167,17 @@ bool TracePipeline::use_variant(std::uint32_t chunk_count, std::uint32_t mode,
     throw std::invalid_argument("TracePipeline: chunk count " + std::to_string(chunk_count) +
                                 ", mode " + std::to_string(mode) + ", leaf kinds " +
                                 std::to_string(leaf_kinds));
-  VkPipeline& pipeline =
-      pipelines_[((leaf_kinds - 1) * kModes + mode) * kMaxChunks + chunk_count - 1];
+  current_ = {chunk_count, mode, leaf_kinds, false};
+  chosen_ = true;
+  VkPipeline& pipeline = pipelines_[slot_of(current_)];
   const bool created = pipeline == VK_NULL_HANDLE;
-  if (created) pipeline = create_pipeline(chunk_count, mode, leaf_kinds);
-  current_ = pipeline;
+  if (created) pipeline = create_pipeline(current_);
   return created;
+}
+
+std::size_t TracePipeline::slot_of(const PipelineVariant& v) {
+  return ((std::size_t(v.leaf_kinds - 1) * kModes + v.mode) * kMaxChunks + v.chunk_count - 1) * 2 +
+         (v.resume_round ? 1 : 0);
 }
 
 TracePipeline::~TracePipeline() { destroy(); }
@@ -176,7 +189,7 @@ void TracePipeline::destroy() {
     if (pipeline != VK_NULL_HANDLE) vkDestroyPipeline(vk_device, pipeline, nullptr);
     pipeline = VK_NULL_HANDLE;
   }
-  current_ = VK_NULL_HANDLE;
+  chosen_ = false;
   if (module_ != VK_NULL_HANDLE) vkDestroyShaderModule(vk_device, module_, nullptr);
   if (layout_ != VK_NULL_HANDLE) vkDestroyPipelineLayout(vk_device, layout_, nullptr);
   if (set_layout_ != VK_NULL_HANDLE) vkDestroyDescriptorSetLayout(vk_device, set_layout_, nullptr);
@@ -239,9 +252,13 @@ void TracePipeline::write(const TraceDescriptors& d) const {
                          nullptr);
 }
 
-void TracePipeline::bind_pipeline(VkCommandBuffer commands) const {
-  if (current_ == VK_NULL_HANDLE) throw std::logic_error("TracePipeline: no variant chosen yet");
-  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, current_);
+void TracePipeline::bind_pipeline(VkCommandBuffer commands, bool resume_round) {
+  if (!chosen_) throw std::logic_error("TracePipeline: no variant chosen yet");
+  PipelineVariant variant = current_;
+  variant.resume_round = resume_round;
+  VkPipeline& pipeline = pipelines_[slot_of(variant)];
+  if (pipeline == VK_NULL_HANDLE) pipeline = create_pipeline(variant);
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
 }
 
 void TracePipeline::bind_set(VkCommandBuffer commands, std::uint32_t pixels_offset,

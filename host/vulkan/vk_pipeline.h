@@ -1,8 +1,8 @@
 // The compute pipeline (trace.comp with its chunk shift, chunk count, frame
-// mode, leaf kinds and kernel math specialised; one per count, mode and kinds,
-// made when a scene first needs it; the SPIR-V declares the device's float
-// controls), its descriptor set layout and the single descriptor set the
-// tracer rewrites.
+// mode, leaf kinds, round and kernel math specialised; one per count, mode,
+// kinds and round, made when a trace first needs it; the SPIR-V declares the
+// device's float controls), its descriptor set layout and the single
+// descriptor set the tracer rewrites.
 #pragma once
 
 #include <array>
@@ -34,6 +34,14 @@ struct TraceDescriptors {
   BufferRange status;          // the round's unfinished and broken pixel counts
 };
 
+// What one pipeline is specialised for, besides the kernel math.
+struct PipelineVariant {
+  std::uint32_t chunk_count = 1;  // 1 to kMaxChunks
+  std::uint32_t mode = 0;         // FrameParams.mode
+  std::uint32_t leaf_kinds = kLeafKindsAll;
+  bool resume_round = false;      // a later round: pixels resume their saved state
+};
+
 class TracePipeline {
  public:
   TracePipeline(const Device& device, std::uint32_t chunk_shift, const KernelMath& math);
@@ -41,15 +49,19 @@ class TracePipeline {
   TracePipeline(const TracePipeline&) = delete;
   TracePipeline& operator=(const TracePipeline&) = delete;
 
-  // Makes the pipeline for scenes of `chunk_count` chunks (1 to kMaxChunks),
+  // Makes the pipelines for scenes of `chunk_count` chunks (1 to kMaxChunks),
   // FrameParams.mode `mode` and leaf kinds `leaf_kinds` (kLeafKind* bits, not
-  // 0) the one bind_pipeline binds, creating it on first use; returns whether
-  // it is new (lavapipe compiles at the first dispatch, so warm it up).
+  // 0) the ones bind_pipeline binds, creating the first round's on first use;
+  // returns whether it is new (lavapipe compiles at the first dispatch, so
+  // warm it up). The later rounds' pipeline is made when one is first bound:
+  // most traces never resume a pixel.
   bool use_variant(std::uint32_t chunk_count, std::uint32_t mode, std::uint32_t leaf_kinds);
 
   // Rewrites the descriptor set; no submitted work may still use it.
   void write(const TraceDescriptors& descriptors) const;
-  void bind_pipeline(VkCommandBuffer commands) const;
+  // Binds the first round's pipeline of the variant in use, or the later
+  // rounds' (made now if it is the first time).
+  void bind_pipeline(VkCommandBuffer commands, bool resume_round);
   // Binds the set with the pixel and state slots at these byte offsets.
   void bind_set(VkCommandBuffer commands, std::uint32_t pixels_offset,
                 std::uint32_t states_offset) const;
@@ -57,8 +69,9 @@ class TracePipeline {
 
  private:
   void create();
-  VkPipeline create_pipeline(std::uint32_t chunk_count, std::uint32_t mode,
-                             std::uint32_t leaf_kinds) const;
+  VkPipeline create_pipeline(const PipelineVariant& variant) const;
+  // The variant's slot in pipelines_.
+  static std::size_t slot_of(const PipelineVariant& variant);
   void destroy();
 
   static constexpr std::uint32_t kModes = 3;  // kModeColor, kModePrimary, kModeDepthIds
@@ -66,12 +79,12 @@ class TracePipeline {
   const Device& device_;
   std::uint32_t chunk_shift_;
   KernelMath math_;
-  VkPipeline current_ = VK_NULL_HANDLE;
+  PipelineVariant current_;
+  bool chosen_ = false;  // whether use_variant has been called
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkShaderModule module_ = VK_NULL_HANDLE;
-  // [((kinds - 1) * kModes + mode) * kMaxChunks + count - 1]
-  std::array<VkPipeline, kLeafKindsAll * kModes * kMaxChunks> pipelines_{};
+  std::array<VkPipeline, 2 * kLeafKindsAll * kModes * kMaxChunks> pipelines_{};
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
 };
