@@ -89,35 +89,46 @@ void TileDispatcher::record_tile(VkCommandBuffer commands, const gpu::TileParams
                 (tile.height + gpu::kWorkgroupSizeY - 1) / gpu::kWorkgroupSizeY, 1);
 }
 
-void TileDispatcher::warm_up() const {
+bool TileDispatcher::prepare_round(bool resume_round) {
+  if (!pipeline_.prepare_round(resume_round)) return false;
   device_.submit_and_wait([&](VkCommandBuffer commands) {
-    pipeline_.bind_pipeline(commands, false);
+    pipeline_.bind_pipeline(commands, resume_round);
     pipeline_.bind_set(commands, 0, 0);
     const gpu::TileParams empty{0, 0, 0, 0, 0, 0, 0, 0};  // every invocation returns at once
     vkCmdPushConstants(commands, pipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0,
                        sizeof(gpu::TileParams), &empty);
     vkCmdDispatch(commands, 1, 1, 1);
   });
+  return true;
 }
 
-std::uint32_t TileDispatcher::run(std::uint32_t width, RowBand band, int loop_budget,
-                                  const std::function<void(double)>& progress,
-                                  std::vector<gpu::PixelOut>& pixels) const {
+TileDispatcher::RunStats TileDispatcher::run(std::uint32_t width, RowBand band, int loop_budget,
+                                             const std::function<void(double)>& progress,
+                                             std::vector<gpu::PixelOut>& pixels) {
   std::vector<gpu::TileParams> tiles;
   for (std::uint32_t y0 = band.y0; y0 < band.y1; y0 += tile_size_)
     for (std::uint32_t x0 = 0; x0 < width; x0 += tile_size_)
       tiles.push_back({x0, y0, std::min(tile_size_, width - x0), std::min(tile_size_, band.y1 - y0),
                        std::max(loop_budget, 1), 0, 0, 0});
 
-  std::uint32_t most_rounds = 0;
+  RunStats stats;
   std::uint32_t batch = 1;
   auto last_progress = Clock::now();
   for (std::size_t next = 0; next < tiles.size();) {
     const std::uint32_t count = std::uint32_t(std::min<std::size_t>({batch, slots_, tiles.size() - next}));
-    const auto start = Clock::now();
+    auto start = Clock::now();
     // Rounds: the first starts every pixel, each later one resumes the
     // pixels still unfinished, until the status counts none.
     for (std::uint32_t round = 0;; ++round) {
+      if (round == 1) {
+        // The first resume of the trace (or of this variant) compiles its
+        // pipeline: not tracing, and not this batch's time either.
+        const auto compile_start = Clock::now();
+        if (prepare_round(true)) {
+          stats.compile_ms += ms_since(compile_start);
+          start += Clock::now() - compile_start;
+        }
+      }
       device_.submit_and_wait([&](VkCommandBuffer commands) {
         vkCmdFillBuffer(commands, status_.handle(), 0, kStatusBytes, 0);
         // The slots were last written by a shader and read by a copy; the
@@ -145,7 +156,7 @@ std::uint32_t TileDispatcher::run(std::uint32_t width, RowBand band, int loop_bu
                            " pixels early (a driver limit on loop iterations?): the image "
                            "would be wrong. Render with --backend cpu");
       if (status[0] == 0) {
-        most_rounds = std::max(most_rounds, round + 1);
+        stats.rounds = std::max(stats.rounds, round + 1);
         break;
       }
     }
@@ -170,7 +181,7 @@ std::uint32_t TileDispatcher::run(std::uint32_t width, RowBand band, int loop_bu
     }
   }
   if (progress) progress(1.0);
-  return most_rounds;
+  return stats;
 }
 
 }  // namespace smoothrt::vk

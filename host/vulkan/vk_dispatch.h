@@ -27,24 +27,30 @@ class TileDispatcher {
   // Device memory of the output and readback buffers.
   VkDeviceSize device_bytes() const;
 
-  // One dispatch that writes nothing, so the driver's shader compile happens
-  // before anything is timed.
-  void warm_up() const;
+  // Makes the pipeline variant's pipeline for the first round or the later
+  // ones if it is new, with one dispatch that writes nothing so the driver's
+  // shader compile is over; returns whether it did.
+  bool prepare_round(bool resume_round);
 
+  // What run() did besides tracing.
+  struct RunStats {
+    std::uint32_t rounds = 0;  // the most dispatch rounds a batch needed
+    double compile_ms = 0.0;   // making the later rounds' pipeline, if a pixel resumed
+  };
   // Traces every tile of rows `band` of an image `width` wide into `pixels`
-  // (row-major, the band's first row first, already sized), each pixel running at most `loop_budget` loop iterations
-  // per dispatch. Returns the most dispatch rounds a batch needed. Throws
-  // RuntimeError when the device broke a pixel's loops.
-  std::uint32_t run(std::uint32_t width, RowBand band, int loop_budget,
-                    const std::function<void(double)>& progress,
-                    std::vector<gpu::PixelOut>& pixels) const;
+  // (row-major, the band's first row first, already sized), each pixel
+  // running at most `loop_budget` loop iterations per dispatch. The first
+  // round's pipeline must be prepared. Throws RuntimeError when the device
+  // broke a pixel's loops.
+  RunStats run(std::uint32_t width, RowBand band, int loop_budget,
+               const std::function<void(double)>& progress, std::vector<gpu::PixelOut>& pixels);
 
  private:
   void record_tile(VkCommandBuffer commands, const gpu::TileParams& tile,
                    std::uint32_t slot) const;
 
   const Device& device_;
-  TracePipeline& pipeline_;  // binds (and may make) a round's pipeline
+  TracePipeline& pipeline_;  // prepare_round makes a round's pipeline
   std::uint32_t tile_size_, slots_;
   VkDeviceSize pixel_stride_, state_stride_;  // bytes per slot, aligned for dynamic offsets
   Buffer pixels_, states_, status_, pixels_readback_, status_readback_;

@@ -160,7 +160,7 @@ VkPipeline TracePipeline::create_pipeline(const PipelineVariant& variant) const 
   return pipeline;
 }
 
-bool TracePipeline::use_variant(std::uint32_t chunk_count, std::uint32_t mode,
+void TracePipeline::use_variant(std::uint32_t chunk_count, std::uint32_t mode,
                                 std::uint32_t leaf_kinds) {
   if (chunk_count < 1 || chunk_count > kMaxChunks || mode >= kModes || leaf_kinds < 1 ||
       leaf_kinds > kLeafKindsAll)
@@ -169,13 +169,22 @@ bool TracePipeline::use_variant(std::uint32_t chunk_count, std::uint32_t mode,
                                 std::to_string(leaf_kinds));
   current_ = {chunk_count, mode, leaf_kinds, false};
   chosen_ = true;
-  VkPipeline& pipeline = pipelines_[slot_of(current_)];
-  const bool created = pipeline == VK_NULL_HANDLE;
-  if (created) pipeline = create_pipeline(current_);
-  return created;
+}
+
+bool TracePipeline::prepare_round(bool resume_round) {
+  if (!chosen_) throw std::logic_error("TracePipeline: no variant chosen yet");
+  PipelineVariant variant = current_;
+  variant.resume_round = resume_round;
+  VkPipeline& pipeline = pipelines_[slot_of(variant)];
+  if (pipeline != VK_NULL_HANDLE) return false;
+  pipeline = create_pipeline(variant);
+  return true;
 }
 
 std::size_t TracePipeline::slot_of(const PipelineVariant& v) {
+  static_assert(kLeafKindsAll == (kLeafKindTriangles | kLeafKindSubPatches) &&
+                    kLeafKindVariants == kLeafKindsAll,
+                "leaf-kind masks 1 to kLeafKindsAll index the variants");
   return ((std::size_t(v.leaf_kinds - 1) * kModes + v.mode) * kMaxChunks + v.chunk_count - 1) * 2 +
          (v.resume_round ? 1 : 0);
 }
@@ -252,12 +261,12 @@ void TracePipeline::write(const TraceDescriptors& d) const {
                          nullptr);
 }
 
-void TracePipeline::bind_pipeline(VkCommandBuffer commands, bool resume_round) {
-  if (!chosen_) throw std::logic_error("TracePipeline: no variant chosen yet");
+void TracePipeline::bind_pipeline(VkCommandBuffer commands, bool resume_round) const {
   PipelineVariant variant = current_;
   variant.resume_round = resume_round;
-  VkPipeline& pipeline = pipelines_[slot_of(variant)];
-  if (pipeline == VK_NULL_HANDLE) pipeline = create_pipeline(variant);
+  const VkPipeline pipeline = chosen_ ? pipelines_[slot_of(variant)] : VK_NULL_HANDLE;
+  if (pipeline == VK_NULL_HANDLE)
+    throw std::logic_error("TracePipeline: bind_pipeline before prepare_round");
   vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
 }
 

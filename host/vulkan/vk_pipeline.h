@@ -51,17 +51,18 @@ class TracePipeline {
 
   // Makes the pipelines for scenes of `chunk_count` chunks (1 to kMaxChunks),
   // FrameParams.mode `mode` and leaf kinds `leaf_kinds` (kLeafKind* bits, not
-  // 0) the ones bind_pipeline binds, creating the first round's on first use;
-  // returns whether it is new (lavapipe compiles at the first dispatch, so
-  // warm it up). The later rounds' pipeline is made when one is first bound:
-  // most traces never resume a pixel.
-  bool use_variant(std::uint32_t chunk_count, std::uint32_t mode, std::uint32_t leaf_kinds);
+  // 0) the ones prepare_round makes and bind_pipeline binds.
+  void use_variant(std::uint32_t chunk_count, std::uint32_t mode, std::uint32_t leaf_kinds);
+  // Makes the variant's pipeline for the first round or the later ones if it
+  // is not made yet; returns whether it is new (lavapipe compiles at the first
+  // dispatch, so warm it up). The later rounds' is made only when a trace
+  // first resumes a pixel: most never do.
+  bool prepare_round(bool resume_round);
 
   // Rewrites the descriptor set; no submitted work may still use it.
   void write(const TraceDescriptors& descriptors) const;
-  // Binds the first round's pipeline of the variant in use, or the later
-  // rounds' (made now if it is the first time).
-  void bind_pipeline(VkCommandBuffer commands, bool resume_round);
+  // Binds the variant's pipeline for that round (prepare_round made it).
+  void bind_pipeline(VkCommandBuffer commands, bool resume_round) const;
   // Binds the set with the pixel and state slots at these byte offsets.
   void bind_set(VkCommandBuffer commands, std::uint32_t pixels_offset,
                 std::uint32_t states_offset) const;
@@ -84,7 +85,9 @@ class TracePipeline {
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkShaderModule module_ = VK_NULL_HANDLE;
-  std::array<VkPipeline, 2 * kLeafKindsAll * kModes * kMaxChunks> pipelines_{};
+  // Leaf kinds run 1 to kLeafKindsAll (0 is never a variant), rounds 2.
+  static constexpr std::uint32_t kLeafKindVariants = kLeafKindsAll;
+  std::array<VkPipeline, 2 * kLeafKindVariants * kModes * kMaxChunks> pipelines_{};
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
 };

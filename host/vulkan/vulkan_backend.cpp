@@ -1,5 +1,5 @@
-// VulkanBackend: picks the device, builds the pipeline once, and per trace()
-// uploads the scene and runs the tiles. The pieces live in vk_*.cpp.
+// VulkanBackend: picks the device, and per trace() uploads the scene, makes
+// the pipeline variant it needs (once per variant) and runs the tiles. The pieces live in vk_*.cpp.
 #include "vulkan/vulkan_backend.h"
 
 #include <algorithm>
@@ -146,18 +146,21 @@ class VulkanBackend final : public TraceBackend {
     pipeline_.write(descriptors);
     // A scene in another number of chunks, mode or leaf kinds than before may
     // need a pipeline of its own; compile it now so that trace_ms stays
-    // tracing only.
-    if (pipeline_.use_variant(scene_.chunk_count(), frame.mode, vk::leaf_kinds(scene)))
-      dispatcher_.warm_up();
+    // tracing only (a later round's pipeline, made during run(), is taken
+    // out of trace_ms below).
+    pipeline_.use_variant(scene_.chunk_count(), frame.mode, vk::leaf_kinds(scene));
+    dispatcher_.prepare_round(false);
     result.upload_ms = ms_since(upload_start);
 
     const auto trace_start = Clock::now();
     resize_on_huge_pages(result.pixels, std::size_t(frame.width) * band.rows());
-    result.dispatch_rounds =
+    const vk::TileDispatcher::RunStats run =
         dispatcher_.run(frame.width, band, options.loop_budget.value_or(device_.loop_budget()),
                         options.progress, result.pixels);
+    result.dispatch_rounds = run.rounds;
     for (const gpu::PixelOut& p : result.pixels) result.rays += p.rays;
-    result.trace_ms = ms_since(trace_start);
+    result.trace_ms = ms_since(trace_start) - run.compile_ms;
+    result.upload_ms += run.compile_ms;
     return result;
   }
 

@@ -67,11 +67,13 @@ struct VulkanBackendOptions {
 // A backend on device `device_index`, or on pick_best_device's choice.
 // Its trace() gives the CPU reference's bytes for the same PackedScene;
 // TraceOptions::threads and tile_size are the CPU's, the Vulkan tiling is
-// VulkanBackendOptions'. trace_ms excludes uploads and the shader compile
-// (done here, by a warm-up dispatch).
+// VulkanBackendOptions'. trace_ms excludes uploads and the shader compiles
+// (each pipeline variant is made, with a warm-up dispatch, when a trace
+// first needs it; its time counts in upload_ms).
 // Throws VulkanUnavailable (no loader, no driver, no usable device),
 // InputError (index out of range), RuntimeError (the chosen device cannot
-// run the tracer, or device creation failed).
+// run the tracer, or device creation failed; a pipeline the driver fails to
+// make is reported by the first trace() that needs it).
 std::unique_ptr<TraceBackend> create_vulkan_backend(std::optional<std::uint32_t> device_index,
                                                     const VulkanBackendOptions& options = {});
 
