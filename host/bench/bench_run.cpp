@@ -104,8 +104,11 @@ std::string bench(const std::vector<std::string>& inputs, const BenchSettings& s
     for (const auto& backend : backends) {
       TraceOptions options;
       options.threads = threads;
-      backend->trace(primary, options);  // warm-up: first dispatch compiles on lavapipe
+      // Warm-ups: each frame mode is its own pipeline, which a Vulkan
+      // backend compiles at its first trace (into upload_ms).
+      backend->trace(primary, options);
       const TraceResult prim = best_of(*backend, primary, options, settings.repeat);
+      backend->trace(scene, options);
       const TraceResult full = best_of(*backend, scene, options, settings.repeat);
       nlohmann::json j = make_stats_json(backend->name(), backend->device_name(), scene, stats,
                                          full, prep_ms + full.upload_ms + full.trace_ms);

@@ -90,7 +90,7 @@ EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, 
   const std::string config =
       "threads=" + std::to_string(n_threads) + (isa.empty() ? "" : ",isa=" + isa);
   RTCDevice device = rtcNewDevice(config.c_str());
-  if (!device) throw RuntimeError("Embree: rtcNewDevice failed");
+  if (!device) throw RuntimeError("Embree: rtcNewDevice(\"" + config + "\") failed");
   EmbreeFigures figures;
   if (!isa.empty()) figures.isa = isa;
 
@@ -123,12 +123,11 @@ EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, 
   const std::size_t pixels = std::size_t(frame.width) * frame.height;
   std::vector<kernel::Ray> rays(pixels);
   std::vector<std::uint32_t> ours(pixels), theirs(pixels);
+  const glm::vec2 offset = scene.samples[0];
   for (std::uint32_t y = 0; y < frame.height; ++y)
-    for (std::uint32_t x = 0; x < frame.width; ++x) {
-      const glm::vec2 o = scene.samples[0];
+    for (std::uint32_t x = 0; x < frame.width; ++x)
       rays[std::size_t(y) * frame.width + x] =
-          kernel::camera_ray(frame, float(x) + o.x, float(y) + o.y);
-    }
+          kernel::camera_ray(frame, float(x) + offset.x, float(y) + offset.y);
 
   // Both on the same rays, threads and batches: our kernel's closest hit
   // (the ray generation and shading of a render left out, as for Embree)...
@@ -143,7 +142,6 @@ EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, 
   // Embree doing what our depth render does: the camera ray made per pixel,
   // closest hit, depth and ids written.
   std::vector<EmbreeDepthPixel> depth_image(pixels);
-  const glm::vec2 offset = scene.samples[0];
   figures.render_ms = best_parallel_ms(pixels, n_threads, repeat, [&](std::size_t i) {
     const std::uint32_t x = std::uint32_t(i % frame.width), y = std::uint32_t(i / frame.width);
     const kernel::Ray ray = kernel::camera_ray(frame, float(x) + offset.x, float(y) + offset.y);
@@ -154,6 +152,12 @@ EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, 
   });
   figures.render_mrays_per_s =
       figures.render_ms > 0 ? double(pixels) / figures.render_ms / 1000.0 : 0.0;
+  // The render's rays are the precomputed ones, so its hits must be too
+  // (which also keeps its writes from being optimised away).
+  for (std::size_t i = 0; i < pixels; ++i)
+    if (depth_image[i].primid != theirs[i])
+      throw RuntimeError("Embree: its depth render and its trace of the same rays disagree at pixel " +
+                         std::to_string(i));
   std::size_t agree = 0;
   for (std::size_t i = 0; i < pixels; ++i) agree += ours[i] == theirs[i];
   figures.hit_agreement = pixels ? double(agree) / double(pixels) : 1.0;
