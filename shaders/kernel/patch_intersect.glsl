@@ -165,9 +165,11 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
     precise float dt = (q.x * ju.y - q.y * ju.x) * inv_det;
     precise float s_next = s + ds;
     precise float t_next = t + dt;
-    // A step far outside the piece (a grazing ray, where the Jacobian is
-    // nearly singular) is cut back to the domain's edge: the root may still
-    // be inside; NaN ends the search.
+    // A step very far out (more than 4 from the piece's centre) or NaN ends
+    // the search. One out of the box [-1/4, 5/4]^2 around the piece (often a
+    // grazing ray's, where the Jacobian is nearly singular) is cut back to the
+    // box's edge, as the root may still be inside; the second such step in a
+    // row gives the piece up (kOutwardStepsToGiveUp).
     if (!(k_abs(s_next - 0.5f) <= 4.0f && k_abs(t_next - 0.5f) <= 4.0f)) {
       break;
     }
