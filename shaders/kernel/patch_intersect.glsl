@@ -33,6 +33,10 @@ const float kDomainMargin = 2.44140625e-4f;  // 2^-12
 // the sheared coordinates of a point round in proportion to how far it is
 // from the ray's origin.
 const float kResidualPerDistance = 32.0f * 5.96046448e-8f;
+// The box the iterate is kept in, in the piece's parameters: a quarter of
+// the piece beyond each edge, where a grazing ray's overshoot may come back.
+const float kIterateLo = -0.25f;
+const float kIterateHi = 1.25f;
 // How many steps in a row may try to leave the box the iterate is kept in
 // before the piece is given up: by then the ray crosses the surface's
 // continuation outside the piece, and the iteration would slide along the
@@ -173,13 +177,14 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
     if (!(k_abs(s_next - 0.5f) <= 4.0f && k_abs(t_next - 0.5f) <= 4.0f)) {
       break;
     }
-    bool outward = s_next < -0.25f || s_next > 1.25f || t_next < -0.25f || t_next > 1.25f;
+    bool outward = s_next < kIterateLo || s_next > kIterateHi || t_next < kIterateLo ||
+                   t_next > kIterateHi;
     outward_steps = outward ? outward_steps + 1u : 0u;
     if (outward_steps == kOutwardStepsToGiveUp) {
       break;
     }
-    s = k_min(k_max(s_next, -0.25f), 1.25f);
-    t = k_min(k_max(t_next, -0.25f), 1.25f);
+    s = k_min(k_max(s_next, kIterateLo), kIterateHi);
+    t = k_min(k_max(t_next, kIterateLo), kIterateHi);
   }
   vec3 q = best_q;
   if (!converged || !(q.z > 0.0f) || !(q.z < hit.t)) {
