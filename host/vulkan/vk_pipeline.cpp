@@ -171,10 +171,15 @@ void TracePipeline::use_variant(std::uint32_t chunk_count, std::uint32_t mode,
   chosen_ = true;
 }
 
-bool TracePipeline::prepare_round(bool resume_round) {
+PipelineVariant TracePipeline::round_variant(bool resume_round) const {
   if (!chosen_) throw std::logic_error("TracePipeline: no variant chosen yet");
   PipelineVariant variant = current_;
   variant.resume_round = resume_round;
+  return variant;
+}
+
+bool TracePipeline::prepare_round(bool resume_round) {
+  const PipelineVariant variant = round_variant(resume_round);
   VkPipeline& pipeline = pipelines_[slot_of(variant)];
   if (pipeline != VK_NULL_HANDLE) return false;
   pipeline = create_pipeline(variant);
@@ -262,9 +267,7 @@ void TracePipeline::write(const TraceDescriptors& d) const {
 }
 
 void TracePipeline::bind_pipeline(VkCommandBuffer commands, bool resume_round) const {
-  PipelineVariant variant = current_;
-  variant.resume_round = resume_round;
-  const VkPipeline pipeline = chosen_ ? pipelines_[slot_of(variant)] : VK_NULL_HANDLE;
+  const VkPipeline pipeline = pipelines_[slot_of(round_variant(resume_round))];
   if (pipeline == VK_NULL_HANDLE)
     throw std::logic_error("TracePipeline: bind_pipeline before prepare_round");
   vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);

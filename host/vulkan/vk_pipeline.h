@@ -73,6 +73,8 @@ class TracePipeline {
   VkPipeline create_pipeline(const PipelineVariant& variant) const;
   // The variant's slot in pipelines_.
   static std::size_t slot_of(const PipelineVariant& variant);
+  // The variant in use (use_variant) for that round.
+  PipelineVariant round_variant(bool resume_round) const;
   void destroy();
 
   static constexpr std::uint32_t kModes = 3;  // kModeColor, kModePrimary, kModeDepthIds

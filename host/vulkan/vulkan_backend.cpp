@@ -1,5 +1,6 @@
 // VulkanBackend: picks the device, and per trace() uploads the scene, makes
-// the pipeline variant it needs (once per variant) and runs the tiles. The pieces live in vk_*.cpp.
+// the pipeline variant it needs (once per variant) and runs the tiles. The
+// pieces live in vk_*.cpp.
 #include "vulkan/vulkan_backend.h"
 
 #include <algorithm>
