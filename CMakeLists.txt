@@ -200,6 +200,16 @@ if(NOT SMOOTHRT_VULKAN)
 endif()
 add_executable(smoothrt_tests ${SMOOTHRT_TEST_SOURCES})
 target_compile_options(smoothrt_tests PRIVATE ${SMOOTHRT_WARNINGS})
+# GoogleTest's and nlohmann-json's headers are most of a test file's compile
+# time; parsed once, they take minutes off each of CI's two builds.
+target_precompile_headers(smoothrt_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>
+  <glm/glm.hpp> <filesystem> <string> <vector> <cmath>)
+# With <string> parsed ahead of everything, GCC 12 inlines `"x" + std::string`
+# far enough to raise its known false -Wstringop-overflow and -Warray-bounds
+# in libstdc++ (GCC bugs 105651, 105545).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(smoothrt_tests PRIVATE -Wno-stringop-overflow -Wno-array-bounds)
+endif()
 # OpenEXR: the tests read the .exr files back with the library itself.
 target_link_libraries(smoothrt_tests PRIVATE GTest::gtest GTest::gtest_main OpenEXR::OpenEXR)
 smoothrt_link_internals(smoothrt_tests)

@@ -34,17 +34,18 @@ class ReferenceOcclusion {
   bool occluded(const glm::dvec3& origin, const glm::dvec3& dir, double t_min) const {
     if (nodes_.empty()) return false;
     const glm::dvec3 inv(1.0 / dir.x, 1.0 / dir.y, 1.0 / dir.z);
-    std::vector<std::uint32_t> stack{0};
-    while (!stack.empty()) {
-      const Node& n = nodes_[stack.back()];
-      stack.pop_back();
+    // A median split is balanced: depth <= log2(triangles) + 1, far below 64.
+    std::array<std::uint32_t, 64> stack{0};
+    std::size_t depth = 1;
+    while (depth > 0) {
+      const Node& n = nodes_[stack[--depth]];
       if (!hits_box(n, origin, inv, t_min)) continue;
       if (n.count > 0) {
         for (std::uint32_t k = n.first; k < n.first + n.count; ++k)
           if (hits_triangle(tris_[order_[k]], origin, dir, t_min)) return true;
       } else {
-        stack.push_back(n.first);
-        stack.push_back(n.first + 1);
+        stack[depth++] = n.first;
+        stack[depth++] = n.first + 1;
       }
     }
     return false;

@@ -45,41 +45,61 @@ struct ShadowFigures {
   std::size_t lit_facing = 0, blotches = 0, real = 0, real_kept = 0;
 };
 
-// `light_travel`: the way the light travels, in the camera's axes (right, up, forward).
-ShadowFigures measure(const std::string& mesh_file, const glm::dvec3& light_travel,
-                      std::uint32_t level) {
+struct Light {
+  const char* name;
+  glm::dvec3 travel;  // the way the light travels, in the camera's axes (right, up, forward)
+};
+// From in front (above the camera's left shoulder) and from the side (grazing
+// the silhouette's right half).
+constexpr Light kLights[] = {{"front", {0.35, -0.5, 1.0}}, {"side", {-1.0, -0.35, 0.25}}};
+
+// The independent surface of one model, built once for both lights.
+struct Reference {
+  explicit Reference(const std::string& mesh_file)
+      : mesh(build_surface_from_file(mesh_file, fine_options()).mesh), occlusion(mesh) {
+    glm::dvec3 lo(1e300), hi(-1e300);
+    for (const glm::vec3& p : mesh.positions) {
+      lo = glm::min(lo, glm::dvec3(p));
+      hi = glm::max(hi, glm::dvec3(p));
+    }
+    near = kNearFraction * glm::length(hi - lo);
+  }
+  static SurfaceOptions fine_options() {
+    SurfaceOptions fine;
+    fine.level = kReferenceLevel;
+    return fine;
+  }
+  TriMesh mesh;
+  test::ReferenceOcclusion occlusion;
+  double near = 0.0;
+};
+
+// The render's base scene: one white diffuse material, no ambient, no bounce.
+SceneDesc shadow_scene(const std::string& mesh_file) {
   SceneDesc desc = default_scene_for_mesh(mesh_file);
   desc.image = {kWidth, kHeight, 1};
   desc.ambient = glm::vec3(0.0f);
   desc.max_bounces = 0;
   desc.materials[0].diffuse = glm::vec3(1.0f);
   desc.materials[0].specular = glm::vec3(0.0f);
-  SceneOverrides overrides;
-  overrides.level = level;
-  // The light is placed against the auto-framed camera: build once to know it.
-  SceneStats stats;
-  PackedScene scene = build_scene(desc, overrides, stats);
-  const gpu::FrameParams& frame = scene.frame;
-  const glm::dvec3 f(frame.cam_forward), r(frame.cam_right), u(frame.cam_up);
-  const glm::dvec3 travel =
-      glm::normalize(light_travel.x * r + light_travel.y * u + light_travel.z * f);
+  return desc;
+}
+
+// `camera`: the auto-framed camera of the scene without lights, which the
+// light is placed against.
+ShadowFigures measure(SceneDesc desc, const gpu::FrameParams& camera, const Light& light_dir,
+                      const SceneOverrides& overrides, const Reference& reference) {
+  const glm::dvec3 f(camera.cam_forward), r(camera.cam_right), u(camera.cam_up);
+  const glm::dvec3 travel = glm::normalize(light_dir.travel.x * r + light_dir.travel.y * u +
+                                           light_dir.travel.z * f);
   LightDesc light;
   light.type = LightDesc::Type::Directional;
   light.direction = glm::vec3(travel);
   desc.lights = {light};
-  scene = build_scene(desc, overrides, stats);
+  SceneStats stats;
+  const PackedScene scene = build_scene(desc, overrides, stats);
   const TraceResult image = CpuBackend().trace(scene, {});
-
-  SurfaceOptions fine;
-  fine.level = kReferenceLevel;
-  const TriMesh reference_mesh = build_surface_from_file(mesh_file, fine).mesh;
-  glm::dvec3 lo(1e300), hi(-1e300);
-  for (const glm::vec3& p : reference_mesh.positions) {
-    lo = glm::min(lo, glm::dvec3(p));
-    hi = glm::max(hi, glm::dvec3(p));
-  }
-  const double near = kNearFraction * glm::length(hi - lo);
-  const test::ReferenceOcclusion reference(reference_mesh);
+  const gpu::FrameParams& frame = scene.frame;
 
   const glm::dvec3 to_light = -travel, eye(frame.cam_eye);
   const double tan_half = frame.tan_half_vfov, aspect = frame.aspect;
@@ -94,7 +114,7 @@ ShadowFigures measure(const std::string& mesh_file, const glm::dvec3& light_trav
       const glm::dvec3 dir = glm::normalize(f + a * r + b * u);
       const glm::dvec3 hit = eye + double(p.depth) * dir;
       const bool rendered_dark = p.color.x < 0.05f;
-      const bool really_occluded = reference.occluded(hit, to_light, near);
+      const bool really_occluded = reference.occlusion.occluded(hit, to_light, reference.near);
       ++out.lit_facing;
       out.blotches += rendered_dark && !really_occluded;
       out.real += really_occluded;
@@ -103,21 +123,20 @@ ShadowFigures measure(const std::string& mesh_file, const glm::dvec3& light_trav
   return out;
 }
 
-struct Light {
-  const char* name;
-  glm::dvec3 travel;
-};
-// From in front (above the camera's left shoulder) and from the side (grazing
-// the silhouette's right half).
-constexpr Light kLights[] = {{"front", {0.35, -0.5, 1.0}}, {"side", {-1.0, -0.35, 0.25}}};
-
 // Measures, prints and checks every model under both lights at `level`.
 void check_models(const std::vector<const char*>& models, std::uint32_t level) {
   std::printf("level %u\n%-26s %-6s %10s %9s %8s %10s\n", level, "model", "light", "lit-facing",
               "blotches", "blotch%", "real kept");
-  for (const char* model : models)
+  SceneOverrides overrides;
+  overrides.level = level;
+  for (const char* model : models) {
+    const std::string mesh_file = test::mesh_path(model);
+    const Reference reference(mesh_file);
+    const SceneDesc desc = shadow_scene(mesh_file);
+    SceneStats stats;
+    const gpu::FrameParams camera = build_scene(desc, overrides, stats).frame;
     for (const Light& light : kLights) {
-      const ShadowFigures s = measure(test::mesh_path(model), light.travel, level);
+      const ShadowFigures s = measure(desc, camera, light, overrides, reference);
       ASSERT_GT(s.lit_facing, 500u) << model << " " << light.name;
       const double blotch = double(s.blotches) / double(s.lit_facing);
       const double kept = s.real ? double(s.real_kept) / double(s.real) : 1.0;
@@ -128,6 +147,7 @@ void check_models(const std::vector<const char*>& models, std::uint32_t level) {
         EXPECT_GE(kept, kMinRealShadowsKept) << model << ", light from the " << light.name;
       }
     }
+  }
 }
 
 TEST(SelfShadow, LitFacingPixelsAreShadowedOnlyByRealOccluders) {
