@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -44,6 +46,7 @@ class ReferenceOcclusion {
         for (std::uint32_t k = n.first; k < n.first + n.count; ++k)
           if (hits_triangle(tris_[order_[k]], origin, dir, t_min)) return true;
       } else {
+        if (depth + 2 > stack.size()) throw std::logic_error("ReferenceOcclusion: tree too deep");
         stack[depth++] = n.first;
         stack[depth++] = n.first + 1;
       }

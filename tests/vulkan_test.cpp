@@ -14,6 +14,7 @@
 #include "bvh/bvh_collapse.h"
 #include "bvh/bvh_flatten.h"
 #include "cpu_ref/cpu_backend.h"
+#include "cpu_ref/kernel_prelude.h"
 #include "scene/scene_builder.h"
 #include "test_support.h"
 #include "vulkan/vulkan_backend.h"
@@ -486,7 +487,8 @@ TEST_F(VulkanBackendTest, ReportsProgressUpToOne) {
 // The bunny at 16x12 with 1024 samples, a point light and a mirror floor:
 // far more loop iterations per pixel than llvmpipe allows one invocation
 // (65535 for all its loops), which once came out at 30-50 % brightness.
-PackedScene heavy_pixel_scene(std::uint32_t spp, std::uint32_t lights, std::uint32_t bounces) {
+PackedScene heavy_pixel_scene(std::uint32_t spp, std::uint32_t lights, std::uint32_t bounces,
+                              GeometryKind geometry = GeometryKind::Triangles) {
   SceneDesc desc = default_scene_for_mesh(test::mesh_path("bunny_1k_quad.obj"));
   desc.image = {16, 12, spp};
   desc.max_bounces = bounces;
@@ -504,6 +506,7 @@ PackedScene heavy_pixel_scene(std::uint32_t spp, std::uint32_t lights, std::uint
   }
   SceneOverrides overrides;
   overrides.level = 4;
+  overrides.geometry = geometry;
   SceneStats stats;
   return build_scene(desc, overrides, stats);
 }
@@ -532,6 +535,20 @@ TEST_F(VulkanBackendTest, MatchesCpuWhenEveryPixelStopsAfterEachFewNodes) {
   const TraceResult gpu = backend_->trace(scene, options);
   expect_identical(trace_cpu(scene), gpu);
   EXPECT_GT(gpu.dispatch_rounds, 50u);
+}
+
+// The same with the bunny as patches over the triangle floor: walks that
+// stop inside a leaf of pieces and resume, in the pipeline of both leaf kinds.
+TEST_F(VulkanBackendTest, MatchesCpuWhenPatchWalksStopAfterEachFewNodes) {
+  SKIP_WITHOUT_VULKAN();
+  const PackedScene scene = heavy_pixel_scene(1, 2, 2, GeometryKind::Patches);
+  ASSERT_FALSE(scene.sub_patches.empty());
+  ASSERT_FALSE(scene.tri_geom.empty());
+  TraceOptions options;
+  options.loop_budget = 3 * kernel::kSubPatchCost;
+  const TraceResult gpu = backend_->trace(scene, options);
+  expect_identical(trace_cpu(scene), gpu);
+  EXPECT_GT(gpu.dispatch_rounds, 10u);  // 19 on lavapipe
 }
 
 // With a budget past llvmpipe's limit the driver cuts the loops short: the

@@ -155,9 +155,12 @@ EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, 
   // The render's rays are the precomputed ones, so its hits must be too
   // (which also keeps its writes from being optimised away).
   for (std::size_t i = 0; i < pixels; ++i)
-    if (depth_image[i].primid != theirs[i])
+    if (depth_image[i].primid != theirs[i]) {
+      rtcReleaseScene(rtc_scene);
+      rtcReleaseDevice(device);
       throw RuntimeError("Embree: its depth render and its trace of the same rays disagree at pixel " +
                          std::to_string(i));
+    }
   std::size_t agree = 0;
   for (std::size_t i = 0; i < pixels; ++i) agree += ours[i] == theirs[i];
   figures.hit_agreement = pixels ? double(agree) / double(pixels) : 1.0;

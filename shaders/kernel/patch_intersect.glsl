@@ -37,8 +37,8 @@ const float kResidualPerDistance = 32.0f * 5.96046448e-8f;
 // the piece beyond each edge, where a grazing ray's overshoot may come back.
 const float kIterateLo = -0.25f;
 const float kIterateHi = 1.25f;
-// How many steps in a row may try to leave the box the iterate is kept in
-// before the piece is given up: by then the ray crosses the surface's
+// At how many steps in a row that try to leave the box the iterate is kept
+// in the piece is given up: by then the ray crosses the surface's
 // continuation outside the piece, and the iteration would slide along the
 // box's edge to kNewtonSteps without converging (on the quad bunny, 62 % of
 // all evaluations were spent so, on rays that meet a piece's box and miss
