@@ -91,18 +91,23 @@ WideTree collapse_bvh(const BvhTree& tree, std::uint32_t width) {
     WideTreeNode& node = wide.nodes[w.wide];
     node.bounds = b.bounds;
     node.child_count = n;
+    const auto first_child = static_cast<std::uint32_t>(wide.nodes.size());
     for (std::uint32_t k = 0; k < n; ++k) {
       const BvhTreeNode& c = binary(kids[k]);
-      const auto index = static_cast<std::uint32_t>(wide.nodes.size());
-      wide.nodes[w.wide].child[k] = index;
+      wide.nodes[w.wide].child[k] = first_child + k;
       WideTreeNode& child = wide.nodes.emplace_back();  // invalidates `node`
       child.bounds = c.bounds;
       if (c.count > 0) {
         child.first = c.first;
         child.count = c.count;
-      } else {
-        work.push_back({kids[k], index});
       }
+    }
+    // Interior children onto the work list last first, so that the first is
+    // collapsed next: the order the builder laid the binary nodes out in and
+    // flatten_wide reads the wide ones in, which then stream from memory
+    // instead of missing the cache at every node.
+    for (std::uint32_t k = n; k-- > 0;) {
+      if (tree.nodes[kids[k]].count == 0) work.push_back({kids[k], first_child + k});
     }
   }
   return wide;

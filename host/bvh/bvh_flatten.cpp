@@ -53,26 +53,33 @@ void clear_child(gpu::WideNode& n, std::uint32_t slot) {
 
 std::uint64_t octant_orders(const gpu::WideNode& node) {
   // Twice each box centre (lo + hi is exact in double).
-  std::array<glm::dvec3, 4> centre{};
-  for (std::uint32_t s = 0; s < node.child_count && s < 4; ++s) {
-    centre[s] = glm::dvec3(lane(node.lo_x, s) + lane(node.hi_x, s),
-                           lane(node.lo_y, s) + lane(node.hi_y, s),
-                           lane(node.lo_z, s) + lane(node.hi_z, s));
-  }
   const std::uint32_t used = std::min(node.child_count, 4u);
+  std::array<double, 4> cx, cy, cz;
+  for (std::uint32_t s = 0; s < used; ++s) {
+    cx[s] = lane(node.lo_x, s) + lane(node.hi_x, s);
+    cy[s] = lane(node.lo_y, s) + lane(node.hi_y, s);
+    cz[s] = lane(node.lo_z, s) + lane(node.hi_z, s);
+  }
   std::uint64_t orders = 0;
   for (std::uint32_t octant = 0; octant < 4; ++octant) {
-    const glm::dvec3 diagonal((octant & 1u) ? -1.0 : 1.0, (octant & 2u) ? -1.0 : 1.0, 1.0);
-    // A ray going along the octant's diagonal meets smaller keys first.
-    // Insertion sort: stable, and at most four elements.
-    std::array<double, 4> key{};
-    std::array<std::uint32_t, 4> slots{0, 1, 2, 3};
-    for (std::uint32_t s = 0; s < used; ++s) key[s] = glm::dot(centre[s], diagonal);
-    for (std::uint32_t i = 1; i < used; ++i) {
-      for (std::uint32_t j = i; j > 0 && key[slots[j]] < key[slots[j - 1]]; --j) {
-        std::swap(slots[j], slots[j - 1]);
+    // A ray going along the octant's diagonal (+-1, +-1, 1) meets smaller
+    // keys first: the centre's dot product with it, as glm::dot sums.
+    const double dx = (octant & 1u) ? -1.0 : 1.0, dy = (octant & 2u) ? -1.0 : 1.0;
+    std::array<double, 4> key;
+    for (std::uint32_t s = 0; s < used; ++s) key[s] = cx[s] * dx + cy[s] * dy + cz[s];
+    // A stable sort of at most four: each used slot's position is the number
+    // of slots that go before it, and of each pair a < b, b goes first only
+    // on a smaller key. Branch-free, where an insertion sort mispredicted on
+    // every node. Unused slots stay last, in slot order.
+    std::array<std::uint32_t, 4> position{0, 0, 0, 0};
+    for (std::uint32_t a = 0; a < used; ++a)
+      for (std::uint32_t b = a + 1; b < used; ++b) {
+        const bool b_first = key[b] < key[a];
+        position[a] += b_first;
+        position[b] += !b_first;
       }
-    }
+    std::array<std::uint32_t, 4> slots{0, 1, 2, 3};
+    for (std::uint32_t s = 0; s < used; ++s) slots[position[s]] = s;
     // The opposite octant (7 - octant) negates every key: the used slots in
     // reverse. Unused slots stay last in both.
     std::uint64_t near_first = 0, far_first = 0;
