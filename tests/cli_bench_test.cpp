@@ -28,15 +28,18 @@ nlohmann::json bench_json(const test::TempDir& dir, const std::string& inputs,
   return nlohmann::json::parse(test::read_file(dir.file("b.json")));
 }
 
-TEST(CliBench, SeveralInputsGiveRunMetadataAndOneRunEachWithTheSpecKeys) {
+TEST(CliBench, SeveralInputsGiveOneRunEachAndTheFirstRunsFiguresAtTheTop) {
   test::TempDir dir("bench_shape");
   const std::string a = test::mesh_path("catmark_cube.obj"), b = test::mesh_path("bunny_1k_tri.obj");
   const nlohmann::json j = bench_json(dir, a + " " + b, "--width 8 --height 8");
   ASSERT_EQ(j["runs"].size(), 2u);
+  // SPEC section 7: the file is one object with the keys, whatever the run count.
   for (const char* key : kSpecKeys) {
-    EXPECT_FALSE(j.contains(key)) << key << " at the top level copies one run's figures";
+    EXPECT_TRUE(j.contains(key)) << key;
+    EXPECT_EQ(j[key], j["runs"][0][key]) << key;
     for (const auto& run : j["runs"]) EXPECT_TRUE(run.contains(key)) << key;
   }
+  EXPECT_NE(j["triangles"], j["runs"][1]["triangles"]);
   EXPECT_EQ(j["runs"][0]["input"], a);
   EXPECT_EQ(j["runs"][1]["input"], b);
   EXPECT_EQ(j["inputs"].size(), 2u);

@@ -15,6 +15,17 @@ namespace {
 
 const char* kPngMagic = "\x89PNG\r\n\x1a\n";
 
+TEST(Cli, AnUnknownCommandIsNamedWithTheCommandsThereAre) {
+  const test::CommandResult r = test::run_smoothrt("frobnicate --level 2");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown command 'frobnicate'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("render, tessellate, conform"), std::string::npos) << r.output;
+  // A known command with a bad flag keeps CLI11's own message.
+  const test::CommandResult bad = test::run_smoothrt("render --no-such-flag");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_EQ(bad.output.find("unknown command"), std::string::npos) << bad.output;
+}
+
 TEST(CliRender, TheEmbeddedDemoWritesAPng) {
   test::TempDir dir("render_demo");
   auto r = test::run_smoothrt("render -o " + dir.file("demo.png") +

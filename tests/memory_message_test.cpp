@@ -53,7 +53,7 @@ TEST(MemoryMessage, AMeshInASceneKeepsTheSceneAndItsPointer) {
       dir.write("s.json", R"({"objects": [{"mesh": "strip.obj", "level": 256}]})");
   auto r = test::run_smoothrt("render " + scene + " -o " + dir.file("o.png") + " --backend cpu");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("s.json: /objects/0: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("s.json:1: /objects/0/mesh: "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("MiB allowed"), std::string::npos) << r.output;
 }
 

@@ -368,10 +368,11 @@ TEST(HostileFiles, AMeshPathEscapingIntoAMissingFolderNamesTheResolvedPath) {
   test::TempDir dir("escape");
   std::filesystem::create_directories(dir.file("a/b"));
   const std::string scene =
-      dir.write("a/b/scene.json", "{\"objects\": [{\"mesh\": \"../../nope/x.obj\"}]}");
+      dir.write("a/b/scene.json", "{\n  \"objects\": [\n    {\"mesh\": \"../../nope/x.obj\"}\n  ]\n}");
   auto r = render_on_cpu(scene, dir);
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_TRUE(contains(r.output, scene + ": /objects/0: ")) << r.output;
+  // The scene's line of the mesh, then the mesh's own message.
+  EXPECT_TRUE(contains(r.output, scene + ":3: /objects/0/mesh: ")) << r.output;
   EXPECT_TRUE(contains(r.output, "../../nope/x.obj: no such file")) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir.file("o.png")));
 }

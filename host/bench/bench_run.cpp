@@ -153,10 +153,10 @@ std::string bench(const std::vector<std::string>& inputs, const BenchSettings& s
       runs.push_back(j);
     }
   }
-  // One run: its figures at the top (SPEC section 7) as well as in `runs`;
-  // several: only the run metadata beside `runs`, one object per input and
-  // backend, each with the SPEC keys.
-  nlohmann::json out = runs.size() == 1 ? runs[0] : nlohmann::json::object();
+  // The first run's figures (first input, first backend) at the top, so the
+  // file is always a SPEC section 7 object; every run, each with the SPEC
+  // keys, in `runs`.
+  nlohmann::json out = runs.empty() ? nlohmann::json::object() : runs[0];
   out["smoothrt_version"] = SMOOTHRT_VERSION;
   out["inputs"] = inputs;
   out["backends"] = names;

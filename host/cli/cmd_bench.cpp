@@ -1,4 +1,4 @@
-// smoothrt bench INPUT... [--backend cpu|vulkan|all] [--json FILE]
+// smoothrt bench INPUT... [--backend cpu|vulkan|all|auto] [--json FILE]
 #include <cstdio>
 
 #include "cli/commands.h"
@@ -20,7 +20,7 @@ void add_bench_command(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("bench", "time preprocessing and tracing");
   cmd->add_option("INPUT", args->inputs, "scene files (.json) or meshes (.obj)")->required();
-  cmd->add_option("--backend", args->backend, "cpu | vulkan | all (default cpu)")
+  cmd->add_option("--backend", args->backend, "cpu | vulkan | all | auto (auto: as render picks; default cpu)")
       ->check(CLI::IsMember({"cpu", "vulkan", "all", "auto"}));
   cmd->add_option("--device", args->device, "Vulkan device index");
   cmd->add_option("--threads", args->threads, "CPU threads (default or 0: all cores)");

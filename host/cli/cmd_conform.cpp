@@ -43,7 +43,7 @@ void add_conform_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "conform", "render each input on Vulkan and on the CPU reference and compare pixel by pixel");
   cmd->add_option("INPUT", args->inputs, "scene files (.json) or meshes (.obj)")->required();
-  cmd->add_option("--out-dir", args->out_dir, "where NAME.gpu.png, NAME.cpu.png, NAME.diff.png go");
+  cmd->add_option("--out-dir", args->out_dir, "where NAME.gpu.png, NAME.cpu.png, NAME.diff.png go (default ./conform)");
   cmd->add_option("--device", args->device, "Vulkan device index");
   cmd->add_option("--aov", args->aovs, "AOVs compared: color depth normal primid objid (default all)")
       ->check(CLI::IsMember(kAovNames));

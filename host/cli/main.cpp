@@ -2,6 +2,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <string>
 
 #include "cli/commands.h"
 #include "smoothrt/smoothrt.h"
@@ -47,6 +48,16 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    // A first word that names no command: CLI11 would only say that one is
+    // required.
+    if (app.get_subcommands().empty() && argc > 1 && argv[1][0] != '-') {
+      std::string names;
+      for (const CLI::App* command : app.get_subcommands([](CLI::App*) { return true; }))
+        names += (names.empty() ? "" : ", ") + command->get_name();
+      std::cerr << "smoothrt: error: unknown command '" << argv[1] << "' (the commands: " << names
+                << ")\n";
+      return 2;
+    }
     app.exit(e);  // prints the message
     return 2;
   } catch (const smoothrt::InputError& e) {

@@ -292,7 +292,8 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
                     : build_surface_from_text(object.mesh_text, object.mesh_path, options);
     } catch (const InputError& e) {
       if (desc.source == object.mesh_path) throw;  // a bare mesh: no scene to point into
-      throw InputError(desc.source + ": /objects/" + std::to_string(i) + ": " + e.what());
+      throw InputError(desc.source, object.mesh_line,
+                       "/objects/" + std::to_string(i) + "/mesh: " + e.what());
     }
     predicted += surface.mesh.triangles.size();
     check_memory_budget(predicted, desc.source);

@@ -41,6 +41,7 @@ struct MaterialDesc {
 struct ObjectDesc {
   std::string mesh_path;  // resolved against the scene file's folder
   std::string mesh_text;  // when not empty: the OBJ text itself, named by mesh_path (the demo)
+  std::uint32_t mesh_line = 0;  // the scene file's line of the "mesh" value (0: no scene file)
   std::optional<SmoothingMode> smoothing;  // default auto
   std::optional<std::uint32_t> level;      // default kDefaultLevel
   std::uint32_t material = 0;              // index into SceneDesc::materials

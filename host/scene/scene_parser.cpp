@@ -311,6 +311,7 @@ class SceneReader {
                           "geometry"});
     ObjectDesc object;
     object.mesh_path = mesh_path(require(value, p, "mesh"), p / "mesh");
+    object.mesh_line = line_of_pointer(root_, text_, (p / "mesh").str());
     if (const Json* v = find(value, "smoothing")) {
       std::string name = string(*v, p / "smoothing");
       object.smoothing = parse_smoothing_mode(name);
