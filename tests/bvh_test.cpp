@@ -540,6 +540,45 @@ TEST(BvhFlatten, HandBuiltTreeGetsKnownChildrenAndLeafCodes) {
   EXPECT_EQ(binary.prim_order, (std::vector<std::uint32_t>{8, 9, 7, 6}));
 }
 
+// octant_orders against std::stable_sort: every node of 1 to 4 point boxes
+// on the corners of a unit cube (so keys tie often), every octant. Octants
+// 0-3 sort the used slots by the centre's dot product with (+-1, +-1, 1),
+// ties in slot order; octant 7 - o is octant o's order reversed.
+TEST(BvhFlatten, OctantOrdersAreAStableSortOfTheCentresAlongEachDiagonal) {
+  for (std::uint32_t used = 1; used <= 4; ++used) {
+    std::uint32_t combos = 1;
+    for (std::uint32_t s = 0; s < used; ++s) combos *= 8;
+    for (std::uint32_t combo = 0; combo < combos; ++combo) {
+      gpu::WideNode node{};
+      std::vector<glm::vec3> centre;
+      for (std::uint32_t s = 0; s < 4; ++s) clear_child(node, s);
+      for (std::uint32_t s = 0, c = combo; s < used; ++s, c /= 8) {
+        const glm::vec3 p(float(c & 1u), float((c >> 1) & 1u), float((c >> 2) & 1u));
+        set_child_box(node, s, Aabb(p, p));
+        centre.push_back(p);
+      }
+      node.child_count = used;
+      const std::uint64_t orders = octant_orders(node);
+      for (std::uint32_t octant = 0; octant < 4; ++octant) {
+        const glm::vec3 diagonal((octant & 1u) ? -1.0f : 1.0f, (octant & 2u) ? -1.0f : 1.0f, 1.0f);
+        std::vector<std::uint32_t> near(used);
+        for (std::uint32_t s = 0; s < used; ++s) near[s] = s;
+        std::stable_sort(near.begin(), near.end(), [&](std::uint32_t a, std::uint32_t b) {
+          return glm::dot(centre[a], diagonal) < glm::dot(centre[b], diagonal);
+        });
+        for (std::uint32_t p = 0; p < 4; ++p) {
+          const std::uint32_t want_near = p < used ? near[p] : p;
+          const std::uint32_t want_far = p < used ? near[used - 1 - p] : p;
+          ASSERT_EQ((orders >> (8 * octant + 2 * p)) & 3u, want_near)
+              << used << " children, combo " << combo << ", octant " << octant;
+          ASSERT_EQ((orders >> (8 * (7 - octant) + 2 * p)) & 3u, want_far)
+              << used << " children, combo " << combo << ", octant " << 7 - octant;
+        }
+      }
+    }
+  }
+}
+
 TEST(BvhFlatten, WideArrayFindsTheSameClosestHitAsTheBinaryTree) {
   const std::vector<Tri> tris = random_soup(3000, 0.4f, 23);
   const BvhTree tree = build_bvh(bounds_of(tris));

@@ -20,6 +20,11 @@ TEST(Cli, AnUnknownCommandIsNamedWithTheCommandsThereAre) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("unknown command 'frobnicate'"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("render, tessellate, conform"), std::string::npos) << r.output;
+  // A file's name first is most likely a render.
+  const test::CommandResult file = test::run_smoothrt("bunny.obj");
+  EXPECT_EQ(file.exit_code, 2) << file.output;
+  EXPECT_NE(file.output.find("to render a file: smoothrt render bunny.obj"), std::string::npos)
+      << file.output;
   // A known command with a bad flag keeps CLI11's own message.
   const test::CommandResult bad = test::run_smoothrt("render --no-such-flag");
   EXPECT_EQ(bad.exit_code, 2) << bad.output;

@@ -61,6 +61,22 @@ TEST(SceneParserScale, HundredThousandMaterialsKeepTheirFileOrder) {
   EXPECT_EQ(scene.materials[count].name, "m" + std::to_string(count - 1));
 }
 
+// Objects too: looking up each object's line while parsing made this
+// quadratic (8,000 objects took 11.5 s); lines are found for errors only.
+TEST(SceneParserScale, HundredThousandObjectsParse) {
+  constexpr std::size_t kObjects = 100000;
+  std::string text = "{\"objects\": [\n";
+  for (std::size_t i = 0; i < kObjects; ++i)
+    text += std::string(i ? ",\n" : "") + "  {\"mesh\": \"m" + std::to_string(i) + ".obj\", \"level\": 2}";
+  text += "\n]}\n";
+  const SceneDesc scene = parse_scene(text, "big.json");
+  ASSERT_EQ(scene.objects.size(), kObjects);
+  EXPECT_NE(scene.objects.back().mesh_path.find("m" + std::to_string(kObjects - 1) + ".obj"),
+            std::string::npos);
+  // The line of the last object's mesh, looked up afterwards as a mesh error does.
+  EXPECT_EQ(scene_line(scene, "/objects/" + std::to_string(kObjects - 1) + "/mesh"), kObjects + 1);
+}
+
 TEST(SceneParserScale, DuplicateKeyInALargeObjectNamesTheSecondOne) {
   std::string text = test::scene_with_materials(1000);
   text.replace(text.rfind("]}\n}}"), 5, "]},\n  \"m7\": {}\n}}");

@@ -104,13 +104,12 @@ std::string bench(const std::vector<std::string>& inputs, const BenchSettings& s
     for (const auto& backend : backends) {
       TraceOptions options;
       options.threads = threads;
-      // Warm-ups: each frame mode is its own pipeline, which a Vulkan
-      // backend compiles at its first trace (into upload_ms); the CPU has
-      // nothing to compile, and best_of already keeps its fastest run.
-      const bool warm_up = backend->name() == "vulkan";
-      if (warm_up) backend->trace(primary, options);
+      // Warm-ups, so that --repeat 1 times a warm trace too: a Vulkan
+      // backend compiles each frame mode's pipeline at its first trace (into
+      // upload_ms), and a first trace on either faults its buffers in.
+      backend->trace(primary, options);
       const TraceResult prim = best_of(*backend, primary, options, settings.repeat);
-      if (warm_up) backend->trace(scene, options);
+      backend->trace(scene, options);
       const TraceResult full = best_of(*backend, scene, options, settings.repeat);
       nlohmann::json j = make_stats_json(backend->name(), backend->device_name(), scene, stats,
                                          full, prep_ms + full.upload_ms + full.trace_ms);

@@ -54,8 +54,12 @@ int main(int argc, char** argv) {
       std::string names;
       for (const CLI::App* command : app.get_subcommands([](CLI::App*) { return true; }))
         names += (names.empty() ? "" : ", ") + command->get_name();
-      std::cerr << "smoothrt: error: unknown command '" << argv[1] << "' (the commands: " << names
-                << ")\n";
+      const std::string word = argv[1];
+      std::cerr << "smoothrt: error: unknown command '" << word << "' (the commands: " << names
+                << ")";
+      if (word.find_first_of("./") != std::string::npos)
+        std::cerr << "; to render a file: smoothrt render " << word;
+      std::cerr << "\n";
       return 2;
     }
     app.exit(e);  // prints the message

@@ -16,6 +16,7 @@
 #include "util/huge_pages.h"
 #include "scene/camera_setup.h"
 #include "scene/floor_placement.h"
+#include "scene/scene_parser.h"
 #include "scene/shadow_skip.h"
 #include "tessellate/surface_pipeline.h"
 #include "tessellate/tessellator.h"
@@ -292,8 +293,8 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
                     : build_surface_from_text(object.mesh_text, object.mesh_path, options);
     } catch (const InputError& e) {
       if (desc.source == object.mesh_path) throw;  // a bare mesh: no scene to point into
-      throw InputError(desc.source, object.mesh_line,
-                       "/objects/" + std::to_string(i) + "/mesh: " + e.what());
+      const std::string pointer = "/objects/" + std::to_string(i) + "/mesh";
+      throw InputError(desc.source, scene_line(desc, pointer), pointer + ": " + e.what());
     }
     predicted += surface.mesh.triangles.size();
     check_memory_budget(predicted, desc.source);

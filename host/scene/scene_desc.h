@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,7 +42,6 @@ struct MaterialDesc {
 struct ObjectDesc {
   std::string mesh_path;  // resolved against the scene file's folder
   std::string mesh_text;  // when not empty: the OBJ text itself, named by mesh_path (the demo)
-  std::uint32_t mesh_line = 0;  // the scene file's line of the "mesh" value (0: no scene file)
   std::optional<SmoothingMode> smoothing;  // default auto
   std::optional<std::uint32_t> level;      // default kDefaultLevel
   std::uint32_t material = 0;              // index into SceneDesc::materials
@@ -82,6 +82,9 @@ struct SceneDesc {
   glm::vec3 ambient{0.08f};
   std::uint32_t max_bounces = 2;
   std::optional<FloorDesc> floor;
+  // The scene file's text (null without one): an error found after parsing,
+  // in a mesh the scene names, looks its line up in it (scene_line).
+  std::shared_ptr<const std::string> source_text;
 };
 
 }  // namespace smoothrt

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <string_view>
 #include <unordered_map>
@@ -311,7 +312,6 @@ class SceneReader {
                           "geometry"});
     ObjectDesc object;
     object.mesh_path = mesh_path(require(value, p, "mesh"), p / "mesh");
-    object.mesh_line = line_of_pointer(root_, text_, (p / "mesh").str());
     if (const Json* v = find(value, "smoothing")) {
       std::string name = string(*v, p / "smoothing");
       object.smoothing = parse_smoothing_mode(name);
@@ -456,14 +456,39 @@ class SceneReader {
 
 }  // namespace
 
+namespace {
+
+SceneDesc parse_scene_text(std::shared_ptr<const std::string> text, const std::string& path,
+                           const std::function<void(double)>& progress) {
+  SceneDesc scene;
+  {
+    const Json root = parse_json_document(*text, path, kMaxSceneNesting, progress);
+    scene = SceneReader(path, *text, root).read();
+  }
+  scene.source_text = std::move(text);
+  return scene;
+}
+
+}  // namespace
+
 SceneDesc parse_scene(const std::string& text, const std::string& path,
                       const std::function<void(double)>& progress) {
-  const Json root = parse_json_document(text, path, kMaxSceneNesting, progress);
-  return SceneReader(path, text, root).read();
+  return parse_scene_text(std::make_shared<const std::string>(text), path, progress);
 }
 
 SceneDesc load_scene_file(const std::string& path, const std::function<void(double)>& progress) {
-  return parse_scene(read_input_file(path), path, progress);
+  return parse_scene_text(std::make_shared<const std::string>(read_input_file(path)), path,
+                          progress);
+}
+
+std::uint32_t scene_line(const SceneDesc& scene, const std::string& pointer) {
+  if (!scene.source_text) return 0;
+  try {
+    const Json root = parse_json_document(*scene.source_text, scene.source, kMaxSceneNesting);
+    return line_of_pointer(root, *scene.source_text, pointer);
+  } catch (const InputError&) {
+    return 0;  // the text parsed once; a line is only a help
+  }
 }
 
 }  // namespace smoothrt

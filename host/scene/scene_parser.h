@@ -39,4 +39,9 @@ SceneDesc load_scene_file(const std::string& path,
 SceneDesc parse_scene(const std::string& text, const std::string& path,
                       const std::function<void(double)>& progress = {});
 
+// The line of `pointer` (e.g. "/objects/2/mesh") in the text `scene` was
+// parsed from, for an error found later (a mesh the scene names); 0 for a
+// scene without a file. Parses the text again: call it for errors only.
+std::uint32_t scene_line(const SceneDesc& scene, const std::string& pointer);
+
 }  // namespace smoothrt
