@@ -29,6 +29,7 @@
 #include "bvh/bvh_collapse.h"
 #include "bvh/bvh_sah.h"
 #include "bench/embree_compare.h"
+#include "bench/embree_handles.h"
 #include "util/errors.h"
 
 namespace smoothrt::benchmarks {
@@ -230,8 +231,9 @@ EmbreeBuild embree_build(RTCDevice device, const std::vector<RTCBuildPrimitive>&
                          std::span<const Aabb> prim_bounds, const gpu::TriGeom* tris,
                          RTCBuildQuality quality, bool spatial_splits, std::uint32_t branching,
                          const BvhBuildOptions& options, unsigned repeat) {
-  RTCBVH bvh = rtcNewBVH(device);
-  if (!bvh) throw RuntimeError("Embree: rtcNewBVH failed");
+  const EmbreeBvh bvh_handle(rtcNewBVH(device));
+  if (!bvh_handle) throw RuntimeError("Embree: rtcNewBVH failed");
+  RTCBVH bvh = bvh_handle.get();
   BuildContext context;
   context.tris = tris;
   // Room for one reference per triangle more: the spatial-split builder
@@ -265,19 +267,12 @@ EmbreeBuild embree_build(RTCDevice device, const std::vector<RTCBuildPrimitive>&
     root = static_cast<const TmpNode*>(rtcBuildBVH(&args));
     result.best_ms = std::min(result.best_ms, ms_since(start));
     const RTCError error = rtcGetDeviceError(device);
-    if (!root || error != RTC_ERROR_NONE || context.out_of_memory) {
-      rtcReleaseBVH(bvh);
+    if (!root || error != RTC_ERROR_NONE || context.out_of_memory)
       throw RuntimeError("Embree: rtcBuildBVH failed (error " + std::to_string(int(error)) +
                          ")");
-    }
   }
-  try {
-    result.tree = to_wide_tree(root, prim_bounds, options.max_leaf_size, branching);
-  } catch (...) {
-    rtcReleaseBVH(bvh);
-    throw;
-  }
-  rtcReleaseBVH(bvh);
+  // The nodes live as long as bvh: converted before it is released.
+  result.tree = to_wide_tree(root, prim_bounds, options.max_leaf_size, branching);
   return result;
 }
 
@@ -332,34 +327,29 @@ void add_embree_builder_figures(const PackedScene& scene, unsigned threads, unsi
   figures.our_build_ms = n_threads == 1 ? figures.our_build_ms_1thread : time_ours(threaded, nullptr);
 
   const std::string config = "threads=" + std::to_string(n_threads);
-  RTCDevice device = rtcNewDevice(config.c_str());
-  if (!device) throw RuntimeError("Embree: rtcNewDevice failed");
-  try {
-    const EmbreeBuild medium = embree_build(device, prims, bounds, scene.tri_geom.data(),
-                                            RTC_BUILD_QUALITY_MEDIUM, false, 2, defaults, repeat);
-    check_references(medium.tree, n, false, "MEDIUM");
-    figures.embree_builder_sah = sah_cost(medium.tree, defaults);
-    figures.embree_builder_ms = medium.best_ms;
-    figures.embree_builder_nodes = medium.tree.nodes.size();
+  const EmbreeDevice device_handle(rtcNewDevice(config.c_str()));
+  if (!device_handle) throw RuntimeError("Embree: rtcNewDevice failed");
+  RTCDevice device = device_handle.get();
+  const EmbreeBuild medium = embree_build(device, prims, bounds, scene.tri_geom.data(),
+                                          RTC_BUILD_QUALITY_MEDIUM, false, 2, defaults, repeat);
+  check_references(medium.tree, n, false, "MEDIUM");
+  figures.embree_builder_sah = sah_cost(medium.tree, defaults);
+  figures.embree_builder_ms = medium.best_ms;
+  figures.embree_builder_nodes = medium.tree.nodes.size();
 
-    // Embree's 4-wide build against our collapsed tree, one cost model.
-    const EmbreeBuild wide = embree_build(device, prims, bounds, scene.tri_geom.data(),
-                                          RTC_BUILD_QUALITY_MEDIUM, false, 4, defaults, repeat);
-    check_references(wide.tree, n, false, "MEDIUM 4-wide");
-    figures.embree_bvh4_sah = sah_cost(wide.tree, defaults);
-    figures.our_wide_sah = sah_cost(collapse_bvh(ours, 4), defaults);
+  // Embree's 4-wide build against our collapsed tree, one cost model.
+  const EmbreeBuild wide = embree_build(device, prims, bounds, scene.tri_geom.data(),
+                                        RTC_BUILD_QUALITY_MEDIUM, false, 4, defaults, repeat);
+  check_references(wide.tree, n, false, "MEDIUM 4-wide");
+  figures.embree_bvh4_sah = sah_cost(wide.tree, defaults);
+  figures.our_wide_sah = sah_cost(collapse_bvh(ours, 4), defaults);
 
-    const EmbreeBuild high = embree_build(device, prims, bounds, scene.tri_geom.data(),
-                                          RTC_BUILD_QUALITY_HIGH, true, 2, defaults, repeat);
-    check_references(high.tree, n, true, "HIGH");
-    figures.embree_builder_high_sah = sah_cost(high.tree, defaults);
-    figures.embree_builder_high_ms = high.best_ms;
-    figures.embree_builder_high_refs_per_prim = double(high.tree.prim_order.size()) / double(n);
-  } catch (...) {
-    rtcReleaseDevice(device);
-    throw;
-  }
-  rtcReleaseDevice(device);
+  const EmbreeBuild high = embree_build(device, prims, bounds, scene.tri_geom.data(),
+                                        RTC_BUILD_QUALITY_HIGH, true, 2, defaults, repeat);
+  check_references(high.tree, n, true, "HIGH");
+  figures.embree_builder_high_sah = sah_cost(high.tree, defaults);
+  figures.embree_builder_high_ms = high.best_ms;
+  figures.embree_builder_high_refs_per_prim = double(high.tree.prim_order.size()) / double(n);
 }
 
 }  // namespace smoothrt::benchmarks

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench/embree_handles.h"
 #include "cpu_ref/cpu_backend.h"
 #include "cpu_ref/kernel_prelude.h"
 #include "util/errors.h"
@@ -89,14 +90,16 @@ EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, 
   const std::string isa = embree_isa_override();
   const std::string config =
       "threads=" + std::to_string(n_threads) + (isa.empty() ? "" : ",isa=" + isa);
-  RTCDevice device = rtcNewDevice(config.c_str());
-  if (!device) throw RuntimeError("Embree: rtcNewDevice(\"" + config + "\") failed");
+  const EmbreeDevice device_handle(rtcNewDevice(config.c_str()));
+  if (!device_handle) throw RuntimeError("Embree: rtcNewDevice(\"" + config + "\") failed");
+  RTCDevice device = device_handle.get();
   EmbreeFigures figures;
   if (!isa.empty()) figures.isa = isa;
 
   // The same triangles: three vertices each, straight from v0 + edges.
   const std::size_t tris = scene.tri_geom.size();
-  RTCScene rtc_scene = rtcNewScene(device);
+  const EmbreeScene scene_handle(rtcNewScene(device));
+  RTCScene rtc_scene = scene_handle.get();
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
       geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * tris + 1));
@@ -155,20 +158,15 @@ EmbreeFigures run_embree_comparison(const PackedScene& scene, unsigned threads, 
   // The render's rays are the precomputed ones, so its hits must be too
   // (which also keeps its writes from being optimised away).
   for (std::size_t i = 0; i < pixels; ++i)
-    if (depth_image[i].primid != theirs[i]) {
-      rtcReleaseScene(rtc_scene);
-      rtcReleaseDevice(device);
+    if (depth_image[i].primid != theirs[i])
       throw RuntimeError("Embree: its depth render and its trace of the same rays disagree at pixel " +
                          std::to_string(i));
-    }
   std::size_t agree = 0;
   for (std::size_t i = 0; i < pixels; ++i) agree += ours[i] == theirs[i];
   figures.hit_agreement = pixels ? double(agree) / double(pixels) : 1.0;
   figures.mrays_per_s = figures.trace_ms > 0 ? double(pixels) / figures.trace_ms / 1000.0 : 0.0;
   figures.our_kernel_mrays_per_s =
       figures.our_kernel_trace_ms > 0 ? double(pixels) / figures.our_kernel_trace_ms / 1000.0 : 0.0;
-  rtcReleaseScene(rtc_scene);
-  rtcReleaseDevice(device);
   add_embree_builder_figures(scene, threads, repeat, figures);
   return figures;
 }

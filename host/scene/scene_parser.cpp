@@ -454,10 +454,6 @@ class SceneReader {
   std::unordered_map<std::string, std::uint32_t> material_index_;
 };
 
-}  // namespace
-
-namespace {
-
 SceneDesc parse_scene_text(std::shared_ptr<const std::string> text, const std::string& path,
                            const std::function<void(double)>& progress) {
   SceneDesc scene;

@@ -167,13 +167,12 @@ void TracePipeline::use_variant(std::uint32_t chunk_count, std::uint32_t mode,
     throw std::invalid_argument("TracePipeline: chunk count " + std::to_string(chunk_count) +
                                 ", mode " + std::to_string(mode) + ", leaf kinds " +
                                 std::to_string(leaf_kinds));
-  current_ = {chunk_count, mode, leaf_kinds, false};
-  chosen_ = true;
+  current_ = PipelineVariant{chunk_count, mode, leaf_kinds, false};
 }
 
 PipelineVariant TracePipeline::round_variant(bool resume_round) const {
-  if (!chosen_) throw std::logic_error("TracePipeline: no variant chosen yet");
-  PipelineVariant variant = current_;
+  if (!current_) throw std::logic_error("TracePipeline: no variant chosen yet");
+  PipelineVariant variant = *current_;
   variant.resume_round = resume_round;
   return variant;
 }
@@ -202,7 +201,7 @@ void TracePipeline::destroy() {
     if (pipeline != VK_NULL_HANDLE) vkDestroyPipeline(vk_device, pipeline, nullptr);
     pipeline = VK_NULL_HANDLE;
   }
-  chosen_ = false;
+  current_.reset();
   if (module_ != VK_NULL_HANDLE) vkDestroyShaderModule(vk_device, module_, nullptr);
   if (layout_ != VK_NULL_HANDLE) vkDestroyPipelineLayout(vk_device, layout_, nullptr);
   if (set_layout_ != VK_NULL_HANDLE) vkDestroyDescriptorSetLayout(vk_device, set_layout_, nullptr);

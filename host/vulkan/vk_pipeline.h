@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <cstdint>
 
 #include "vulkan/trace_bindings.h"
@@ -82,14 +83,12 @@ class TracePipeline {
   const Device& device_;
   std::uint32_t chunk_shift_;
   KernelMath math_;
-  PipelineVariant current_;
-  bool chosen_ = false;  // whether use_variant has been called
+  std::optional<PipelineVariant> current_;  // use_variant's, for the first round
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkShaderModule module_ = VK_NULL_HANDLE;
   // Leaf kinds run 1 to kLeafKindsAll (0 is never a variant), rounds 2.
-  static constexpr std::uint32_t kLeafKindVariants = kLeafKindsAll;
-  std::array<VkPipeline, 2 * kLeafKindVariants * kModes * kMaxChunks> pipelines_{};
+  std::array<VkPipeline, 2 * kLeafKindsAll * kModes * kMaxChunks> pipelines_{};
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
 };
