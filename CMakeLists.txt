@@ -302,6 +302,18 @@ if(SMOOTHRT_VULKAN)
     PROPERTIES ENVIRONMENT "SMOOTHRT_VK_IMPRECISE=2")
   set_tests_properties(conformance.imprecise_device_native PROPERTIES
     PASS_REGULAR_EXPRESSION "smoothrt: error: conformance failed")
+  # lavapipe, a device of type cpu, runs the exact routines' full path alone
+  # (kSpecExactCheck); a GPU checks its own result first. That path too, on
+  # the imprecise device, triangles and patches.
+  add_test(NAME conformance.imprecise_device_exact_checked
+    COMMAND smoothrt conform ${SMOOTHRT_PATCH_SCENES} --quiet --bit-identical
+            --gpu-math exact --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-imprecise-checked)
+  add_test(NAME conformance.patches_imprecise_device_exact_checked
+    COMMAND smoothrt conform ${SMOOTHRT_PATCH_SCENES} --quiet --bit-identical --geometry patches
+            --gpu-math exact --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-patches-imprecise-checked)
+  set_tests_properties(conformance.imprecise_device_exact_checked
+    conformance.patches_imprecise_device_exact_checked
+    PROPERTIES ENVIRONMENT "SMOOTHRT_VK_IMPRECISE=2;SMOOTHRT_VK_EXACT_CHECK=1")
   add_test(NAME vulkan_tests.validation_layer
     COMMAND smoothrt_tests --gtest_filter=Vulkan*)
   set_tests_properties(vulkan_tests.validation_layer PROPERTIES

@@ -143,6 +143,7 @@ inline KernelContext kernel_context(const PackedScene& s) {
 // IEEE division and sqrt are already correctly rounded; exact_math.glsl's
 // routines are compiled too, for tests/exact_math_test.cpp.
 #define K_EXACT_MATH false
+#define K_EXACT_CHECK true
 #define K_IMPRECISE_ULPS 0u
 // Every scene may hold both kinds of leaf (GLSL specialises per scene).
 #define K_HAS_TRIANGLES true
@@ -214,6 +215,7 @@ inline std::uint32_t positions_after_lookup(std::uint32_t order, std::uint32_t s
 #undef K_LANE
 #undef K_LOWEST_BIT
 #undef K_EXACT_MATH
+#undef K_EXACT_CHECK
 #undef K_HAS_TRIANGLES
 #undef K_HAS_SUB_PATCHES
 #undef K_IMPRECISE_ULPS

@@ -24,6 +24,7 @@ layout(constant_id = kSpecImpreciseUlps) const uint kImpreciseUlps = 0u;
 layout(constant_id = kSpecLeafKinds) const uint kLeafKinds = kLeafKindsAll;
 // A later round of dispatches (each pixel resumes its saved state), or the first.
 layout(constant_id = kSpecResumeRound) const bool kResumeRound = false;
+layout(constant_id = kSpecExactCheck) const bool kExactCheck = true;
 
 layout(std430, set = 0, binding = kBindingFrame) readonly buffer FrameBlock {
   FrameParams frame_params;
@@ -202,6 +203,7 @@ uint k_le_mask4(vec4 a, vec4 b) {
 #define K_LANE(v, i) (v)[i]
 #define K_LOWEST_BIT(m) uint(findLSB(m))
 #define K_EXACT_MATH kExactMath
+#define K_EXACT_CHECK kExactCheck
 #define K_HAS_TRIANGLES ((kLeafKinds & kLeafKindTriangles) != 0u)
 #define K_HAS_SUB_PATCHES ((kLeafKinds & kLeafKindSubPatches) != 0u)
 #define K_IMPRECISE_ULPS kImpreciseUlps

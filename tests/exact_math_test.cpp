@@ -19,8 +19,10 @@ namespace smoothrt {
 namespace {
 
 using kernel::k_div_exact;
+using kernel::k_div_full;
 using kernel::k_div_native;
 using kernel::k_sqrt_exact;
+using kernel::k_sqrt_full;
 using kernel::k_sqrt_native;
 
 float from_bits(std::uint32_t bits) { return std::bit_cast<float>(bits); }
@@ -33,6 +35,24 @@ std::uint32_t bits_of(float x) { return std::bit_cast<std::uint32_t>(x); }
   return ::testing::AssertionFailure() << std::hexfloat << "expected " << expected << " (0x"
                                        << std::hex << bits_of(expected) << "), got " << actual
                                        << " (0x" << bits_of(actual) << ")";
+}
+
+// Both ways a device can run the exact routines (math.glsl's K_EXACT_CHECK):
+// the device's own result checked first (GPUs), or the full routine alone
+// (CPU devices such as lavapipe), each against the CPU's IEEE operation.
+::testing::AssertionResult divides_like_ieee(float a, float b, std::uint32_t ulps) {
+  ::testing::AssertionResult checked = same_float(a / b, k_div_exact(a, b, ulps));
+  if (!checked) return checked << " (the device's quotient checked first)";
+  ::testing::AssertionResult full = same_float(a / b, k_div_full(a, b, ulps));
+  if (!full) return full << " (the full routine alone)";
+  return ::testing::AssertionSuccess();
+}
+::testing::AssertionResult roots_like_ieee(float x, std::uint32_t ulps) {
+  ::testing::AssertionResult checked = same_float(std::sqrt(x), k_sqrt_exact(x, ulps));
+  if (!checked) return checked << " (the device's root checked first)";
+  ::testing::AssertionResult full = same_float(std::sqrt(x), k_sqrt_full(x, ulps));
+  if (!full) return full << " (the full routine alone)";
+  return ::testing::AssertionSuccess();
 }
 
 // Zeros, denormals, the normal range's ends, powers of two, neighbours of
@@ -58,12 +78,12 @@ TEST(ExactMath, DivisionMatchesIeeeOnEveryPairOfEdgeOperands) {
   const std::vector<float> ops = edge_operands();
   for (float a : ops)
     for (float b : ops)
-      ASSERT_TRUE(same_float(a / b, k_div_exact(a, b, 0u))) << std::hexfloat << a << " / " << b;
+      ASSERT_TRUE(divides_like_ieee(a, b, 0u)) << std::hexfloat << a << " / " << b;
 }
 
 TEST(ExactMath, SquareRootMatchesIeeeOnEdgeOperands) {
   for (float x : edge_operands())
-    ASSERT_TRUE(same_float(std::sqrt(x), k_sqrt_exact(x, 0u))) << std::hexfloat << "sqrt " << x;
+    ASSERT_TRUE(roots_like_ieee(x, 0u)) << std::hexfloat << "sqrt " << x;
 }
 
 // Random bit patterns cover every exponent (overflow, denormal results and
@@ -79,25 +99,27 @@ TEST(ExactMath, DivisionMatchesIeeeOnRandomOperandsEvenFromAGuessOffByAFewUlp) {
   for (std::uint32_t ulps : {0u, 1u, 2u, 3u, 32u}) {
     for (int i = 0; i < 400000; ++i) {
       const float a = from_bits(any_bits(rng)), b = from_bits(any_bits(rng));
-      ASSERT_TRUE(same_float(a / b, k_div_exact(a, b, ulps)))
+      ASSERT_TRUE(divides_like_ieee(a, b, ulps))
           << std::hexfloat << a << " / " << b << " from a guess off by " << ulps;
       const float c = from_bits((near_exponent(rng) << 23) | frac(rng));
       const float d = from_bits((near_exponent(rng) << 23) | frac(rng) | (any_bits(rng) & 0x80000000u));
-      ASSERT_TRUE(same_float(c / d, k_div_exact(c, d, ulps)))
+      ASSERT_TRUE(divides_like_ieee(c, d, ulps))
           << std::hexfloat << c << " / " << d << " from a guess off by " << ulps;
       const float e = from_bits(tiny(rng)), f = std::ldexp(1.0f, small_power(rng));
-      ASSERT_TRUE(same_float(e / f, k_div_exact(e, f, ulps)))
+      ASSERT_TRUE(divides_like_ieee(e, f, ulps))
           << std::hexfloat << e << " / " << f << " from a guess off by " << ulps;
     }
   }
 }
 
-// Every 251st bit pattern: all exponents, denormals, negatives and NaNs.
+// Every 251st bit pattern: all exponents, denormals, negatives and NaNs
+// (every 502nd for the full routine alone, to keep the sanitizer run short).
 TEST(ExactMath, SquareRootMatchesIeeeAcrossTheWholeRangeEvenFromAGuessOffByAFewUlp) {
   for (std::uint32_t ulps : {0u, 2u, 32u}) {
-    for (std::uint64_t bits = ulps; bits <= 0xFFFFFFFFu; bits += 251) {
+    bool full_too = true;
+    for (std::uint64_t bits = ulps; bits <= 0xFFFFFFFFu; bits += 251, full_too = !full_too) {
       const float x = from_bits(std::uint32_t(bits));
-      ASSERT_TRUE(same_float(std::sqrt(x), k_sqrt_exact(x, ulps)))
+      ASSERT_TRUE(full_too ? roots_like_ieee(x, ulps) : same_float(std::sqrt(x), k_sqrt_exact(x, ulps)))
           << std::hexfloat << "sqrt " << x << " from a guess off by " << ulps;
     }
   }
@@ -111,13 +133,13 @@ TEST(ExactMath, AGuessOnAPowerOfTwoJustAboveTheResultIsCorrected) {
     for (std::uint32_t field = 1; field < 255; ++field)
       for (std::uint32_t below = 0; below < 8; ++below) {
         const float x = from_bits((field << 23 | 0x7FFFFFu) - below);
-        ASSERT_TRUE(same_float(std::sqrt(x), k_sqrt_exact(x, ulps)))
+        ASSERT_TRUE(roots_like_ieee(x, ulps))
             << std::hexfloat << "sqrt " << x << " from a guess off by " << ulps;
       }
     for (std::uint32_t i = 0; i < 64; ++i)
       for (std::uint32_t j = 0; j < 64; ++j) {
         const float a = from_bits(0x3F7FFFC0u + i), b = from_bits(0x3F800000u + j);
-        ASSERT_TRUE(same_float(a / b, k_div_exact(a, b, ulps)))
+        ASSERT_TRUE(divides_like_ieee(a, b, ulps))
             << std::hexfloat << a << " / " << b << " from a guess off by " << ulps;
       }
   }

@@ -74,6 +74,13 @@ SMOOTHRT_CONST kLeafKindsAll = 3u;
 // the first (every pixel starts): llvmpipe ran the masked-off resume read of
 // the 256-byte state in every first round (primary rays 1.1-1.2x slower).
 SMOOTHRT_CONST kSpecResumeRound = 6u;
+// Whether exact division and square root first check the device's own result
+// (1: a GPU's warp skips the full routine when no lane needs it) or run the
+// full routine alone (0: a CPU device such as lavapipe runs both sides of
+// every branch under a mask, so the check only added to the full routine's
+// cost: without it a shaded frame runs 11 % fewer instructions, a depth
+// frame 6 %). Same bits either way.
+SMOOTHRT_CONST kSpecExactCheck = 7u;
 
 #undef SMOOTHRT_START_BINDINGS
 #undef SMOOTHRT_END_BINDINGS

@@ -112,15 +112,16 @@ VkPipeline TracePipeline::create_pipeline(const PipelineVariant& variant) const 
     std::uint32_t chunk_shift, chunk_count, mode;
     VkBool32 exact_math;
     std::uint32_t imprecise_ulps, leaf_kinds;
-    VkBool32 resume_round;
+    VkBool32 resume_round, exact_check;
   } constants{chunk_shift_,
               variant.chunk_count,
               variant.mode,
               math_.exact ? VK_TRUE : VK_FALSE,
               math_.imprecise_ulps,
               variant.leaf_kinds,
-              variant.resume_round ? VK_TRUE : VK_FALSE};
-  const std::array<VkSpecializationMapEntry, 7> entries = {{
+              variant.resume_round ? VK_TRUE : VK_FALSE,
+              math_.check_device_first ? VK_TRUE : VK_FALSE};
+  const std::array<VkSpecializationMapEntry, 8> entries = {{
       {.constantID = kSpecChunkShift,
        .offset = offsetof(Constants, chunk_shift),
        .size = sizeof(std::uint32_t)},
@@ -139,6 +140,9 @@ VkPipeline TracePipeline::create_pipeline(const PipelineVariant& variant) const 
        .size = sizeof(std::uint32_t)},
       {.constantID = kSpecResumeRound,
        .offset = offsetof(Constants, resume_round),
+       .size = sizeof(VkBool32)},
+      {.constantID = kSpecExactCheck,
+       .offset = offsetof(Constants, exact_check),
        .size = sizeof(VkBool32)},
   }};
   const VkSpecializationInfo specialization{.mapEntryCount = std::uint32_t(entries.size()),

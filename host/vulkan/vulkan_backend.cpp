@@ -65,11 +65,16 @@ VkDeviceSize resolve_heap_limit(const VulkanBackendOptions& options) {
 
 // options' kernel math, the ulps from SMOOTHRT_VK_IMPRECISE unless given.
 // Beyond 32 ulp exact_math.glsl's square-root remainders could overflow.
-vk::KernelMath resolve_kernel_math(const VulkanBackendOptions& options) {
+// The exact routines check the device's own result first except on a CPU
+// device (kSpecExactCheck), unless SMOOTHRT_VK_EXACT_CHECK (0 or 1) says.
+vk::KernelMath resolve_kernel_math(const VulkanBackendOptions& options,
+                                   const VulkanDeviceInfo& info) {
   constexpr std::uint32_t kMaxImpreciseUlps = 32;
   const std::uint32_t ulps =
       options.imprecise_ulps.value_or(env_integer("SMOOTHRT_VK_IMPRECISE", kMaxImpreciseUlps).value_or(0));
-  return {options.exact_math, ulps};
+  const std::optional<std::uint32_t> check_env = env_integer("SMOOTHRT_VK_EXACT_CHECK", 1);
+  const bool check = options.exact_check.value_or(check_env ? *check_env == 1 : info.type != "cpu");
+  return {options.exact_math, check, ulps};
 }
 
 class VulkanBackend final : public TraceBackend {
@@ -80,7 +85,7 @@ class VulkanBackend final : public TraceBackend {
         device_(*instance_, physical, info),
         chunk_shift_(resolve_chunk_shift(options, device_)),
         heap_limit_(resolve_heap_limit(options)),
-        math_(resolve_kernel_math(options)),
+        math_(resolve_kernel_math(options, info)),
         pipeline_(device_, chunk_shift_, math_),
         dispatcher_(device_, pipeline_, options.tile_size, options.max_tiles_per_batch),
         scene_(device_, chunk_shift_),

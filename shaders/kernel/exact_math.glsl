@@ -85,7 +85,8 @@ bool is_checkable_bits(uint bits) { return is_normal_bits(bits) && (bits & kFrac
 uint significand_of(uint bits) { return (bits & kFracBits) | kHiddenBit; }
 int field_of(uint bits) { return int((bits >> 23u) & 0xFFu); }
 
-// a / b correctly rounded, from scratch: the slow path of k_div_exact.
+// a / b correctly rounded, from scratch, for any operands: the slow path of
+// k_div_exact, and all of k_div where K_EXACT_CHECK is off (math.glsl).
 float k_div_full(float a, float b, uint ulps) {
   uint bits_a = floatBitsToUint(a);
   uint bits_b = floatBitsToUint(b);
@@ -135,7 +136,8 @@ float k_div_full(float a, float b, uint ulps) {
   return uintBitsToFloat(sign | round_and_pack(q, field, rest_vs_half, r == 0));
 }
 
-// sqrt(x) correctly rounded, from scratch: the slow path of k_sqrt_exact.
+// sqrt(x) correctly rounded, from scratch, for any operand: the slow path of
+// k_sqrt_exact, and all of k_sqrt where K_EXACT_CHECK is off.
 float k_sqrt_full(float x, uint ulps) {
   uint bits = floatBitsToUint(x);
   if ((bits & ~kSignBit) == 0u || bits == kInfBits) {

@@ -20,6 +20,11 @@
 //    rounded routines (GLSL: `--gpu-math exact`, the default) or the
 //    device's own operations; C++ uses its IEEE `/` and std::sqrt, which
 //    tests/exact_math_test.cpp proves give the same bits;
+//  - K_EXACT_CHECK: whether the exact routines first check the device's own
+//    result and run the full routine only where that fails (a GPU, whose
+//    warps skip a branch no lane takes), or run the full routine alone (a
+//    CPU device: llvmpipe runs both sides of a branch under a mask, so the
+//    check was pure extra work). Both give the same bits;
 //  - K_IMPRECISE_ULPS: 0, or (GLSL, SMOOTHRT_VK_IMPRECISE=N) how many ulp
 //    the device's own division and root are made to be off by, standing in
 //    for a device at Vulkan's minimum precision.
@@ -51,13 +56,13 @@ float k_sqrt_native(float a, uint ulps) { return k_perturbed(K_NATIVE_SQRT(a), a
 
 float k_div(float a, float b) {
   if (K_EXACT_MATH) {
-    return k_div_exact(a, b, K_IMPRECISE_ULPS);
+    return K_EXACT_CHECK ? k_div_exact(a, b, K_IMPRECISE_ULPS) : k_div_full(a, b, K_IMPRECISE_ULPS);
   }
   return k_div_native(a, b, K_IMPRECISE_ULPS);
 }
 float k_sqrt(float a) {
   if (K_EXACT_MATH) {
-    return k_sqrt_exact(a, K_IMPRECISE_ULPS);
+    return K_EXACT_CHECK ? k_sqrt_exact(a, K_IMPRECISE_ULPS) : k_sqrt_full(a, K_IMPRECISE_ULPS);
   }
   return k_sqrt_native(a, K_IMPRECISE_ULPS);
 }
