@@ -50,6 +50,10 @@ SMOOTHRT_CONST kTriGeomTexels = 3u;
 SMOOTHRT_CONST kTriShadeTexels = 3u;
 SMOOTHRT_CONST kPatchTexels = 24u;  // texels of one PatchGeom in the kBindingPatches array
 SMOOTHRT_CONST kSubPatchTexels = 1u;
+// 16-byte words of each pixel's PixelOut and PixelState, which trace.comp
+// stores and loads as words (llvmpipe pays per store instruction, per lane).
+SMOOTHRT_CONST kPixelOutWords = 3u;
+SMOOTHRT_CONST kPixelStateWords = 16u;
 // Specialization constant ids: the chunk shift, and how many chunks the
 // current scene uses. The count lets the compiler drop the unused chunks'
 // branches: llvmpipe runs every branch of an if-chain under a mask, and
