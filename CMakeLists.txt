@@ -130,7 +130,8 @@ if(SMOOTHRT_VULKAN)
     COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.2 -I${CMAKE_CURRENT_SOURCE_DIR}/shaders
             -I${CMAKE_CURRENT_SOURCE_DIR}/host --vn kTraceSpirv
             -o ${SPIRV_HEADER} ${CMAKE_CURRENT_SOURCE_DIR}/shaders/trace.comp
-    DEPENDS shaders/trace.comp ${SMOOTHRT_KERNEL_SOURCES} host/gpu_layout/gpu_layout.h
+    DEPENDS shaders/trace.comp shaders/trace_pixel_words.glsl ${SMOOTHRT_KERNEL_SOURCES}
+            host/gpu_layout/gpu_layout.h
             host/vulkan/trace_bindings.h
     COMMENT "Compiling trace.comp to SPIR-V")
   add_custom_target(smoothrt_shaders DEPENDS ${SPIRV_HEADER})
@@ -275,7 +276,7 @@ if(SMOOTHRT_VULKAN)
     COMMAND smoothrt conform ${SMOOTHRT_PATCH_SCENES} --quiet --bit-identical
             --geometry patches --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-patches-imprecise)
   set_tests_properties(conformance.patches_imprecise_device PROPERTIES
-    ENVIRONMENT "SMOOTHRT_VK_IMPRECISE=2")
+    ENVIRONMENT "SMOOTHRT_VK_IMPRECISE=2;SMOOTHRT_VK_EXACT_CHECK=0")
   add_test(NAME conformance.patches_split_buffers
     COMMAND smoothrt conform ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/mixed_auto.json --quiet
             --geometry patches --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-patches-split)
@@ -299,12 +300,13 @@ if(SMOOTHRT_VULKAN)
     COMMAND smoothrt conform ${SMOOTHRT_CONFORMANCE_SCENES} --quiet --bit-identical
             --gpu-math native --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-imprecise-native)
   set_tests_properties(conformance.imprecise_device_exact conformance.imprecise_device_native
-    PROPERTIES ENVIRONMENT "SMOOTHRT_VK_IMPRECISE=2")
+    PROPERTIES ENVIRONMENT "SMOOTHRT_VK_IMPRECISE=2;SMOOTHRT_VK_EXACT_CHECK=0")
   set_tests_properties(conformance.imprecise_device_native PROPERTIES
     PASS_REGULAR_EXPRESSION "smoothrt: error: conformance failed")
-  # lavapipe, a device of type cpu, runs the exact routines' full path alone
-  # (kSpecExactCheck); a GPU checks its own result first. That path too, on
-  # the imprecise device, triangles and patches.
+  # The exact routines run their full path alone on a device of type cpu
+  # (lavapipe) and check the device's own result first on a GPU
+  # (kSpecExactCheck): the imprecise-device tests above pin the full path, these
+  # the checked one, on the five scenes of every kind, as triangles and patches.
   add_test(NAME conformance.imprecise_device_exact_checked
     COMMAND smoothrt conform ${SMOOTHRT_PATCH_SCENES} --quiet --bit-identical
             --gpu-math exact --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-imprecise-checked)

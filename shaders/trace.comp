@@ -43,10 +43,10 @@ layout(std430, set = 0, binding = kBindingLights) readonly buffer LightBlock {
 layout(std430, set = 0, binding = kBindingSamples) readonly buffer SampleBlock {
   vec2 sample_offsets[];
 };
-// PixelOut and PixelState as their 16-byte words (pack_* below): llvmpipe
-// stores and loads a storage buffer one lane at a time, once per store or
-// load instruction, and a vec3 and a scalar field took two where one uvec4
-// takes one.
+// PixelOut and PixelState as their 16-byte words (trace_pixel_words.glsl):
+// llvmpipe (Mesa 22) stores and loads a storage buffer in a loop over the
+// lanes, a branch per lane, for every store or load instruction, and a vec3
+// field and the scalar after it took two instructions where one uvec4 takes one.
 layout(std430, set = 0, binding = kBindingPixels) writeonly buffer PixelBlock {
   uvec4 pixel_words[];
 };
@@ -214,80 +214,7 @@ uint k_le_mask4(vec4 a, vec4 b) {
 
 #include "kernel/render_pixel.glsl"
 
-// The words of gpu_layout.h's PixelOut and PixelState, in their field order.
-const uint kStatePhaseWord = 7u;  // path_dir, phase
-
-uvec4 word3(vec3 v, uint w) { return uvec4(floatBitsToUint(v), w); }
-
-void store_pixel(uint slot, PixelOut p) {
-  uint at = slot * kPixelOutWords;
-  pixel_words[at] = word3(p.color, p.primid);
-  pixel_words[at + 1u] = word3(p.normal, floatBitsToUint(p.depth));
-  pixel_words[at + 2u] = uvec4(p.objid, p.rays, p.pad0, p.pad1);
-}
-
-void store_state(uint slot, PixelState st) {
-  uint at = slot * kPixelStateWords;
-  state_words[at] = word3(st.walk.origin, st.walk.done_above);
-  state_words[at + 1u] = word3(st.walk.dir, st.walk.next_node);
-  state_words[at + 2u] = uvec4(floatBitsToUint(st.walk.hit_t), st.walk.hit_prim,
-                               floatBitsToUint(st.walk.hit_u), floatBitsToUint(st.walk.hit_v));
-  state_words[at + 3u] = word3(st.surface.position, st.surface.material);
-  state_words[at + 4u] = word3(st.surface.geometric_normal, st.surface.prim_id);
-  state_words[at + 5u] = word3(st.surface.shading_normal, st.surface.object);
-  state_words[at + 6u] = word3(st.surface.shadow_origin, st.surface.prim);
-  state_words[at + 7u] = word3(st.path_dir, st.phase);
-  state_words[at + 8u] = word3(st.throughput, st.sample_index);
-  state_words[at + 9u] = word3(st.radiance, st.bounce);
-  state_words[at + 10u] = word3(st.light_sum, st.light);
-  state_words[at + 11u] = word3(st.sample_sum, st.px);
-  state_words[at + 12u] = word3(st.light_radiance, st.py);
-  state_words[at + 13u] = word3(st.result.color, st.result.primid);
-  state_words[at + 14u] = word3(st.result.normal, floatBitsToUint(st.result.depth));
-  state_words[at + 15u] = uvec4(st.result.objid, st.result.rays, st.result.pad0, st.result.pad1);
-}
-
-PixelState load_state(uint slot) {
-  uint at = slot * kPixelStateWords;
-  // Each word read once, without a loop (llvmpipe counts loop iterations
-  // against the budget of render_pixel.glsl).
-  uvec4 w0 = state_words[at];
-  uvec4 w1 = state_words[at + 1u];
-  uvec4 w2 = state_words[at + 2u];
-  uvec4 w3 = state_words[at + 3u];
-  uvec4 w4 = state_words[at + 4u];
-  uvec4 w5 = state_words[at + 5u];
-  uvec4 w6 = state_words[at + 6u];
-  uvec4 w7 = state_words[at + 7u];
-  uvec4 w8 = state_words[at + 8u];
-  uvec4 w9 = state_words[at + 9u];
-  uvec4 w10 = state_words[at + 10u];
-  uvec4 w11 = state_words[at + 11u];
-  uvec4 w12 = state_words[at + 12u];
-  uvec4 w13 = state_words[at + 13u];
-  uvec4 w14 = state_words[at + 14u];
-  uvec4 w15 = state_words[at + 15u];
-  PixelState st;
-  st.walk = WalkState(uintBitsToFloat(w0.xyz), w0.w, uintBitsToFloat(w1.xyz), w1.w,
-                      uintBitsToFloat(w2.x), w2.y, uintBitsToFloat(w2.z), uintBitsToFloat(w2.w));
-  st.surface = SurfacePoint(uintBitsToFloat(w3.xyz), w3.w, uintBitsToFloat(w4.xyz), w4.w,
-                            uintBitsToFloat(w5.xyz), w5.w, uintBitsToFloat(w6.xyz), w6.w);
-  st.path_dir = uintBitsToFloat(w7.xyz);
-  st.phase = w7.w;
-  st.throughput = uintBitsToFloat(w8.xyz);
-  st.sample_index = w8.w;
-  st.radiance = uintBitsToFloat(w9.xyz);
-  st.bounce = w9.w;
-  st.light_sum = uintBitsToFloat(w10.xyz);
-  st.light = w10.w;
-  st.sample_sum = uintBitsToFloat(w11.xyz);
-  st.px = w11.w;
-  st.light_radiance = uintBitsToFloat(w12.xyz);
-  st.py = w12.w;
-  st.result = PixelOut(uintBitsToFloat(w13.xyz), w13.w, uintBitsToFloat(w14.xyz),
-                       uintBitsToFloat(w14.w), w15.x, w15.y, w15.z, w15.w);
-  return st;
-}
+#include "trace_pixel_words.glsl"
 
 void main() {
   uvec2 local_px = gl_GlobalInvocationID.xy;
@@ -300,7 +227,7 @@ void main() {
   if (!kResumeRound) {
     st = begin_pixel(tile.x0 + local_px.x, tile.y0 + local_px.y);
   } else {
-    if (state_words[slot * kPixelStateWords + kStatePhaseWord].w >= kPhaseDone) {
+    if (stored_phase(slot) >= kPhaseDone) {
       return;
     }
     st = load_state(slot);
@@ -308,8 +235,7 @@ void main() {
   advance_pixel(st, tile.budget);
   if (st.phase == kPhaseDone) {
     store_pixel(slot, st.result);
-    // The rest of the state is not needed again.
-    state_words[slot * kPixelStateWords + kStatePhaseWord].w = kPhaseDone;
+    store_phase(slot, kPhaseDone);  // the rest of the state is not needed again
   } else {
     store_state(slot, st);
     if (st.phase == kPhaseCut) {

@@ -113,13 +113,14 @@ TEST(ExactMath, DivisionMatchesIeeeOnRandomOperandsEvenFromAGuessOffByAFewUlp) {
 }
 
 // Every 251st bit pattern: all exponents, denormals, negatives and NaNs
-// (every 502nd for the full routine alone, to keep the sanitizer run short).
+// (every 753rd, odd and even ones alike, for the full routine alone too, to
+// keep the sanitizer run short).
 TEST(ExactMath, SquareRootMatchesIeeeAcrossTheWholeRangeEvenFromAGuessOffByAFewUlp) {
   for (std::uint32_t ulps : {0u, 2u, 32u}) {
-    bool full_too = true;
-    for (std::uint64_t bits = ulps; bits <= 0xFFFFFFFFu; bits += 251, full_too = !full_too) {
+    std::uint32_t i = 0;
+    for (std::uint64_t bits = ulps; bits <= 0xFFFFFFFFu; bits += 251, ++i) {
       const float x = from_bits(std::uint32_t(bits));
-      ASSERT_TRUE(full_too ? roots_like_ieee(x, ulps) : same_float(std::sqrt(x), k_sqrt_exact(x, ulps)))
+      ASSERT_TRUE(i % 3 == 0 ? roots_like_ieee(x, ulps) : same_float(std::sqrt(x), k_sqrt_exact(x, ulps)))
           << std::hexfloat << "sqrt " << x << " from a guess off by " << ulps;
     }
   }

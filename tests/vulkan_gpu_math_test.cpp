@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <initializer_list>
 #include <string>
 
 #include "test_support.h"
@@ -79,17 +80,28 @@ TEST(VulkanGpuMath, DevicesAndConformSayWhatTheDeviceGuarantees) {
   }
 }
 
-TEST(VulkanGpuMath, ABadImpreciseSettingIsRefused) {
-  if (!have_vulkan_device()) GTEST_SKIP() << "no Vulkan device";
+// A bad value of a test-only environment variable: exit code 2, the
+// variable named, nothing written.
+void expect_refused(const std::string& variable, std::initializer_list<std::string> values) {
   test::TempDir dir("gpu_math_bad");
-  for (const std::string value : {"two", "-1", "33"}) {
+  for (const std::string& value : values) {
     const auto r = test::run_smoothrt("render " + scene("size_1x1") + " --backend vulkan -o " +
                                           dir.file("o.png"),
-                                      "SMOOTHRT_VK_IMPRECISE=" + value);
+                                      variable + "=" + value);
     EXPECT_EQ(r.exit_code, 2) << value << ": " << r.output;
-    EXPECT_NE(r.output.find("SMOOTHRT_VK_IMPRECISE=" + value), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(variable + "=" + value), std::string::npos) << r.output;
     EXPECT_TRUE(dir.count() == 0) << value;
   }
+}
+
+TEST(VulkanGpuMath, ABadImpreciseSettingIsRefused) {
+  if (!have_vulkan_device()) GTEST_SKIP() << "no Vulkan device";
+  expect_refused("SMOOTHRT_VK_IMPRECISE", {"two", "-1", "33"});
+}
+
+TEST(VulkanGpuMath, ABadExactCheckSettingIsRefused) {
+  if (!have_vulkan_device()) GTEST_SKIP() << "no Vulkan device";
+  expect_refused("SMOOTHRT_VK_EXACT_CHECK", {"2", "yes"});
 }
 
 TEST(VulkanGpuMath, AnUnknownGpuMathIsBadUsage) {

@@ -54,6 +54,7 @@ SMOOTHRT_CONST kSubPatchTexels = 1u;
 // stores and loads as words (llvmpipe pays per store instruction, per lane).
 SMOOTHRT_CONST kPixelOutWords = 3u;
 SMOOTHRT_CONST kPixelStateWords = 16u;
+SMOOTHRT_CONST kStatePhaseWord = 7u;  // PixelState::phase is this word's w
 // Specialization constant ids: the chunk shift, and how many chunks the
 // current scene uses. The count lets the compiler drop the unused chunks'
 // branches: llvmpipe runs every branch of an if-chain under a mask, and

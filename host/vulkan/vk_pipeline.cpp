@@ -120,7 +120,7 @@ VkPipeline TracePipeline::create_pipeline(const PipelineVariant& variant) const 
               math_.imprecise_ulps,
               variant.leaf_kinds,
               variant.resume_round ? VK_TRUE : VK_FALSE,
-              math_.check_device_first ? VK_TRUE : VK_FALSE};
+              math_.exact_check ? VK_TRUE : VK_FALSE};
   const std::array<VkSpecializationMapEntry, 8> entries = {{
       {.constantID = kSpecChunkShift,
        .offset = offsetof(Constants, chunk_shift),

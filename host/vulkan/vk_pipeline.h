@@ -25,7 +25,7 @@ struct KernelMath {
   bool exact = true;                 // correctly rounded routines, or the device's own
   // With `exact`: check the device's own result before the full routine (a
   // GPU), or run the full routine alone (a CPU device; kSpecExactCheck).
-  bool check_device_first = true;
+  bool exact_check = true;
   std::uint32_t imprecise_ulps = 0;  // the device's own made off by up to this many ulp
 };
 

@@ -11,8 +11,6 @@ namespace {
 constexpr VkDeviceSize kTexelBytes = 16;  // RGBA32UI
 static_assert(sizeof(gpu::WideNode) == kNodeTexels * kTexelBytes);
 static_assert(sizeof(gpu::TriGeom) == kTriGeomTexels * kTexelBytes);
-static_assert(sizeof(gpu::PixelOut) == kPixelOutWords * kTexelBytes);
-static_assert(sizeof(gpu::PixelState) == kPixelStateWords * kTexelBytes);
 static_assert(sizeof(gpu::TriShade) == kTriShadeTexels * kTexelBytes);
 static_assert(sizeof(gpu::PatchGeom) == kPatchTexels * kTexelBytes);
 static_assert(sizeof(gpu::SubPatch) == kSubPatchTexels * kTexelBytes);

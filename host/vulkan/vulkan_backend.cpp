@@ -65,16 +65,17 @@ VkDeviceSize resolve_heap_limit(const VulkanBackendOptions& options) {
 
 // options' kernel math, the ulps from SMOOTHRT_VK_IMPRECISE unless given.
 // Beyond 32 ulp exact_math.glsl's square-root remainders could overflow.
-// The exact routines check the device's own result first except on a CPU
-// device (kSpecExactCheck), unless SMOOTHRT_VK_EXACT_CHECK (0 or 1) says.
+// The exact routines check the device's own result first except on a device
+// of type cpu, which runs both sides of every branch anyway (kSpecExactCheck);
+// SMOOTHRT_VK_EXACT_CHECK (0 or 1) overrides, so that tests can run either
+// path on any device.
 vk::KernelMath resolve_kernel_math(const VulkanBackendOptions& options,
                                    const VulkanDeviceInfo& info) {
   constexpr std::uint32_t kMaxImpreciseUlps = 32;
   const std::uint32_t ulps =
       options.imprecise_ulps.value_or(env_integer("SMOOTHRT_VK_IMPRECISE", kMaxImpreciseUlps).value_or(0));
-  const std::optional<std::uint32_t> check_env = env_integer("SMOOTHRT_VK_EXACT_CHECK", 1);
-  const bool check = options.exact_check.value_or(check_env ? *check_env == 1 : info.type != "cpu");
-  return {options.exact_math, check, ulps};
+  const std::optional<std::uint32_t> check = env_integer("SMOOTHRT_VK_EXACT_CHECK", 1);
+  return {options.exact_math, check ? *check == 1 : info.type != "cpu", ulps};
 }
 
 class VulkanBackend final : public TraceBackend {

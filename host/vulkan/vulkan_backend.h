@@ -58,11 +58,6 @@ struct VulkanBackendOptions {
   // `--gpu-math exact` (default): division and square root correctly rounded
   // by shaders/kernel/exact_math.glsl; false: the device's own operations.
   bool exact_math = true;
-  // With exact_math: whether the routines check the device's own result
-  // before running the full one. Default: the environment variable
-  // SMOOTHRT_VK_EXACT_CHECK (0 or 1) when set, else yes except on a device
-  // of type cpu (lavapipe), which runs both sides of every branch anyway.
-  std::optional<bool> exact_check;
   // Tests only: the device's own division and square root made off by up to
   // this many ulp, a stand-in for a device at Vulkan's minimum precision.
   // Default: the environment variable SMOOTHRT_VK_IMPRECISE when set, else 0.
