@@ -45,7 +45,7 @@ void store_state(uint slot, PixelState st) {
   state_words[at + 4u] = word3(st.surface.geometric_normal, st.surface.prim_id);
   state_words[at + 5u] = word3(st.surface.shading_normal, st.surface.object);
   state_words[at + 6u] = word3(st.surface.shadow_origin, st.surface.prim);
-  state_words[at + 7u] = word3(st.path_dir, st.phase);  // kStatePhaseWord
+  state_words[at + kStatePhaseWord] = word3(st.path_dir, st.phase);
   state_words[at + 8u] = word3(st.throughput, st.sample_index);
   state_words[at + 9u] = word3(st.radiance, st.bounce);
   state_words[at + 10u] = word3(st.light_sum, st.light);

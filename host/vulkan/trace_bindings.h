@@ -44,7 +44,9 @@ SMOOTHRT_END_BINDINGS()
 // Each big array is bound as up to kMaxChunks texel buffers of 2^kChunkShift
 // elements, so no single binding exceeds maxTexelBufferElements.
 SMOOTHRT_CONST kMaxChunks = 8u;
-// Texels (16 bytes, RGBA32UI) per element of each chunked array.
+// Bytes of an RGBA32UI texel, and of each 16-byte word trace.comp stores.
+SMOOTHRT_CONST kTexelBytes = 16u;
+// Texels per element of each chunked array.
 SMOOTHRT_CONST kNodeTexels = 8u;
 SMOOTHRT_CONST kTriGeomTexels = 3u;
 SMOOTHRT_CONST kTriShadeTexels = 3u;

@@ -20,9 +20,9 @@ constexpr VkDeviceSize kStatusBytes = 2 * sizeof(std::uint32_t);
 
 // trace.comp stores the pixel and state slots as 16-byte words
 // (trace_pixel_words.glsl), in these structs' layout.
-static_assert(sizeof(gpu::PixelOut) == kPixelOutWords * 16);
-static_assert(sizeof(gpu::PixelState) == kPixelStateWords * 16);
-static_assert(offsetof(gpu::PixelState, phase) == kStatePhaseWord * 16 + 12);
+static_assert(sizeof(gpu::PixelOut) == kPixelOutWords * kTexelBytes);
+static_assert(sizeof(gpu::PixelState) == kPixelStateWords * kTexelBytes);
+static_assert(offsetof(gpu::PixelState, phase) == kStatePhaseWord * kTexelBytes + 12);
 
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();

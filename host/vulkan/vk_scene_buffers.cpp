@@ -8,7 +8,6 @@
 namespace smoothrt::vk {
 namespace {
 
-constexpr VkDeviceSize kTexelBytes = 16;  // RGBA32UI
 static_assert(sizeof(gpu::WideNode) == kNodeTexels * kTexelBytes);
 static_assert(sizeof(gpu::TriGeom) == kTriGeomTexels * kTexelBytes);
 static_assert(sizeof(gpu::TriShade) == kTriShadeTexels * kTexelBytes);
