@@ -545,7 +545,7 @@ TEST_F(VulkanBackendTest, MatchesCpuWhenPatchWalksStopAfterEachFewNodes) {
   ASSERT_FALSE(scene.sub_patches.empty());
   ASSERT_FALSE(scene.tri_geom.empty());
   TraceOptions options;
-  options.loop_budget = 3 * kernel::kSubPatchCost;
+  options.loop_budget = 3 * gpu::kSubPatchCost;
   const TraceResult gpu = backend_->trace(scene, options);
   expect_identical(trace_cpu(scene), gpu);
   EXPECT_GT(gpu.dispatch_rounds, 10u);  // 19 on lavapipe

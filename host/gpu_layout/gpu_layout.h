@@ -32,6 +32,12 @@ SMOOTHRT_CONST uint kWorkgroupSizeY = 8u;
 // The 4-wide BVH (kernel/traverse.glsl walks it, bvh/bvh_flatten.h writes it).
 SMOOTHRT_CONST uint kBvhWidth = 4u;        // children per node, at most
 SMOOTHRT_CONST uint kMaxLeafSize = 4u;     // triangles per leaf, at most
+// What testing one patch piece costs against a box or triangle test: the
+// kernel's loop budget (kernel/traverse.glsl) charges it per piece, and the
+// SAH builds the pieces' tree with it as the intersection cost, which gives
+// every piece a box of its own in its parent (a Newton iteration is dearer
+// than a box test).
+SMOOTHRT_CONST int kSubPatchCost = 8;
 // WideNode::child: a leaf is kChildLeaf | (count - 1) << kLeafCountShift |
 // kind | first primitive; anything else is the index of an interior node. The
 // kind bit says which array the leaf's primitives are in: TriGeom, or (with

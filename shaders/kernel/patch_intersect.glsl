@@ -11,8 +11,9 @@
 //     frame, and the 2x2 Jacobian its sheared partial derivatives;
 //  3. acceptance: the residual within the patch's tolerance (scaled to the
 //     patch's extent and to the distance along the ray, as Embree's curve
-//     intersectors bound theirs), (s, t) inside the domain with a small
-//     margin, and t in (0, nearest hit).
+//     intersectors bound theirs), then the Newton step from there taken on
+//     the tangent plane (the point, its parameters and its depth), (s, t)
+//     inside the domain with a small margin, and t in (0, nearest hit).
 // Every loop is bounded (kNewtonSteps) and every operation is + - * / or a
 // comparison, so the C++ and GLSL kernels take the same steps bit for bit.
 #ifndef SMOOTHRT_KERNEL_PATCH_INTERSECT_GLSL
@@ -44,9 +45,15 @@ const float kIterateHi = 1.25f;
 // all evaluations were spent so, on rays that meet a piece's box and miss
 // the piece). One such step is often a grazing ray's overshoot and is kept.
 const uint kOutwardStepsToGiveUp = 2u;
-// Budget units (kernel/traverse.glsl) one piece costs: about what its
-// Newton steps cost against a triangle test.
-const int kSubPatchCost = 8;
+// How far beyond the side of the domain the start was clamped to the first
+// Newton step may land before the piece is given up at once: the plane
+// through the corners and the tangent plane at the domain's edge then both
+// put the crossing beside the piece, on the same side, and from there the
+// iteration converges onto a neighbour's part of the surface, which the
+// domain test refuses (on the quad bunny, half of the pieces tested ended so,
+// at three evaluations each). Far wider than kDomainMargin, so a ray near a
+// shared edge is still followed to its root.
+const float kBesideStart = 0.25f;
 
 // Where the ray (the sheared frame's z axis) crosses the plane of the sheared
 // points a, b, c, as the weights of b and c, inside the triangle or not;
@@ -73,8 +80,10 @@ float k_clamp01(float x) { return k_min(k_max(x, 0.0f), 1.0f); }
 // ((0, 0), (1, 0), (0, 1)), and where the ray crosses their plane, read as
 // (s, t) of the parallelogram (quads) or triangle (PN) they span, clamped to
 // the domain: near the crossing the ray makes, so where a piece is crossed
-// twice the iteration tends to the nearer one.
-vec2 sub_patch_start(IN(Ray) r, IN(SubPatch) piece, uint kind, IN(PatchPoints) points) {
+// twice the iteration tends to the nearer one. `crossing` gets (s, t)
+// before the clamp.
+vec2 sub_patch_start(IN(Ray) r, IN(SubPatch) piece, uint kind, IN(PatchPoints) points,
+                     OUT(vec2) crossing) {
   precise float u1 = piece.u0 + piece.size;
   precise float v1 = piece.v0 + piece.size;
   vec3 a;
@@ -94,6 +103,7 @@ vec2 sub_patch_start(IN(Ray) r, IN(SubPatch) piece, uint kind, IN(PatchPoints) p
   if (!plane_weights(a, b, c, w)) {
     w = kind == kPatchQuad ? vec2(0.5f) : vec2(0.33333334f);
   }
+  crossing = w;
   float s = k_clamp01(w.x);
   float t = k_clamp01(w.y);
   return kind == kPatchQuad ? vec2(s, t) : vec2(s, k_min(t, 1.0f - s));
@@ -110,6 +120,13 @@ bool in_sub_patch_domain(float s, float t, bool quad, float margin) {
   return s >= lo && t >= lo && sum <= hi;
 }
 
+// Whether the first Newton step (s, t) lands more than kBesideStart beyond a
+// side of the domain the start's plane crossing was already beyond.
+bool beside_start(IN(vec2) crossing, float s, float t) {
+  return (crossing.x < 0.0f && s < -kBesideStart) || (crossing.x > 1.0f && s > 1.0f + kBesideStart) ||
+         (crossing.y < 0.0f && t < -kBesideStart) || (crossing.y > 1.0f && t > 1.0f + kBesideStart);
+}
+
 // Tests piece `index` and updates `hit` (prim: patch_hit of its patch, u and
 // v: the patch's own parameters) when it is met nearer than hit.t.
 bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
@@ -117,20 +134,19 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
   PatchHeader header = PATCH_HEADER(piece.patch_index);
   BUFFER_REF(PatchPoints) points = PATCH_POINTS(piece.patch_index);
   bool quad = header.kind == kPatchQuad;
-  vec2 start = sub_patch_start(r, piece, header.kind, points);
+  vec2 crossing;
+  vec2 start = sub_patch_start(r, piece, header.kind, points, crossing);
   float s = start.x;
   float t = start.y;
-  // Once the residual is within tolerance, one more step (Newton converges
-  // quadratically there, so it reaches the rounding floor) and the better of
-  // the two points is the hit.
+  // Once the residual is within tolerance, the Newton step from there is
+  // taken on the tangent plane instead of evaluating the patch once more:
+  // Newton converges quadratically there, so the step's own error is of the
+  // order of the residual squared, far below the rounding of an evaluation.
   bool converged = false;
-  float best_u = 0.0f;
-  float best_v = 0.0f;
-  float best_s = 0.0f;
-  float best_t = 0.0f;
-  vec3 best_q = vec3(0.0f);
-  float best_residual = 0.0f;
-  float best_extent = 0.0f;
+  float hit_s = 0.0f;
+  float hit_t = 0.0f;
+  float hit_z = 0.0f;
+  float hit_extent = 0.0f;
   uint outward_steps = 0u;
   for (uint k = 0u; k < kNewtonSteps; ++k) {
     precise float u = piece.u0 + piece.size * s;
@@ -139,42 +155,42 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
     vec3 q = sheared_vertex(r, f.p);
     precise float residual = k_max(k_abs(q.x), k_abs(q.y));
     precise float tolerance = header.tolerance + kResidualPerDistance * k_abs(q.z);
-    bool better = converged ? residual < best_residual : residual <= tolerance;
-    if (better) {
-      best_u = u;
-      best_v = v;
-      best_s = s;
-      best_t = t;
-      best_q = q;
-      best_residual = residual;
-      // How far the piece reaches from here along its parameters (L1 of the
-      // partials times its size), for the domain margin below.
-      precise float extent =
-          (k_dot(k_abs3(f.du), vec3(1.0f)) + k_dot(k_abs3(f.dv), vec3(1.0f))) * k_abs(piece.size);
-      best_extent = extent;
-    }
-    if (converged) {
-      break;  // the polishing step is done
-    }
-    converged = better;
+    converged = residual <= tolerance;
     // Solve J (ds, dt) = -(q.x, q.y), J = size * [ju jv] (sheared partials).
     vec3 ju = shear(r, f.du);
     vec3 jv = shear(r, f.dv);
     precise float det = (ju.x * jv.y - ju.y * jv.x) * piece.size;
-    if (det == 0.0f) {
-      break;
-    }
-    float inv_det = k_div(1.0f, det);
+    bool singular = det == 0.0f;  // no step: a converged point is taken as it is
+    float inv_det = singular ? 0.0f : k_div(1.0f, det);
     precise float ds = (q.y * jv.x - q.x * jv.y) * inv_det;
     precise float dt = (q.x * ju.y - q.y * ju.x) * inv_det;
     precise float s_next = s + ds;
     precise float t_next = t + dt;
+    if (converged) {
+      precise float dz = (ju.z * ds + jv.z * dt) * piece.size;
+      hit_s = s_next;
+      hit_t = t_next;
+      hit_z = q.z + dz;
+      // How far the piece reaches from here along its parameters (L1 of the
+      // partials times its size), for the domain margin below.
+      precise float extent =
+          (k_dot(k_abs3(f.du), vec3(1.0f)) + k_dot(k_abs3(f.dv), vec3(1.0f))) * k_abs(piece.size);
+      hit_extent = extent;
+      break;
+    }
+    if (singular) {
+      break;
+    }
     // A step very far out (more than 4 from the piece's centre) or NaN ends
-    // the search. One out of the box [-1/4, 5/4]^2 around the piece (often a
-    // grazing ray's, where the Jacobian is nearly singular) is cut back to the
-    // box's edge, as the root may still be inside; the second such step in a
-    // row gives the piece up (kOutwardStepsToGiveUp).
+    // the search, and so does a first step beside the start (kBesideStart).
+    // One out of the box [-1/4, 5/4]^2 around the piece (often a grazing
+    // ray's, where the Jacobian is nearly singular) is cut back to the box's
+    // edge, as the root may still be inside; the second such step in a row
+    // gives the piece up (kOutwardStepsToGiveUp).
     if (!(k_abs(s_next - 0.5f) <= 4.0f && k_abs(t_next - 0.5f) <= 4.0f)) {
+      break;
+    }
+    if (k == 0u && beside_start(crossing, s_next, t_next)) {
       break;
     }
     bool outward = s_next < kIterateLo || s_next > kIterateHi || t_next < kIterateLo ||
@@ -186,22 +202,23 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
     s = k_min(k_max(s_next, kIterateLo), kIterateHi);
     t = k_min(k_max(t_next, kIterateLo), kIterateHi);
   }
-  vec3 q = best_q;
-  if (!converged || !(q.z > 0.0f) || !(q.z < hit.t)) {
+  if (!converged || !(hit_z > 0.0f) || !(hit_z < hit.t)) {
     return false;
   }
   // The margin also covers how far the ray may miss what it was aimed at (its
   // own rounding, the residual tolerance) in the piece's parameters: near a
   // shared edge the ray's root can sit that far outside both neighbours.
-  precise float miss = header.tolerance + kResidualPerDistance * q.z;
-  float margin = kDomainMargin + (best_extent > 0.0f ? k_div(4.0f * miss, best_extent) : 0.0f);
-  if (!in_sub_patch_domain(best_s, best_t, quad, margin)) {
+  precise float miss = header.tolerance + kResidualPerDistance * hit_z;
+  float margin = kDomainMargin + (hit_extent > 0.0f ? k_div(4.0f * miss, hit_extent) : 0.0f);
+  if (!in_sub_patch_domain(hit_s, hit_t, quad, margin)) {
     return false;
   }
-  hit.t = q.z;
+  precise float hit_u = piece.u0 + piece.size * hit_s;
+  precise float hit_v = piece.v0 + piece.size * hit_t;
+  hit.t = hit_z;
   hit.prim = patch_hit(piece.patch_index);
-  hit.u = best_u;
-  hit.v = best_v;
+  hit.u = hit_u;
+  hit.v = hit_v;
   return true;
 }
 
