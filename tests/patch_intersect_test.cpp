@@ -167,7 +167,7 @@ TEST(PatchIntersect, BunnyHasNoHolesAtEdgesOrCorners) {
   expect_watertight(patch_scene_from_file(test::mesh_path("bunny_1k_quad.obj")), 3, 1);
 }
 
-TEST(PatchIntersect, EveryLeafHoldsOneKindAndEveryPieceOnce) {
+TEST(PatchIntersect, EveryLeafHoldsOnePieceAndEveryPieceIsInOne) {
   const PatchScene s = patch_scene_from_file(test::mesh_path("catmark_cube.obj"));
   std::vector<int> seen(s.scene.sub_patches.size(), 0);
   for (const gpu::WideNode& n : s.scene.nodes)
@@ -175,6 +175,10 @@ TEST(PatchIntersect, EveryLeafHoldsOneKindAndEveryPieceOnce) {
       const std::uint32_t c = n.child[slot];
       if (!gpu::is_leaf_child(c)) continue;
       ASSERT_TRUE(gpu::is_sub_patch_leaf(c));
+      // The pieces' tree is built with kSubPatchCost as the SAH's cost of a
+      // piece, so each gets a box of its own rather than a Newton iteration
+      // behind its neighbour's box.
+      EXPECT_EQ(gpu::leaf_count(c), 1u);
       for (std::uint32_t k = gpu::leaf_first(c); k < gpu::leaf_first(c) + gpu::leaf_count(c); ++k)
         ++seen[k];
     }

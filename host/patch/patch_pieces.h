@@ -41,11 +41,14 @@ struct PatchPlacement {
 // of the patch's size and every piece's true normals stay within
 // kPieceConeDegrees of the one at its centre (a narrow normal cone: a ray
 // then crosses a piece at most once, and Newton's start is close), at most
-// kMaxPieceDepth times.
+// kMaxPieceDepth times. 25 degrees rather than 20 since every piece got a
+// box of its own (gpu::kSubPatchCost): 36,660 pieces on the quad bunny
+// instead of 48,744, which keeps its device bytes under 1/20 of level 16's;
+// the price is a few more silhouette rays that miss (README "Patches").
 double chord_error_bound(const QuadPatch& q, std::uint32_t depth);
 double chord_error_bound(const TriPatch& p, std::uint32_t depth);
 inline constexpr double kPieceFlatness = 1.0 / 4.0;
-inline constexpr double kPieceConeDegrees = 20.0;
+inline constexpr double kPieceConeDegrees = 25.0;
 inline constexpr std::uint32_t kMaxPieceDepth = 4;
 
 // The depth add_patch_pieces gives a patch (exposed for tests).

@@ -214,7 +214,11 @@ void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
   // leaf holds both kinds.
   const auto triangle_count = static_cast<std::uint32_t>(geom.size());
   BvhTree binary = build_bvh(bounds);
-  if (!pieces.pieces.empty()) binary = join_bvh(binary, build_bvh(pieces.bounds), triangle_count);
+  if (!pieces.pieces.empty()) {
+    BvhBuildOptions piece_options;
+    piece_options.intersection_cost = static_cast<float>(gpu::kSubPatchCost);
+    binary = join_bvh(binary, build_bvh(pieces.bounds, piece_options), triangle_count);
+  }
   const WideTree tree = collapse_bvh(binary, bvh_width);
   FlatBvh flat = flatten_wide(tree);
   const KindOrders orders = split_leaf_kinds(flat, triangle_count);
