@@ -50,9 +50,10 @@ const uint kOutwardStepsToGiveUp = 2u;
 // through the corners and the tangent plane at the domain's edge then both
 // put the crossing beside the piece, on the same side, and from there the
 // iteration converges onto a neighbour's part of the surface, which the
-// domain test refuses (on the quad bunny, half of the pieces tested ended so,
-// at three evaluations each). Far wider than kDomainMargin, so a ray near a
-// shared edge is still followed to its root.
+// domain test refuses (on the quad bunny, a fifth of the pieces tested ended
+// so, at three or four evaluations each). Far wider than kDomainMargin, so a
+// ray near a shared edge is still followed to its root; 1/8 lost the nearer
+// crossing of a fold on the hybrid bunny's watertightness test.
 const float kBesideStart = 0.25f;
 
 // Where the ray (the sheared frame's z axis) crosses the plane of the sheared
