@@ -167,22 +167,28 @@ TEST(PatchIntersect, BunnyHasNoHolesAtEdgesOrCorners) {
   expect_watertight(patch_scene_from_file(test::mesh_path("bunny_1k_quad.obj")), 3, 1);
 }
 
-TEST(PatchIntersect, EveryLeafHoldsOnePieceAndEveryPieceIsInOne) {
-  const PatchScene s = patch_scene_from_file(test::mesh_path("catmark_cube.obj"));
+void expect_one_piece_per_leaf(const PatchScene& s) {
   std::vector<int> seen(s.scene.sub_patches.size(), 0);
   for (const gpu::WideNode& n : s.scene.nodes)
     for (std::uint32_t slot = 0; slot < n.child_count; ++slot) {
       const std::uint32_t c = n.child[slot];
       if (!gpu::is_leaf_child(c)) continue;
       ASSERT_TRUE(gpu::is_sub_patch_leaf(c));
-      // The pieces' tree is built with kSubPatchCost as the SAH's cost of a
-      // piece, so each gets a box of its own rather than a Newton iteration
-      // behind its neighbour's box.
+      // Each piece has a box of its own rather than a Newton iteration
+      // behind its neighbour's box (scene_builder.cpp, gpu::kSubPatchCost).
       EXPECT_EQ(gpu::leaf_count(c), 1u);
       for (std::uint32_t k = gpu::leaf_first(c); k < gpu::leaf_first(c) + gpu::leaf_count(c); ++k)
         ++seen[k];
     }
   for (std::size_t k = 0; k < seen.size(); ++k) EXPECT_EQ(seen[k], 1) << "piece " << k;
+}
+
+TEST(PatchIntersect, EveryLeafHoldsOnePieceAndEveryPieceIsInOne) {
+  expect_one_piece_per_leaf(patch_scene_from_file(test::mesh_path("catmark_cube.obj")));
+  // PN triangles' 1 -> 4 split puts an upside-down piece inside its three
+  // neighbours' boxes: an SAH cost of 8 for a piece still left 1,520 of the
+  // triangle bunny's 11,141 leaves holding two.
+  expect_one_piece_per_leaf(patch_scene_from_file(test::mesh_path("bunny_1k_tri.obj")));
 }
 
 TEST(PatchIntersect, PiecesAreSplitByTheChordErrorBoundAndTheNormalCone) {

@@ -13,8 +13,8 @@ namespace smoothrt {
 struct BvhBuildOptions {
   // Bins per axis for the SAH sweep (Wald 2007 uses 16-32); clamped to [2, 64].
   std::uint32_t bins = 16;
-  // Leaves never hold more than this, nor more than gpu::kMaxLeafSize (15, the
-  // 4-bit count of a GPU node); 0 is treated as 1.
+  // Leaves never hold more than this, nor more than gpu::kMaxLeafSize (4, the
+  // 2-bit count of a GPU node's child word); 0 is treated as 1.
   std::uint32_t max_leaf_size = 4;
   float traversal_cost = 1.0f;     // Ct: one box test
   float intersection_cost = 1.0f;  // Ci: one primitive test

@@ -33,10 +33,9 @@ SMOOTHRT_CONST uint kWorkgroupSizeY = 8u;
 SMOOTHRT_CONST uint kBvhWidth = 4u;        // children per node, at most
 SMOOTHRT_CONST uint kMaxLeafSize = 4u;     // triangles per leaf, at most
 // What testing one patch piece costs against a box or triangle test: the
-// kernel's loop budget (kernel/traverse.glsl) charges it per piece, and the
-// SAH builds the pieces' tree with it as the intersection cost, which gives
-// every piece a box of its own in its parent (a Newton iteration is dearer
-// than a box test).
+// kernel's loop budget (kernel/traverse.glsl) charges it per piece, and it is
+// why the pieces' tree has one piece a leaf (scene_builder.cpp): a box of its
+// own in the parent is far cheaper than a Newton iteration behind a shared one.
 SMOOTHRT_CONST int kSubPatchCost = 8;
 // WideNode::child: a leaf is kChildLeaf | (count - 1) << kLeafCountShift |
 // kind | first primitive; anything else is the index of an interior node. The

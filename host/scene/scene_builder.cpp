@@ -215,8 +215,10 @@ void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
   const auto triangle_count = static_cast<std::uint32_t>(geom.size());
   BvhTree binary = build_bvh(bounds);
   if (!pieces.pieces.empty()) {
+    // One piece a leaf: a piece test costs kSubPatchCost box tests, so its
+    // own box in the parent always pays for itself.
     BvhBuildOptions piece_options;
-    piece_options.intersection_cost = static_cast<float>(gpu::kSubPatchCost);
+    piece_options.max_leaf_size = 1;
     binary = join_bvh(binary, build_bvh(pieces.bounds, piece_options), triangle_count);
   }
   const WideTree tree = collapse_bvh(binary, bvh_width);
@@ -224,7 +226,7 @@ void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
   const KindOrders orders = split_leaf_kinds(flat, triangle_count);
   scene.frame.bvh_width = bvh_width;
   stats.bvh_build_ms = ms_since(start);
-  stats.sah_cost = sah_cost(tree);
+  stats.sah_cost = sah_cost(tree);  // Ct = Ci = 1 for both kinds, as Embree's comparison takes it
   scene.nodes = std::move(flat.nodes);
   scene.tri_geom.resize(geom.size());
   scene.tri_shade.resize(shade.size());

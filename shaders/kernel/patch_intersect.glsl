@@ -23,7 +23,7 @@
 #include "tri_intersect.glsl"
 
 // Evaluations of the patch per piece tested, at most. From the corner start
-// the iteration converges in 2-4 on the pieces the host's flatness bound
+// the iteration converges in 1-3 on the pieces the host's flatness bound
 // makes; the rest are rays that graze a piece and miss.
 const uint kNewtonSteps = 12u;
 // How far beyond its domain a piece takes a hit, in its own parameters:
@@ -45,8 +45,9 @@ const float kIterateHi = 1.25f;
 // all evaluations were spent so, on rays that meet a piece's box and miss
 // the piece). One such step is often a grazing ray's overshoot and is kept.
 const uint kOutwardStepsToGiveUp = 2u;
-// How far beyond the side of the domain the start was clamped to the first
-// Newton step may land before the piece is given up at once: the plane
+// How far beyond the side of the domain the start was clamped to (s < 0,
+// s > 1, t < 0 or t > 1; a PN piece's third side, s + t > 1, is not asked)
+// the first Newton step may land before the piece is given up at once: the plane
 // through the corners and the tangent plane at the domain's edge then both
 // put the crossing beside the piece, on the same side, and from there the
 // iteration converges onto a neighbour's part of the surface, which the
@@ -55,6 +56,10 @@ const uint kOutwardStepsToGiveUp = 2u;
 // ray near a shared edge is still followed to its root; 1/8 lost the nearer
 // crossing of a fold on the hybrid bunny's watertightness test.
 const float kBesideStart = 0.25f;
+// The longest step, in the piece's parameters, taken on the tangent plane
+// from a converged point (a step within the tolerance is a few ulps of the
+// patch; one this long only comes of a nearly singular Jacobian).
+const float kLongestLastStep = 0.0625f;
 
 // Where the ray (the sheared frame's z axis) crosses the plane of the sheared
 // points a, b, c, as the weights of b and c, inside the triangle or not;
@@ -168,9 +173,13 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
     precise float s_next = s + ds;
     precise float t_next = t + dt;
     if (converged) {
-      precise float dz = (ju.z * ds + jv.z * dt) * piece.size;
-      hit_s = s_next;
-      hit_t = t_next;
+      // A long step (or NaN: a Jacobian so nearly singular that 1/det
+      // overflows) is not the short correction Newton makes near its root:
+      // the converged point itself is the hit then, as when det is 0.
+      bool short_step = k_abs(ds) <= kLongestLastStep && k_abs(dt) <= kLongestLastStep;
+      precise float dz = short_step ? (ju.z * ds + jv.z * dt) * piece.size : 0.0f;
+      hit_s = short_step ? s_next : s;
+      hit_t = short_step ? t_next : t;
       hit_z = q.z + dz;
       // How far the piece reaches from here along its parameters (L1 of the
       // partials times its size), for the domain margin below.
