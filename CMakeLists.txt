@@ -27,6 +27,16 @@ option(SMOOTHRT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(SMOOTHRT_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(SMOOTHRT_VULKAN "Build the Vulkan compute backend" ON)
 option(SMOOTHRT_PYTHON "Build the Python module (pybind11); off by itself under the sanitizers" ON)
+# Each target's sources compiled eight to a translation unit (CMake's unity
+# build): the headers' templates (CLI11, GoogleTest, nlohmann-json, GLM) are
+# instantiated once a batch instead of once a file, which halves both of CI's
+# builds. -DSMOOTHRT_UNITY_BUILD=OFF builds file by file, as an editor's
+# incremental rebuild wants; file-local names must stay unique either way.
+option(SMOOTHRT_UNITY_BUILD "Compile sources in batches of eight (CMake unity build)" ON)
+if(SMOOTHRT_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 option(SMOOTHRT_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang; ASan + UBSan)" OFF)
 
 find_package(glm REQUIRED)
@@ -72,6 +82,11 @@ endif()
 file(GLOB SMOOTHRT_CORE_SOURCES CONFIGURE_DEPENDS
   host/mesh/*.cpp host/smooth/*.cpp host/tessellate/*.cpp host/bvh/*.cpp host/patch/*.cpp
   host/scene/*.cpp host/image/*.cpp host/render/*.cpp host/util/*.cpp cpu_ref/*.cpp)
+# host/util's helpers keep an object each in a unity build: the CLI may use
+# them as well as the public API, and tests/install/check_cli_public_api.py
+# tells them from the internals by the objects that define them.
+file(GLOB SMOOTHRT_UTIL_SOURCES CONFIGURE_DEPENDS host/util/*.cpp)
+set_source_files_properties(${SMOOTHRT_UTIL_SOURCES} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # The demo scene's mesh is compiled into the program (`smoothrt render` with
 # no input needs no files).
 file(READ scenes/meshes/catmark_pawn_creased.obj SMOOTHRT_DEMO_MESH_OBJ)
@@ -318,7 +333,9 @@ if(SMOOTHRT_VULKAN)
     PROPERTIES ENVIRONMENT "SMOOTHRT_VK_IMPRECISE=2;SMOOTHRT_VK_EXACT_CHECK=1")
   add_test(NAME vulkan_tests.validation_layer
     COMMAND smoothrt_tests --gtest_filter=Vulkan*)
-  set_tests_properties(vulkan_tests.validation_layer PROPERTIES
+  # COST: the longest test (80 s of CI's 200), started first rather than last
+  # where a fresh build has no timings to order by.
+  set_tests_properties(vulkan_tests.validation_layer PROPERTIES COST 80
     ENVIRONMENT "SMOOTHRT_VALIDATION=1"
     FAIL_REGULAR_EXPRESSION "smoothrt: Vulkan |VUID")
 endif()

@@ -20,9 +20,7 @@ namespace fs = std::filesystem;
 constexpr UpAxis kAxes[] = {UpAxis::PosX, UpAxis::NegX, UpAxis::PosY,
                             UpAxis::NegY, UpAxis::PosZ, UpAxis::NegZ};
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using test::contains;
 
 Aabb box(glm::vec3 lo, glm::vec3 hi) {
   Aabb b;

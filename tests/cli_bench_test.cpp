@@ -11,9 +11,7 @@
 namespace smoothrt {
 namespace {
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using test::contains;
 
 const char* const kSpecKeys[] = {
     "backend", "device", "input_faces", "triangles", "bvh_nodes", "width", "height", "spp",

@@ -15,9 +15,7 @@
 namespace smoothrt {
 namespace {
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using test::contains;
 
 // Runs `smoothrt ARGS` with stdout and stderr on a pseudo-terminal and returns
 // everything it printed; `timeout` bounds it.

@@ -20,9 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using test::contains;
 
 // The mesh as the file holds it: no welding, duplicates kept.
 PolyMesh raw_obj(const std::string& path) {

@@ -13,9 +13,7 @@
 namespace smoothrt {
 namespace {
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using test::contains;
 
 nlohmann::json info_json(const std::string& args) {
   auto r = test::run_smoothrt("info " + args + " --json");

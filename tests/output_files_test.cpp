@@ -20,9 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using test::contains;
 
 ino_t inode_of(const std::string& path) {
   struct stat st {};
@@ -33,7 +31,7 @@ bool is_png(const std::string& bytes) { return bytes.rfind("\x89PNG", 0) == 0; }
 
 const std::string kSmall = " --backend cpu --width 16 --height 12";
 
-std::string cube() { return test::mesh_path("catmark_cube.obj"); }
+std::string cube_path() { return test::mesh_path("catmark_cube.obj"); }
 
 // ---------------------------------------------------------------------------
 // Item 5: special files
@@ -72,11 +70,11 @@ TEST(OutputFiles, DevNullIsWrittenAndStaysACharacterDevice) {
   // Renaming over /dev/null (as root) would delete the device node.
   write_file_atomically("/dev/null", "nothing");
   EXPECT_TRUE(fs::is_character_file("/dev/null"));
-  auto r = test::run_smoothrt("render " + cube() + " -o /dev/null --stats /dev/null" + kSmall);
+  auto r = test::run_smoothrt("render " + cube_path() + " -o /dev/null --stats /dev/null" + kSmall);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::is_character_file("/dev/null"));
   test::TempDir dir("out_devnull");
-  auto t = test::run_smoothrt("tessellate " + cube() + " -o /dev/null --level 2");
+  auto t = test::run_smoothrt("tessellate " + cube_path() + " -o /dev/null --level 2");
   EXPECT_EQ(t.exit_code, 0) << t.output;
   EXPECT_TRUE(fs::is_character_file("/dev/null"));
 }
@@ -102,24 +100,24 @@ TEST(OutputFiles, AFifoIsWrittenThroughByEveryCommandAndStaysAFifo) {
   test::TempDir dir("out_fifo");
   const std::string fifo = dir.file("pipe");
   int code = 0;
-  const std::string png = capture_through_fifo(dir, "render " + cube() + " -o " + fifo + kSmall,
+  const std::string png = capture_through_fifo(dir, "render " + cube_path() + " -o " + fifo + kSmall,
                                                &code);
   EXPECT_EQ(code, 0) << test::read_file(dir.file("log"));
   EXPECT_TRUE(is_png(png));
   const std::string pfm = capture_through_fifo(
-      dir, "render " + cube() + " --aov depth -o " + fifo + kSmall, &code);
+      dir, "render " + cube_path() + " --aov depth -o " + fifo + kSmall, &code);
   EXPECT_EQ(code, 0) << test::read_file(dir.file("log"));
   EXPECT_EQ(decode_pfm(pfm).channels, 1);
   const std::string stats = capture_through_fifo(
-      dir, "render " + cube() + " -o " + dir.file("o.png") + " --stats " + fifo + kSmall, &code);
+      dir, "render " + cube_path() + " -o " + dir.file("o.png") + " --stats " + fifo + kSmall, &code);
   EXPECT_EQ(code, 0) << test::read_file(dir.file("log"));
   EXPECT_TRUE(contains(stats, "\"trace_ms\"")) << stats;
   const std::string obj =
-      capture_through_fifo(dir, "tessellate " + cube() + " -o " + fifo + " --level 2", &code);
+      capture_through_fifo(dir, "tessellate " + cube_path() + " -o " + fifo + " --level 2", &code);
   EXPECT_EQ(code, 0) << test::read_file(dir.file("log"));
   EXPECT_TRUE(contains(obj, "\nvn ")) << obj.substr(0, 200);
   const std::string bench = capture_through_fifo(
-      dir, "bench " + cube() + " --backend cpu --width 8 --height 8 --repeat 1 --json " + fifo,
+      dir, "bench " + cube_path() + " --backend cpu --width 8 --height 8 --repeat 1 --json " + fifo,
       &code);
   EXPECT_EQ(code, 0) << test::read_file(dir.file("log"));
   EXPECT_TRUE(contains(bench, "\"runs\"")) << bench;
@@ -129,7 +127,7 @@ TEST(OutputFiles, DevStdoutIntoAPipeGetsTheImage) {
   // /dev/stdout -> /proc/self/fd/1 -> "pipe:[N]": not a path, but writable.
   test::TempDir dir("out_stdout");
   const bool was_link = fs::is_symlink("/dev/stdout");
-  const std::string command = std::string("timeout 60 ") + SMOOTHRT_BINARY + " render " + cube() +
+  const std::string command = std::string("timeout 60 ") + SMOOTHRT_BINARY + " render " + cube_path() +
                               " -o /dev/stdout --quiet" + kSmall + " | cat > " +
                               dir.file("capture");
   ASSERT_EQ(std::system(command.c_str()), 0);
@@ -141,7 +139,7 @@ TEST(OutputFiles, RenderWritesThroughASymlinkAndKeepsIt) {
   test::TempDir dir("out_render_link");
   dir.write("real.png", "old");
   fs::create_symlink("real.png", dir.file("link.png"));
-  auto r = test::run_smoothrt("render " + cube() + " -o " + dir.file("link.png") + kSmall);
+  auto r = test::run_smoothrt("render " + cube_path() + " -o " + dir.file("link.png") + kSmall);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::is_symlink(dir.file("link.png")));
   EXPECT_TRUE(is_png(test::read_file(dir.file("real.png"))));
@@ -152,7 +150,7 @@ TEST(OutputFiles, RenderWritesThroughASymlinkAndKeepsIt) {
 
 TEST(OutputFiles, AnOutputThatIsTheInputMeshIsRefusedNamingBoth) {
   test::TempDir dir("out_same_mesh");
-  const std::string mesh = dir.write("ow.obj", test::read_file(cube()));
+  const std::string mesh = dir.write("ow.obj", test::read_file(cube_path()));
   const std::string folder = fs::path(mesh).parent_path().filename().string();
   const std::string other_spelling = dir.file("./../" + folder + "/ow.obj");
   for (const std::string& command :
@@ -164,14 +162,14 @@ TEST(OutputFiles, AnOutputThatIsTheInputMeshIsRefusedNamingBoth) {
     auto r = test::run_smoothrt(command);
     EXPECT_EQ(r.exit_code, 2) << command << ": " << r.output;
     EXPECT_TRUE(contains(r.output, "is the same file as the input")) << r.output;
-    EXPECT_EQ(test::read_file(mesh), test::read_file(cube())) << command;
+    EXPECT_EQ(test::read_file(mesh), test::read_file(cube_path())) << command;
   }
   EXPECT_EQ(dir.count(), 1u);
 }
 
 TEST(OutputFiles, AnOutputThatIsTheSceneOrAMeshItUsesIsRefused) {
   test::TempDir dir("out_same_scene");
-  const std::string mesh = dir.write("m.obj", test::read_file(cube()));
+  const std::string mesh = dir.write("m.obj", test::read_file(cube_path()));
   const std::string scene = dir.write("scene.json", R"({"objects": [{"mesh": "m.obj"}]})");
   fs::create_symlink("m.obj", dir.file("alias.obj"));
   const std::string scene_text = test::read_file(scene);
@@ -190,7 +188,7 @@ TEST(OutputFiles, AnOutputThatIsTheSceneOrAMeshItUsesIsRefused) {
   EXPECT_EQ(bench.exit_code, 2) << bench.output;
   EXPECT_TRUE(contains(bench.output, "the mesh of /objects/0")) << bench.output;
   EXPECT_EQ(test::read_file(scene), scene_text);
-  EXPECT_EQ(test::read_file(mesh), test::read_file(cube()));
+  EXPECT_EQ(test::read_file(mesh), test::read_file(cube_path()));
   EXPECT_FALSE(fs::exists(dir.file("o.png")));
 }
 
@@ -200,13 +198,13 @@ TEST(OutputFiles, TwoOutputsNamingOneFileAreRefusedBeforeAnyWork) {
   fs::create_directory_symlink("real", dir.file("alias"));
   for (const std::string& stats :
        {dir.file("same.png"), dir.file("./same.png"), dir.file("real/../same.png")}) {
-    auto r = test::run_smoothrt("render " + cube() + " -o " + dir.file("same.png") + " --stats " +
+    auto r = test::run_smoothrt("render " + cube_path() + " -o " + dir.file("same.png") + " --stats " +
                                 stats + kSmall);
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_TRUE(contains(r.output, "--stats is the same file as -o")) << r.output;
   }
   // Through a symlinked folder, neither file existing yet.
-  auto r = test::run_smoothrt("render " + cube() + " -o " + dir.file("alias/x.png") +
+  auto r = test::run_smoothrt("render " + cube_path() + " -o " + dir.file("alias/x.png") +
                               " --stats " + dir.file("real/x.png") + kSmall);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_EQ(dir.count(), 2u);
@@ -238,7 +236,7 @@ TEST(OutputFiles, AnExtensionThatCannotHoldTheImageIsRefusedAndNothingWritten) {
                         Case{"--aov primid -o " + dir.file("p.png"), "primid"},
                         Case{"-o " + dir.file("out.jpg"), "unsupported output format '.jpg'"},
                         Case{"-o " + dir.file("noext"), "no extension"}}) {
-    auto r = test::run_smoothrt("render " + cube() + " " + c.args + kSmall);
+    auto r = test::run_smoothrt("render " + cube_path() + " " + c.args + kSmall);
     EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.output;
     EXPECT_TRUE(contains(r.output, c.message)) << r.output;
   }
@@ -247,13 +245,13 @@ TEST(OutputFiles, AnExtensionThatCannotHoldTheImageIsRefusedAndNothingWritten) {
 
 TEST(OutputFiles, ColourGoesToPngOrPfmInAnyCaseAndAnAovWithoutONameIsAPfm) {
   test::TempDir dir("out_format_ok");
-  auto png = test::run_smoothrt("render " + cube() + " -o " + dir.file("A.PNG") + kSmall);
+  auto png = test::run_smoothrt("render " + cube_path() + " -o " + dir.file("A.PNG") + kSmall);
   ASSERT_EQ(png.exit_code, 0) << png.output;
   EXPECT_TRUE(is_png(test::read_file(dir.file("A.PNG"))));
-  auto pfm = test::run_smoothrt("render " + cube() + " -o " + dir.file("c.Pfm") + kSmall);
+  auto pfm = test::run_smoothrt("render " + cube_path() + " -o " + dir.file("c.Pfm") + kSmall);
   ASSERT_EQ(pfm.exit_code, 0) << pfm.output;
   EXPECT_EQ(decode_pfm(test::read_file(dir.file("c.Pfm"))).channels, 3);
-  auto aov = test::run_smoothrt("render " + cube() + " --aov depth" + kSmall,
+  auto aov = test::run_smoothrt("render " + cube_path() + " --aov depth" + kSmall,
                                 "cd " + dir.file("") + " &&");
   ASSERT_EQ(aov.exit_code, 0) << aov.output;
   EXPECT_EQ(decode_pfm(test::read_file(dir.file("out.pfm"))).channels, 1);

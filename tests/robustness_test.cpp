@@ -29,9 +29,7 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using test::contains;
 
 // `smoothrt render INPUT -o DIR/o.png --backend cpu`: what the scene-file
 // tests run, each then checking the exit code, the message and dir/o.png.

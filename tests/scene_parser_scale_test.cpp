@@ -14,14 +14,14 @@
 namespace smoothrt {
 namespace {
 
-constexpr std::size_t kLights = 300000;
+constexpr std::size_t kLightCount = 300000;
 
 const std::string& many_lights() {
-  static const std::string text = test::scene_with_point_lights(kLights);
+  static const std::string text = test::scene_with_point_lights(kLightCount);
   return text;
 }
 
-std::string error_of(const std::string& text) {
+std::string scale_error_of(const std::string& text) {
   try {
     (void)parse_scene(text, "big.json");
   } catch (const InputError& e) {
@@ -33,21 +33,21 @@ std::string error_of(const std::string& text) {
 
 TEST(SceneParserScale, ThreeHundredThousandLightsParse) {
   const SceneDesc scene = parse_scene(many_lights(), "big.json");
-  ASSERT_EQ(scene.lights.size(), kLights);
+  ASSERT_EQ(scene.lights.size(), kLightCount);
   const LightDesc& last = scene.lights.back();
   EXPECT_EQ(last.type, LightDesc::Type::Point);
-  EXPECT_FLOAT_EQ(last.position.x, float(kLights - 1));
-  EXPECT_FLOAT_EQ(last.position.z, -float(kLights - 1));
-  EXPECT_FLOAT_EQ(last.intensity, float(kLights));
+  EXPECT_FLOAT_EQ(last.position.x, float(kLightCount - 1));
+  EXPECT_FLOAT_EQ(last.position.z, -float(kLightCount - 1));
+  EXPECT_FLOAT_EQ(last.intensity, float(kLightCount));
 }
 
 TEST(SceneParserScale, ErrorInTheLastLightNamesItsLineAndPointer) {
   std::string text = many_lights();
-  const std::string last_intensity = "\"intensity\": " + std::to_string(kLights) + "}";
+  const std::string last_intensity = "\"intensity\": " + std::to_string(kLightCount) + "}";
   text.replace(text.rfind(last_intensity), last_intensity.size(), "\"intensity\": -1}");
-  const std::string message = error_of(text);
-  EXPECT_EQ(message.rfind("big.json:" + std::to_string(kLights + 2) + ": /lights/" +
-                              std::to_string(kLights - 1) + "/intensity: must not be negative",
+  const std::string message = scale_error_of(text);
+  EXPECT_EQ(message.rfind("big.json:" + std::to_string(kLightCount + 2) + ": /lights/" +
+                              std::to_string(kLightCount - 1) + "/intensity: must not be negative",
                           0),
             0u)
       << message;
@@ -80,7 +80,7 @@ TEST(SceneParserScale, HundredThousandObjectsParse) {
 TEST(SceneParserScale, DuplicateKeyInALargeObjectNamesTheSecondOne) {
   std::string text = test::scene_with_materials(1000);
   text.replace(text.rfind("]}\n}}"), 5, "]},\n  \"m7\": {}\n}}");
-  const std::string message = error_of(text);
+  const std::string message = scale_error_of(text);
   EXPECT_EQ(message.rfind("big.json:1002: /materials/m7: duplicate key 'm7'", 0), 0u) << message;
 }
 

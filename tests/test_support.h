@@ -20,6 +20,10 @@ inline std::string source_path(const std::string& relative) {
   return std::string(SMOOTHRT_SOURCE_DIR) + "/" + relative;
 }
 
+inline bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
 inline std::string mesh_path(const std::string& name) {
   return source_path("scenes/meshes/" + name);
 }

@@ -55,6 +55,25 @@ def demangle(names):
     return out.stdout.splitlines()
 
 
+def cli_objects_of(target_dir, sources):
+    """The objects compiled from `sources`, and the sources none was compiled from."""
+    objects, covered = [], set()
+    for batch in sorted((target_dir / "Unity").glob("unity_*.cxx")):
+        included = {pathlib.Path(name).resolve()
+                    for name in re.findall(r'^#include "([^"]+)"', batch.read_text(), re.M)}
+        ours = included & {p.resolve() for p in sources}
+        if ours and batch.with_name(batch.name + ".o").exists():
+            objects.append(batch.with_name(batch.name + ".o"))
+            covered |= ours
+    missing = []
+    for path in sources:
+        if path.resolve() in covered:
+            continue
+        obj = target_dir / "host" / "cli" / (path.name + ".o")
+        (objects if obj.exists() else missing).append(obj)
+    return objects, missing
+
+
 def link_line(build):
     link = build / "CMakeFiles" / "smoothrt.dir" / "link.txt"
     if link.exists():
@@ -100,13 +119,12 @@ def main():
                 pending.append(sub)
 
     # 2. Symbols: what the CLI's objects use of smoothrt's.
-    # The objects of today's sources (a moved file's old object may linger).
-    cli_objects = [build / "CMakeFiles" / "smoothrt.dir" / "host" / "cli" / (p.name + ".o")
-                   for p in cli_files if p.suffix == ".cpp"]
-    missing = [o for o in cli_objects if not o.exists()]
+    # The objects of today's sources (a moved file's old object may linger):
+    # one per file, or, in a unity build, the batches that include them.
+    cli_objects, missing = cli_objects_of(build / "CMakeFiles" / "smoothrt.dir",
+                                          [p for p in cli_files if p.suffix == ".cpp"])
     if missing:
         problems.append(f"not built: {', '.join(map(str, missing))}")
-        cli_objects = [o for o in cli_objects if o.exists()]
     util_objects = sorted((build / "CMakeFiles" / "smoothrt_core.dir" / "host" / "util").glob("*.o"))
     library = next(iter(sorted(build.glob("libsmoothrt.so.*.*"))), None)
     if not cli_objects or not util_objects or library is None:
