@@ -270,16 +270,11 @@ if(SMOOTHRT_VULKAN)
     ENVIRONMENT "SMOOTHRT_VALIDATION=1"
     FAIL_REGULAR_EXPRESSION "smoothrt: Vulkan |VUID")
   # Patch mode (issue 13): every scene again with the patches intersected
-  # directly, plainly, under the validation layer and on the imprecise device.
+  # directly; then scenes of every kind under the validation layer and on the
+  # imprecise device.
   add_test(NAME conformance.patches
     COMMAND smoothrt conform ${SMOOTHRT_CONFORMANCE_SCENES} --quiet --geometry patches
             --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-patches)
-  add_test(NAME conformance.patches_validation_layer
-    COMMAND smoothrt conform ${SMOOTHRT_CONFORMANCE_SCENES} --quiet --geometry patches
-            --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-patches-validation)
-  set_tests_properties(conformance.patches_validation_layer PROPERTIES
-    ENVIRONMENT "SMOOTHRT_VALIDATION=1"
-    FAIL_REGULAR_EXPRESSION "smoothrt: Vulkan |VUID")
   # A few scenes of every patch kind suffice for the imprecise device (the
   # sanitizer build runs these too, at a tenth of the speed).
   set(SMOOTHRT_PATCH_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/mixed_auto.json
@@ -287,6 +282,16 @@ if(SMOOTHRT_VULKAN)
       ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/tri_pn.json
       ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/ngons_nonquads.json
       ${CMAKE_CURRENT_SOURCE_DIR}/scenes/conformance/spp4_shadows_two_bounces.json)
+  # The validation layer checks how the API is used, which a scene changes
+  # through its pipeline variant and its buffers' sizes: these five meet every
+  # kind of patch and a shaded multi-round frame; all 28 took 30 s of CI's
+  # release tests (a pipeline a variant, 2-3 s each on lavapipe).
+  add_test(NAME conformance.patches_validation_layer
+    COMMAND smoothrt conform ${SMOOTHRT_PATCH_SCENES} --quiet --geometry patches
+            --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-patches-validation)
+  set_tests_properties(conformance.patches_validation_layer PROPERTIES
+    ENVIRONMENT "SMOOTHRT_VALIDATION=1"
+    FAIL_REGULAR_EXPRESSION "smoothrt: Vulkan |VUID")
   add_test(NAME conformance.patches_imprecise_device
     COMMAND smoothrt conform ${SMOOTHRT_PATCH_SCENES} --quiet --bit-identical
             --geometry patches --out-dir ${CMAKE_CURRENT_BINARY_DIR}/conform-patches-imprecise)

@@ -148,6 +148,8 @@ inline KernelContext kernel_context(const PackedScene& s) {
 // Every scene may hold both kinds of leaf (GLSL specialises per scene).
 #define K_HAS_TRIANGLES true
 #define K_HAS_SUB_PATCHES true
+#define K_HAS_QUAD_PATCHES true
+#define K_HAS_TRI_PATCHES true
 
 // Each translation unit that includes the kernel gets its own copy (GLSL has
 // no `inline`); which of them a unit does not call is no one's concern.
@@ -218,6 +220,8 @@ inline std::uint32_t positions_after_lookup(std::uint32_t order, std::uint32_t s
 #undef K_EXACT_CHECK
 #undef K_HAS_TRIANGLES
 #undef K_HAS_SUB_PATCHES
+#undef K_HAS_QUAD_PATCHES
+#undef K_HAS_TRI_PATCHES
 #undef K_IMPRECISE_ULPS
 
 }  // namespace smoothrt::kernel

@@ -210,6 +210,8 @@ uint k_le_mask4(vec4 a, vec4 b) {
 #define K_EXACT_CHECK kExactCheck
 #define K_HAS_TRIANGLES ((kLeafKinds & kLeafKindTriangles) != 0u)
 #define K_HAS_SUB_PATCHES ((kLeafKinds & kLeafKindSubPatches) != 0u)
+#define K_HAS_QUAD_PATCHES ((kLeafKinds & kLeafKindQuadPatches) != 0u)
+#define K_HAS_TRI_PATCHES ((kLeafKinds & kLeafKindTriPatches) != 0u)
 #define K_IMPRECISE_ULPS kImpreciseUlps
 
 #include "kernel/render_pixel.glsl"

@@ -18,6 +18,16 @@ TEST(VulkanLeafKinds, NameEveryKindTheSceneHolds) {
   EXPECT_EQ(leaf_kinds(scene), kLeafKindTriangles | kLeafKindSubPatches);
   scene.tri_geom.clear();
   EXPECT_EQ(leaf_kinds(scene), kLeafKindSubPatches);
+  // With the patches' kinds known, only those that are there.
+  scene.patches.resize(2);
+  scene.patches[0].header.kind = gpu::kPatchQuad;
+  scene.patches[1].header.kind = gpu::kPatchQuad;
+  EXPECT_EQ(leaf_kinds(scene), kLeafKindQuadPatches);
+  scene.patches[1].header.kind = gpu::kPatchTriangle;
+  EXPECT_EQ(leaf_kinds(scene), kLeafKindQuadPatches | kLeafKindTriPatches);
+  scene.patches[0].header.kind = gpu::kPatchTriangle;
+  scene.tri_geom.resize(1);
+  EXPECT_EQ(leaf_kinds(scene), kLeafKindTriangles | kLeafKindTriPatches);
 }
 
 }  // namespace

@@ -70,13 +70,18 @@ SMOOTHRT_CONST kSpecMode = 2u;
 // SMOOTHRT_VK_IMPRECISE's ulps (0: none), see shaders/kernel/math.glsl.
 SMOOTHRT_CONST kSpecExactMath = 3u;
 SMOOTHRT_CONST kSpecImpreciseUlps = 4u;
-// Which kinds of leaf the scene has (kLeafKind* bits): a scene of triangles
-// compiles the patch pieces' intersection and shading away, which llvmpipe
-// ran under an empty mask at every leaf (primary rays up to 2x slower).
+// Which kinds of primitive the scene's leaves hold (kLeafKind* bits): a scene
+// of triangles compiles the patch pieces' intersection and shading away,
+// which llvmpipe ran under an empty mask at every leaf (primary rays up to 2x
+// slower), and a scene of quad patches only compiles the PN triangle's
+// evaluation away, and the other way round (a depth pixel of the quad bunny
+// 9 % fewer instructions).
 SMOOTHRT_CONST kSpecLeafKinds = 5u;
 SMOOTHRT_CONST kLeafKindTriangles = 1u;
-SMOOTHRT_CONST kLeafKindSubPatches = 2u;
-SMOOTHRT_CONST kLeafKindsAll = 3u;
+SMOOTHRT_CONST kLeafKindQuadPatches = 2u;  // pieces of bicubic patches (gpu::kPatchQuad)
+SMOOTHRT_CONST kLeafKindTriPatches = 4u;   // pieces of PN triangles (gpu::kPatchTriangle)
+SMOOTHRT_CONST kLeafKindSubPatches = kLeafKindQuadPatches | kLeafKindTriPatches;
+SMOOTHRT_CONST kLeafKindsAll = kLeafKindTriangles | kLeafKindSubPatches;
 // Whether the dispatch is a later round (pixels resume their saved state) or
 // the first (every pixel starts): llvmpipe ran the masked-off resume read of
 // the 256-byte state in every first round (primary rays 1.1-1.2x slower).

@@ -190,7 +190,7 @@ bool TracePipeline::prepare_round(bool resume_round) {
 }
 
 std::size_t TracePipeline::slot_of(const PipelineVariant& v) {
-  static_assert(kLeafKindsAll == (kLeafKindTriangles | kLeafKindSubPatches),
+  static_assert(kLeafKindsAll == (kLeafKindTriangles | kLeafKindQuadPatches | kLeafKindTriPatches),
                 "leaf-kind masks 1 to kLeafKindsAll index the variants");
   return ((std::size_t(v.leaf_kinds - 1) * kModes + v.mode) * kMaxChunks + v.chunk_count - 1) * 2 +
          (v.resume_round ? 1 : 0);

@@ -52,8 +52,13 @@ VkDeviceSize scene_upload_bytes(const PackedScene& s) {
 }
 
 std::uint32_t leaf_kinds(const PackedScene& scene) {
-  const std::uint32_t kinds = (scene.tri_geom.empty() ? 0u : kLeafKindTriangles) |
-                              (scene.sub_patches.empty() ? 0u : kLeafKindSubPatches);
+  std::uint32_t kinds = scene.tri_geom.empty() ? 0u : kLeafKindTriangles;
+  if (!scene.sub_patches.empty()) {
+    std::uint32_t patch_kinds = 0u;
+    for (const gpu::PatchGeom& patch : scene.patches)
+      patch_kinds |= patch.header.kind == gpu::kPatchQuad ? kLeafKindQuadPatches : kLeafKindTriPatches;
+    kinds |= patch_kinds == 0u ? kLeafKindSubPatches : patch_kinds;
+  }
   return kinds == 0u ? kLeafKindsAll : kinds;
 }
 

@@ -30,8 +30,9 @@ VkDeviceSize device_local_heap_size(const Device& device);
 // Bytes of all the scene's arrays and its FrameParams.
 VkDeviceSize scene_upload_bytes(const PackedScene& scene);
 
-// The kinds of leaf the scene's BVH holds (kLeafKind* bits): the pipeline
-// variant's kLeafKinds. A scene with neither gets kLeafKindsAll.
+// The kinds of primitive the scene's BVH leaves hold (kLeafKind* bits:
+// triangles, pieces of quad patches, pieces of PN triangles): the pipeline
+// variant's kLeafKinds. A scene with none gets kLeafKindsAll.
 std::uint32_t leaf_kinds(const PackedScene& scene);
 
 // Bytes of device memory a scene takes, and why it does not fit (empty when

@@ -16,6 +16,14 @@ struct PatchFrame {
   vec3 dv;
 };
 
+// Whether a patch of this kind (PatchHeader::kind) is a bicubic quad. The
+// K_HAS_*_PATCHES are constants (specialization constants in GLSL), so a scene
+// of one kind of patch compiles the other kind's code away: llvmpipe would run
+// it under an empty mask.
+bool is_quad_patch(uint kind) {
+  return K_HAS_QUAD_PATCHES && (!K_HAS_TRI_PATCHES || kind == kPatchQuad);
+}
+
 // The cubic Bernstein weights at x.
 vec4 bernstein3(float x) {
   precise float y = 1.0f - x;
@@ -146,7 +154,7 @@ PatchFrame eval_tri_patch(IN(PatchPoints) q, float a0, float a1) {
 }
 
 PatchFrame eval_patch(uint kind, IN(PatchPoints) q, float u, float v) {
-  if (kind == kPatchQuad) {
+  if (is_quad_patch(kind)) {
     return eval_quad_patch(q, u, v);
   }
   return eval_tri_patch(q, u, v);
@@ -154,7 +162,7 @@ PatchFrame eval_patch(uint kind, IN(PatchPoints) q, float u, float v) {
 
 // eval_patch(kind, q, u, v).p, bit for bit.
 vec3 eval_patch_point(uint kind, IN(PatchPoints) q, float u, float v) {
-  if (kind == kPatchQuad) {
+  if (is_quad_patch(kind)) {
     return quad_patch_point(q, u, v);
   }
   return eval_tri_patch(q, u, v).p;
@@ -164,7 +172,7 @@ vec3 eval_patch_point(uint kind, IN(PatchPoints) q, float u, float v) {
 // the bilinear blend of the corner normals for quads (the paper, 3.1), the
 // quadratic normal of Vlachos et al. for PN triangles.
 vec3 blended_patch_normal(uint kind, IN(PatchNormals) n, float u, float v) {
-  if (kind == kPatchQuad) {
+  if (is_quad_patch(kind)) {
     precise float s1 = 1.0f - u;
     precise float t1 = 1.0f - v;
     precise vec3 r = vec3(n.n[0]) * (s1 * t1) + vec3(n.n[1]) * (u * t1) + vec3(n.n[2]) * (u * v) +

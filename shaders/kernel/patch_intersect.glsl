@@ -94,7 +94,7 @@ vec2 sub_patch_start(IN(Ray) r, IN(SubPatch) piece, uint kind, IN(PatchPoints) p
   precise float v1 = piece.v0 + piece.size;
   vec3 a;
   vec3 b;
-  if (kind == kPatchQuad) {
+  if (is_quad_patch(kind)) {
     // The first two corners share v0, so the net's columns are blended
     // along t once for both (the same operations as quad_patch_point).
     NetColumns cols = blend_columns(points, bernstein3(piece.v0));
@@ -107,12 +107,12 @@ vec2 sub_patch_start(IN(Ray) r, IN(SubPatch) piece, uint kind, IN(PatchPoints) p
   vec3 c = sheared_vertex(r, eval_patch_point(kind, points, piece.u0, v1));
   vec2 w;
   if (!plane_weights(a, b, c, w)) {
-    w = kind == kPatchQuad ? vec2(0.5f) : vec2(0.33333334f);
+    w = is_quad_patch(kind) ? vec2(0.5f) : vec2(0.33333334f);
   }
   crossing = w;
   float s = k_clamp01(w.x);
   float t = k_clamp01(w.y);
-  return kind == kPatchQuad ? vec2(s, t) : vec2(s, k_min(t, 1.0f - s));
+  return is_quad_patch(kind) ? vec2(s, t) : vec2(s, k_min(t, 1.0f - s));
 }
 
 // Whether (s, t) is in the piece's domain, give or take `margin`.
@@ -139,7 +139,7 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
   SubPatch piece = SUB_PATCH(index);
   PatchHeader header = PATCH_HEADER(piece.patch_index);
   BUFFER_REF(PatchPoints) points = PATCH_POINTS(piece.patch_index);
-  bool quad = header.kind == kPatchQuad;
+  bool quad = is_quad_patch(header.kind);
   vec2 crossing;
   vec2 start = sub_patch_start(r, piece, header.kind, points, crossing);
   float s = start.x;
