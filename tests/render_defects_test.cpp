@@ -20,7 +20,7 @@
 namespace smoothrt {
 namespace {
 
-TraceResult render_on_cpu(const SceneDesc& desc, const SceneOverrides& overrides = {}) {
+TraceResult trace_on_cpu(const SceneDesc& desc, const SceneOverrides& overrides = {}) {
   SceneStats stats;
   const PackedScene scene = build_scene(desc, overrides, stats);
   TraceOptions options;
@@ -105,9 +105,9 @@ SceneDesc cube_scene(const std::string& obj, glm::vec3 offset) {
 TEST(RenderDefects, ACubeFarFromTheOriginLooksAsAtTheOrigin) {
   SceneOverrides flat;
   flat.smoothing = SmoothingMode::Flat;
-  const TraceResult home = render_on_cpu(cube_scene(cube_obj(), glm::vec3(0.0f)), flat);
+  const TraceResult home = trace_on_cpu(cube_scene(cube_obj(), glm::vec3(0.0f)), flat);
   for (float at : {1.0e4f, 1.0e5f}) {
-    const TraceResult far = render_on_cpu(cube_scene(cube_obj(), glm::vec3(at, 0.0f, -at)), flat);
+    const TraceResult far = trace_on_cpu(cube_scene(cube_obj(), glm::vec3(at, 0.0f, -at)), flat);
     // At 1e5 a float step is 1/128 of the cube: edges move by a pixel here
     // and there, nothing more.
     EXPECT_LT(pixels_differing(home, far, 16), home.pixels.size() / 50) << "offset " << at;
@@ -120,8 +120,8 @@ TEST(RenderDefects, ACubeFarFromTheOriginLooksAsAtTheOrigin) {
 TEST(RenderDefects, FacesWoundAgainstTheirNeighboursShadeLikeThePlainCube) {
   SceneOverrides smooth;
   smooth.level = 8;
-  const TraceResult plain = render_on_cpu(cube_scene(cube_obj(), glm::vec3(0.0f)), smooth);
-  const TraceResult reversed = render_on_cpu(cube_scene(cube_obj({0, 3}), glm::vec3(0.0f)), smooth);
+  const TraceResult plain = trace_on_cpu(cube_scene(cube_obj(), glm::vec3(0.0f)), smooth);
+  const TraceResult reversed = trace_on_cpu(cube_scene(cube_obj({0, 3}), glm::vec3(0.0f)), smooth);
   EXPECT_LE(pixels_differing(plain, reversed, 2), plain.pixels.size() / 1000);
 }
 
@@ -163,8 +163,8 @@ TEST(RenderDefects, ANegativeScaleRendersAsTheMeshMirroredInTheFile) {
   SceneOverrides bezier;
   bezier.smoothing = SmoothingMode::Bezier;
   bezier.level = 3;
-  const TraceResult a = render_on_cpu(by_transform, bezier);
-  const TraceResult b = render_on_cpu(in_file, bezier);
+  const TraceResult a = trace_on_cpu(by_transform, bezier);
+  const TraceResult b = trace_on_cpu(in_file, bezier);
   EXPECT_LE(pixels_differing(a, b, 40), a.pixels.size() / 2000);
 }
 
@@ -191,7 +191,7 @@ TEST(RenderDefects, PointLightFallsOffFromTheHitPoint) {
     desc.lights.push_back(light);
     SceneOverrides flat;
     flat.smoothing = SmoothingMode::Flat;
-    const TraceResult r = render_on_cpu(desc, flat);
+    const TraceResult r = trace_on_cpu(desc, flat);
     const gpu::PixelOut& centre = r.pixels[16 * 33 + 16];
     ASSERT_NE(centre.primid, gpu::kNoPrim);
     EXPECT_NEAR(centre.color.x, 16.0f, 16.0f * 1e-5f) << "far triangle: " << far_triangle;
@@ -213,7 +213,7 @@ TEST(RenderDefects, APerfectMirrorShowsExactlyWhatItReflects) {
   desc.camera = look_at({0.0f, 1.0f, 2.0f}, glm::vec3(0.0f), {0.0f, 1.0f, 0.0f}, 20.0f);
   SceneOverrides flat;
   flat.smoothing = SmoothingMode::Flat;
-  const TraceResult r = render_on_cpu(desc, flat);
+  const TraceResult r = trace_on_cpu(desc, flat);
   const gpu::PixelOut& centre = r.pixels[8 * 16 + 8];
   ASSERT_NE(centre.primid, gpu::kNoPrim);
   EXPECT_EQ(centre.color, desc.background);
@@ -256,7 +256,7 @@ TEST(RenderDefects, NoRaySlipsThroughAFanOfThirtyThousandSlivers) {
   SceneOverrides overrides;
   overrides.level = 2;
   overrides.primary_only = true;
-  const TraceResult r = render_on_cpu(desc, overrides);
+  const TraceResult r = trace_on_cpu(desc, overrides);
   std::size_t hits = 0, holes = 0;
   for (std::uint32_t y = 0; y < r.height; ++y) {
     const gpu::PixelOut* row = &r.pixels[std::size_t(y) * r.width];

@@ -6,6 +6,7 @@
 
 #include "api/api_options.h"
 #include "api/backend_factory.h"
+#include "bench/bench_clock.h"
 #include "bench/bench_geometry.h"
 #include "bench/bench_text.h"
 #include "cpu_ref/cpu_backend.h"
@@ -25,10 +26,7 @@ namespace {
 
 using benchmarks::print_line;
 
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
+using benchmarks::ms_since;
 
 // The fastest of `repeat` traces: the figure least disturbed by the machine.
 TraceResult best_of(TraceBackend& backend, const PackedScene& scene, const TraceOptions& options,

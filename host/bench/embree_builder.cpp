@@ -28,18 +28,13 @@
 #include "bvh/bvh_builder.h"
 #include "bvh/bvh_collapse.h"
 #include "bvh/bvh_sah.h"
+#include "bench/bench_clock.h"
 #include "bench/embree_compare.h"
 #include "bench/embree_handles.h"
 #include "util/errors.h"
 
 namespace smoothrt::benchmarks {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // The builder's nodes, allocated by the callbacks on Embree's threads with
 // rtcThreadLocalAlloc (so no locking), and copied into a BvhTree once the

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench/bench_clock.h"
 #include "bench/embree_handles.h"
 #include "cpu_ref/cpu_backend.h"
 #include "cpu_ref/kernel_prelude.h"
@@ -19,12 +20,6 @@
 
 namespace smoothrt::benchmarks {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // Calls trace(i) for every ray i in [0, count), in batches of 256 taken by
 // `threads` threads in turn; the fastest of `repeat` runs, in ms.

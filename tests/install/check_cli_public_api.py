@@ -55,22 +55,28 @@ def demangle(names):
     return out.stdout.splitlines()
 
 
-def cli_objects_of(target_dir, sources):
-    """The objects compiled from `sources`, and the sources none was compiled from."""
+def cli_objects_of(build, line, sources):
+    """The objects the program links (per file, or unity batches of several), and the
+    sources none of them was compiled from. The link line, not the folder, says which:
+    CMake leaves the objects of an earlier configuration behind."""
     objects, covered = [], set()
-    for batch in sorted((target_dir / "Unity").glob("unity_*.cxx")):
-        included = {pathlib.Path(name).resolve()
-                    for name in re.findall(r'^#include "([^"]+)"', batch.read_text(), re.M)}
-        ours = included & {p.resolve() for p in sources}
-        if ours and batch.with_name(batch.name + ".o").exists():
-            objects.append(batch.with_name(batch.name + ".o"))
-            covered |= ours
-    missing = []
-    for path in sources:
-        if path.resolve() in covered:
+    wanted = {p.resolve() for p in sources}
+    for name in re.findall(r"CMakeFiles/smoothrt\.dir/\S+\.o\b", line or ""):
+        obj = build / name
+        if not obj.exists():
             continue
-        obj = target_dir / "host" / "cli" / (path.name + ".o")
-        (objects if obj.exists() else missing).append(obj)
+        if obj.parent.name == "Unity":
+            batch = obj.with_suffix("")  # unity_N_cxx.cxx
+            text = batch.read_text() if batch.exists() else ""
+            compiled = {pathlib.Path(n).resolve()
+                        for n in re.findall(r'^#include "([^"]+)"', text, re.M)}
+        else:  # CMakeFiles/smoothrt.dir/host/cli/x.cpp.o, from <source>/host/cli/x.cpp
+            rel = obj.relative_to(build / "CMakeFiles" / "smoothrt.dir").with_suffix("")
+            compiled = {p for p in wanted if p.parts[-len(rel.parts):] == rel.parts}
+        if compiled & wanted:
+            objects.append(obj)
+            covered |= compiled & wanted
+    missing = [p for p in sources if p.resolve() not in covered]
     return objects, missing
 
 
@@ -121,10 +127,11 @@ def main():
     # 2. Symbols: what the CLI's objects use of smoothrt's.
     # The objects of today's sources (a moved file's old object may linger):
     # one per file, or, in a unity build, the batches that include them.
-    cli_objects, missing = cli_objects_of(build / "CMakeFiles" / "smoothrt.dir",
+    line = link_line(build)
+    cli_objects, missing = cli_objects_of(build, line,
                                           [p for p in cli_files if p.suffix == ".cpp"])
     if missing:
-        problems.append(f"not built: {', '.join(map(str, missing))}")
+        problems.append(f"not linked from an object: {', '.join(map(str, missing))}")
     util_objects = sorted((build / "CMakeFiles" / "smoothrt_core.dir" / "host" / "util").glob("*.o"))
     library = next(iter(sorted(build.glob("libsmoothrt.so.*.*"))), None)
     if not cli_objects or not util_objects or library is None:
@@ -141,7 +148,6 @@ def main():
               f"{len(used & public)} public, {len(used & util - public)} util helpers")
 
     # 3. The link line.
-    line = link_line(build)
     if line is None:
         problems.append("the program's link line was not found (neither Makefiles nor Ninja)")
     else:
