@@ -24,9 +24,9 @@
 namespace smoothrt {
 namespace {
 
-using benchmarks::print_line;
-
+using benchmarks::Clock;
 using benchmarks::ms_since;
+using benchmarks::print_line;
 
 // The fastest of `repeat` traces: the figure least disturbed by the machine.
 TraceResult best_of(TraceBackend& backend, const PackedScene& scene, const TraceOptions& options,
@@ -89,7 +89,7 @@ std::string bench(const std::vector<std::string>& inputs, const BenchSettings& s
       }
     return_freed_memory();
     const bool peak_per_input = reset_peak_rss();
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     const SceneDesc desc = load_scene_input(input);
     check_outputs_distinct(scene_input_files(input, desc), {{"--json", settings.json_output}});
     SceneStats stats;
