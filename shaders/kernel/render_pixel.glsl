@@ -195,8 +195,9 @@ void next_light(KCTX_DECL INOUT(PixelState) st) {
 void advance_pixel(KCTX_DECL INOUT(PixelState) st, int budget_in) {
   int budget = budget_in;
   // Every step starts with budget left, so a walk visits at least one node
-  // and any budget makes progress.
-  while (st.phase < kPhaseDone && budget > 0) {
+  // and any budget makes progress. The loop tests at its end (see walk_bvh:
+  // llvmpipe would run a whole step more, every branch under an empty mask).
+  if (st.phase < kPhaseDone && budget > 0) do {
     if (st.phase == kPhaseCamera) {
       start_sample(KCTX st);
     }
@@ -221,7 +222,7 @@ void advance_pixel(KCTX_DECL INOUT(PixelState) st, int budget_in) {
       next_light(KCTX st);
     }
     budget = budget - kStepCost;
-  }
+  } while (st.phase < kPhaseDone && budget > 0);
   if (st.phase < kPhaseDone && budget > 0) {
     st.phase = kPhaseCut;
   }

@@ -142,6 +142,14 @@ Hit walk_hit(IN(WalkState) w) {
 // triangles. In SIMD execution (llvmpipe runs 8 rays a vector) the rays'
 // triangle tests then run together instead of each node step paying for a
 // neighbour's leaf.
+//
+// Every loop here tests its condition at its end. llvmpipe leaves a loop
+// only at the end of an iteration with every lane masked off, and a
+// condition tested at the top masks the last lanes off at the top of one
+// more iteration, which then runs its whole body under an empty mask: for
+// the outer loop one more inner walk and leaf test per ray, for the leaf
+// loop one more triangle test per leaf. (A loop body still runs once when a
+// vector enters it with no lane active: kStepCost, render_pixel.glsl.)
 void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget_left) {
   Ray r = make_box_ray(w.origin, w.dir);
   BoxRay box_ray = make_box_lanes(r);
@@ -159,9 +167,9 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget_left
   vec4 t_near = vec4(0.0f);
   uint todo = 0u;
   uint done_above = w.done_above;
-  while (at != kWalkDone && budget > 0) {
+  if (at != kWalkDone && budget > 0) do {
     uint leaf = 0u;  // child word of the next hit leaf; 0: none
-    while (at != kWalkDone && budget > 0) {
+    do {
       budget = budget - 1;
       uint node_index = at & kWalkNodeMask;
       if (node_index == cached) {
@@ -205,7 +213,7 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget_left
       // whose bit is clear is read and tested again (which is always right).
       done_above = (done_above << 1u) | (todo == 0u ? 1u : 0u);
       at = child;
-    }
+    } while (at != kWalkDone && budget > 0);
     uint count = leaf == 0u ? 0u : leaf_count(leaf);
     uint first = leaf_first(leaf);
     bool pieces = is_sub_patch_leaf(leaf);
@@ -214,17 +222,24 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget_left
       add_ray_frame(r);
       framed = true;
     }
-    for (uint k = 0u; k < count; ++k) {
-      // K_HAS_*: constants, so a scene of one kind compiles the other's
-      // test away (llvmpipe would run it under an empty mask).
-      bool met = pieces ? K_HAS_SUB_PATCHES && intersect_sub_patch(KCTX r, first + k, hit)
-                        : K_HAS_TRIANGLES && intersect_triangle(r, TRI_GEOM(first + k), first + k, hit);
-      if (met && any_hit) {
+    // K_HAS_*: constants, so a scene of one kind compiles the other's test
+    // away (llvmpipe would run it under an empty mask). A pieces' leaf holds
+    // one piece (scene_builder.cpp), so it is tested without a loop.
+    if (K_HAS_SUB_PATCHES && pieces) {
+      if (count != 0u && intersect_sub_patch(KCTX r, first, hit) && any_hit) {
         at = kWalkDone;
-        break;
       }
+    } else if (K_HAS_TRIANGLES && count != 0u) {
+      uint k = 0u;
+      do {
+        if (intersect_triangle(r, TRI_GEOM(first + k), first + k, hit) && any_hit) {
+          at = kWalkDone;
+          break;
+        }
+        k = k + 1u;
+      } while (k < count);
     }
-  }
+  } while (at != kWalkDone && budget > 0);
   budget_left = budget;
   w.next_node = at;
   w.done_above = done_above;
