@@ -9,6 +9,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <random>
 #include <vector>
@@ -165,6 +166,30 @@ TEST(ExactMath, ImpreciseNativeOperationsAreOffByAtMostTheUlpsAskedFor) {
   }
   EXPECT_GT(moved, n / 2);
   EXPECT_EQ(bits_of(k_div_native(1.0f, 3.0f, 0u)), bits_of(1.0f / 3.0f));
+}
+
+// The patch Newton step's reciprocal (kernel/math.glsl): no division, within
+// 2 ulps of the correctly rounded 1/x for every normal x whose reciprocal is
+// normal, either sign; the bits are the kernel's on both backends.
+TEST(ExactMath, ApproximateReciprocalIsWithinTwoUlpsOfIeee) {
+  std::mt19937 rng(23);
+  // Normal x with a normal reciprocal: biased exponents 1 to 252.
+  std::uniform_int_distribution<std::uint32_t> exponent(1, 252);
+  std::uniform_int_distribution<std::uint32_t> frac(0, 0x7FFFFFu);
+  std::uniform_int_distribution<std::uint32_t> sign(0, 1);
+  int exact = 0;
+  constexpr int kOperands = 2000000;
+  for (int i = 0; i < kOperands; ++i) {
+    const float x = from_bits((sign(rng) << 31) | (exponent(rng) << 23) | frac(rng));
+    const float approx = kernel::k_reciprocal_approx(x);
+    const float ieee = 1.0f / x;
+    const std::int64_t ulps = std::abs(std::int64_t(bits_of(approx)) - std::int64_t(bits_of(ieee)));
+    ASSERT_LE(ulps, 2) << std::hexfloat << "1 / " << x << ": " << approx << " against " << ieee;
+    exact += ulps == 0 ? 1 : 0;
+  }
+  // Mostly the correctly rounded value itself (a test that it is not a
+  // coarser approximation that happens to stay within 2 ulps).
+  EXPECT_GT(exact, kOperands / 2);
 }
 
 }  // namespace

@@ -215,5 +215,21 @@ TEST(PatchIntersect, PiecesAreSplitByTheChordErrorBoundAndTheNormalCone) {
   EXPECT_EQ(cube.scene.sub_patches.size(), expected);
 }
 
+// What a piece test reads instead of the PatchHeader: the tolerance and the
+// kind, in the w lanes of the first two points; every other w is 0.
+TEST(PatchIntersect, PatchPointsCarryTheToleranceAndTheKindInTheirW) {
+  const PatchScene mixed = patch_scene_from_file(test::mesh_path("bunny_hybrid.obj"));
+  std::size_t quads = 0, triangles = 0;
+  for (const gpu::PatchGeom& g : mixed.scene.patches) {
+    EXPECT_EQ(g.points.p[gpu::kPointsToleranceLane].w, g.header.tolerance);
+    EXPECT_GT(g.header.tolerance, 0.0f);
+    EXPECT_EQ(g.points.p[gpu::kPointsKindLane].w, float(g.header.kind));
+    for (std::size_t k = 2; k < 16; ++k) EXPECT_EQ(g.points.p[k].w, 0.0f);
+    (g.header.kind == gpu::kPatchQuad ? quads : triangles) += 1;
+  }
+  EXPECT_GT(quads, 0u);
+  EXPECT_GT(triangles, 0u);
+}
+
 }  // namespace
 }  // namespace smoothrt

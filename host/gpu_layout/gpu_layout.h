@@ -153,8 +153,15 @@ struct PatchHeader {
   float shadow_skip;  // offset 24: TriShade::shadow_skip's scale, times the lean at the hit
   uint normals;       // offset 28: kPatchNormals*
 };                    // total 32 bytes
+// What a piece test needs of the patch besides its points rides in their w
+// lanes, which the evaluation carries along and never reads, so the test
+// fetches no PatchHeader: PatchHeader::tolerance again in p[0].w, and
+// PatchHeader::kind as a float (0 or 1, never a denormal in the CPU's SSE
+// blends) in p[1].w.
+SMOOTHRT_CONST uint kPointsToleranceLane = 0u;
+SMOOTHRT_CONST uint kPointsKindLane = 1u;
 struct PatchPoints {
-  vec4 p[16];         // xyz: the control points (kPatchQuad / kPatchTriangle order); w: 0
+  vec4 p[16];         // xyz: the control points (kPatchQuad / kPatchTriangle order); w: see above, else 0
 };                    // total 256 bytes
 struct PatchNormals {
   vec4 n[6];          // xyz: quads corners 0-3 (s, t) = (0,0) (1,0) (1,1) (0,1);

@@ -369,6 +369,8 @@ void add_patch_pieces(PatchPieces& out, const SmoothSurface& surface,
                  [&](double a0, double a1) { return evaluate_position(p, a0, a1, 1.0 - a0 - a1); },
                  [&](const Domain& d) { return tri_piece_box(p, d); });
     }
+    g.points.p[gpu::kPointsToleranceLane].w = g.header.tolerance;
+    g.points.p[gpu::kPointsKindLane].w = static_cast<float>(g.header.kind);
     for (const glm::vec4& point : g.points.p)
       if (!std::isfinite(point.x) || !std::isfinite(point.y) || !std::isfinite(point.z))
         throw InputError(

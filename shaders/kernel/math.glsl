@@ -102,16 +102,42 @@ vec3 k_madd(IN(vec3) a, IN(vec3) b, float s) {
   return r;
 }
 
+// The smallest normal float. A device may flush anything smaller to zero
+// (Vulkan allows it), so a value below it decides nothing both backends must
+// agree on.
+const float kMinNormal = 1.17549435e-38f;
+
 // The neighbouring float of a finite x above it (up) or below it: a step
 // of the bit pattern, exact on every device. Zero steps to the smallest
 // normal float, which no device flushes.
 float k_next_float(float x, bool up) {
   if (x == 0.0f) {
-    return up ? 1.17549435e-38f : -1.17549435e-38f;
+    return up ? kMinNormal : -kMinNormal;
   }
   uint bits = floatBitsToUint(x);
   bool away_from_zero = (x > 0.0f) == up;
   return uintBitsToFloat(away_from_zero ? bits + 1u : bits - 1u);
+}
+
+// 1/x for a normal x, within 2 ulps, from + - * and integer operations only:
+// the bit pattern 0x7EF311C3 - bits(|x|) is within 5.1 % of 1/|x| (the
+// exponent negated, the significand roughly so), and three Newton steps
+// y (2 - |x| y) square that error to under 2e-7. For the Newton iteration on
+// patches (patch_intersect.glsl), which needs the same bits on both backends
+// but not the correctly rounded quotient: k_div's exact routine there was
+// 7 % of lavapipe's instructions on the quad bunny. Not for 0, a denormal or
+// Inf (the callers test kMinNormal first).
+float k_reciprocal_approx(float x) {
+  uint bits = floatBitsToUint(x);
+  uint sign = bits & 0x80000000u;
+  uint magnitude = bits ^ sign;
+  float ax = uintBitsToFloat(magnitude);
+  float y0 = uintBitsToFloat(0x7EF311C3u - magnitude);
+  // Written out, not a loop: llvmpipe counts loop iterations against a limit.
+  precise float y1 = y0 * (2.0f - ax * y0);
+  precise float y2 = y1 * (2.0f - ax * y1);
+  precise float y3 = y2 * (2.0f - ax * y2);
+  return uintBitsToFloat(floatBitsToUint(y3) | sign);
 }
 
 vec3 k_abs3(IN(vec3) v) { return vec3(k_abs(v.x), k_abs(v.y), k_abs(v.z)); }

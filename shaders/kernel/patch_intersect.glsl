@@ -14,8 +14,11 @@
 //     intersectors bound theirs), then the Newton step from there taken on
 //     the tangent plane (the point, its parameters and its depth), (s, t)
 //     inside the domain with a small margin, and t in (0, nearest hit).
-// Every loop is bounded (kNewtonSteps) and every operation is + - * / or a
-// comparison, so the C++ and GLSL kernels take the same steps bit for bit.
+// Every loop is bounded (kNewtonSteps) and every operation is + - * or a
+// comparison (no division: k_reciprocal_approx), so the C++ and GLSL kernels
+// take the same steps bit for bit. A piece test reads its SubPatch and the
+// patch's points, whose w lanes carry the tolerance and the kind
+// (gpu::kPoints*Lane): no PatchHeader.
 #ifndef SMOOTHRT_KERNEL_PATCH_INTERSECT_GLSL
 #define SMOOTHRT_KERNEL_PATCH_INTERSECT_GLSL
 
@@ -70,10 +73,10 @@ bool plane_weights(IN(vec3) a, IN(vec3) b, IN(vec3) c, OUT(vec2) weights) {
   float w2 = edge_function(a, b);
   precise float det = w0 + w1 + w2;
   weights = vec2(0.0f);
-  if (det == 0.0f) {
+  if (!(k_abs(det) >= kMinNormal)) {
     return false;
   }
-  float inv_det = k_div(1.0f, det);
+  float inv_det = k_reciprocal_approx(det);
   precise float wb = w1 * inv_det;
   precise float wc = w2 * inv_det;
   weights = vec2(wb, wc);
@@ -137,11 +140,12 @@ bool beside_start(IN(vec2) crossing, float s, float t) {
 // v: the patch's own parameters) when it is met nearer than hit.t.
 bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
   SubPatch piece = SUB_PATCH(index);
-  PatchHeader header = PATCH_HEADER(piece.patch_index);
   BUFFER_REF(PatchPoints) points = PATCH_POINTS(piece.patch_index);
-  bool quad = is_quad_patch(header.kind);
+  uint kind = uint(points.p[kPointsKindLane].w);
+  float patch_tolerance = points.p[kPointsToleranceLane].w;
+  bool quad = is_quad_patch(kind);
   vec2 crossing;
-  vec2 start = sub_patch_start(r, piece, header.kind, points, crossing);
+  vec2 start = sub_patch_start(r, piece, kind, points, crossing);
   float s = start.x;
   float t = start.y;
   // Once the residual is within tolerance, the Newton step from there is
@@ -157,26 +161,29 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
   for (uint k = 0u; k < kNewtonSteps; ++k) {
     precise float u = piece.u0 + piece.size * s;
     precise float v = piece.v0 + piece.size * t;
-    PatchFrame f = eval_patch(header.kind, points, u, v);
+    PatchFrame f = eval_patch(kind, points, u, v);
     vec3 q = sheared_vertex(r, f.p);
     precise float residual = k_max(k_abs(q.x), k_abs(q.y));
-    precise float tolerance = header.tolerance + kResidualPerDistance * k_abs(q.z);
+    precise float tolerance = patch_tolerance + kResidualPerDistance * k_abs(q.z);
     converged = residual <= tolerance;
     // Solve J (ds, dt) = -(q.x, q.y), J = size * [ju jv] (sheared partials).
     vec3 ju = shear(r, f.du);
     vec3 jv = shear(r, f.dv);
     precise float det = (ju.x * jv.y - ju.y * jv.x) * piece.size;
-    bool singular = det == 0.0f;  // no step: a converged point is taken as it is
-    float inv_det = singular ? 0.0f : k_div(1.0f, det);
+    // No step (a converged point is taken as it is) where det is 0, below
+    // kMinNormal or NaN. The step needs the same bits on both backends, not
+    // a correctly rounded quotient: k_reciprocal_approx, no division.
+    bool singular = !(k_abs(det) >= kMinNormal);
+    float inv_det = singular ? 0.0f : k_reciprocal_approx(det);
     precise float ds = (q.y * jv.x - q.x * jv.y) * inv_det;
     precise float dt = (q.x * ju.y - q.y * ju.x) * inv_det;
     precise float s_next = s + ds;
     precise float t_next = t + dt;
     if (converged) {
-      // A long step (or NaN: a Jacobian so nearly singular that 1/det
-      // overflows) is not the short correction Newton makes near its root:
-      // the converged point itself is the hit then, as when det is 0.
-      bool short_step = k_abs(ds) <= kLongestLastStep && k_abs(dt) <= kLongestLastStep;
+      // A long step (a nearly singular Jacobian) is not the short correction
+      // Newton makes near its root: the converged point itself is the hit
+      // then, as when there is no step.
+      bool short_step = !singular && k_abs(ds) <= kLongestLastStep && k_abs(dt) <= kLongestLastStep;
       precise float dz = short_step ? (ju.z * ds + jv.z * dt) * piece.size : 0.0f;
       hit_s = short_step ? s_next : s;
       hit_t = short_step ? t_next : t;
@@ -218,8 +225,9 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
   // The margin also covers how far the ray may miss what it was aimed at (its
   // own rounding, the residual tolerance) in the piece's parameters: near a
   // shared edge the ray's root can sit that far outside both neighbours.
-  precise float miss = header.tolerance + kResidualPerDistance * hit_z;
-  float margin = kDomainMargin + (hit_extent > 0.0f ? k_div(4.0f * miss, hit_extent) : 0.0f);
+  precise float miss = patch_tolerance + kResidualPerDistance * hit_z;
+  precise float spread = hit_extent >= kMinNormal ? 4.0f * miss * k_reciprocal_approx(hit_extent) : 0.0f;
+  precise float margin = kDomainMargin + spread;
   if (!in_sub_patch_domain(hit_s, hit_t, quad, margin)) {
     return false;
   }
