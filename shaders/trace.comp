@@ -29,6 +29,10 @@ layout(constant_id = kSpecExactCheck) const bool kExactCheck = true;
 layout(std430, set = 0, binding = kBindingFrame) readonly buffer FrameBlock {
   FrameParams frame_params;
 };
+// frame_params, read once per invocation (main): llvmpipe reads a storage
+// buffer one lane at a time in a loop, for every load instruction, and the
+// kernel reads FRAME fields in a dozen places (a tenth of its instructions).
+FrameParams g_frame;
 layout(set = 0, binding = kBindingNodes) uniform usamplerBuffer node_texels[kMaxChunks];
 layout(set = 0, binding = kBindingTriGeom) uniform usamplerBuffer tri_geom_texels[kMaxChunks];
 layout(set = 0, binding = kBindingTriShade) uniform usamplerBuffer tri_shade_texels[kMaxChunks];
@@ -155,7 +159,7 @@ PatchNormals read_patch_normals(uint p) {
 #define INOUT(T) inout T
 #define KCTX_DECL
 #define KCTX
-#define FRAME frame_params
+#define FRAME g_frame
 #define FRAME_MODE kFrameMode
 #define NODE(i) read_node(i)
 #define NODE_UP(i) fetch_node(i, 7u).x
@@ -219,6 +223,7 @@ uint k_le_mask4(vec4 a, vec4 b) {
 #include "trace_pixel_words.glsl"
 
 void main() {
+  g_frame = frame_params;
   uvec2 local_px = gl_GlobalInvocationID.xy;
   if (local_px.x >= tile.width || local_px.y >= tile.height) {
     return;
