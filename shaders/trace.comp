@@ -31,7 +31,8 @@ layout(std430, set = 0, binding = kBindingFrame) readonly buffer FrameBlock {
 };
 // frame_params, read once per invocation (main): llvmpipe reads a storage
 // buffer one lane at a time in a loop, for every load instruction, and the
-// kernel reads FRAME fields in a dozen places (a tenth of its instructions).
+// kernel reads FRAME fields in a dozen places (8 % of a depth pixel's
+// instructions).
 FrameParams g_frame;
 layout(set = 0, binding = kBindingNodes) uniform usamplerBuffer node_texels[kMaxChunks];
 layout(set = 0, binding = kBindingTriGeom) uniform usamplerBuffer tri_geom_texels[kMaxChunks];
@@ -223,11 +224,11 @@ uint k_le_mask4(vec4 a, vec4 b) {
 #include "trace_pixel_words.glsl"
 
 void main() {
-  g_frame = frame_params;
   uvec2 local_px = gl_GlobalInvocationID.xy;
   if (local_px.x >= tile.width || local_px.y >= tile.height) {
     return;
   }
+  g_frame = frame_params;
   // The buffers hold this tile only (bound at a dynamic offset).
   uint slot = local_px.y * tile.width + local_px.x;
   PixelState st;

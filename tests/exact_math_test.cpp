@@ -168,13 +168,13 @@ TEST(ExactMath, ImpreciseNativeOperationsAreOffByAtMostTheUlpsAskedFor) {
   EXPECT_EQ(bits_of(k_div_native(1.0f, 3.0f, 0u)), bits_of(1.0f / 3.0f));
 }
 
-// The patch Newton step's reciprocal (kernel/math.glsl): no division, within
-// 2 ulps of the correctly rounded 1/x for every normal x whose reciprocal is
-// normal, either sign; the bits are the kernel's on both backends.
+// The patch test's reciprocal (kernel/math.glsl): no division, within 2 ulps
+// of the correctly rounded 1/x over its whole range (kMinNormal to 2^125,
+// either sign), where its first guess is a normal float.
 TEST(ExactMath, ApproximateReciprocalIsWithinTwoUlpsOfIeee) {
   std::mt19937 rng(23);
-  // Normal x with a normal reciprocal: biased exponents 1 to 252.
-  std::uniform_int_distribution<std::uint32_t> exponent(1, 252);
+  // Biased exponents 1 to 251: kMinNormal up to just below 2^125.
+  std::uniform_int_distribution<std::uint32_t> exponent(1, 251);
   std::uniform_int_distribution<std::uint32_t> frac(0, 0x7FFFFFu);
   std::uniform_int_distribution<std::uint32_t> sign(0, 1);
   int exact = 0;
@@ -190,6 +190,15 @@ TEST(ExactMath, ApproximateReciprocalIsWithinTwoUlpsOfIeee) {
   // Mostly the correctly rounded value itself (a test that it is not a
   // coarser approximation that happens to stay within 2 ulps).
   EXPECT_GT(exact, kOperands / 2);
+  for (float x : {kernel::kMinNormal, kernel::kMaxReciprocable, -kernel::kMaxReciprocable}) {
+    EXPECT_TRUE(kernel::k_reciprocable(x));
+    const std::int64_t ulps = std::abs(std::int64_t(bits_of(kernel::k_reciprocal_approx(x))) -
+                                       std::int64_t(bits_of(1.0f / x)));
+    EXPECT_LE(ulps, 2) << std::hexfloat << x;
+  }
+  for (float x : {0.0f, from_bits(1u), std::nextafter(kernel::kMaxReciprocable, 1e38f),
+                  std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN()})
+    EXPECT_FALSE(kernel::k_reciprocable(x)) << std::hexfloat << x;
 }
 
 }  // namespace

@@ -48,6 +48,9 @@ KindOrders split_leaf_kinds(FlatBvh& flat, std::uint32_t triangle_count) {
       if (!gpu::is_leaf_child(child)) continue;
       const std::uint32_t first = gpu::leaf_first(child), count = gpu::leaf_count(child);
       const bool pieces = flat.prim_order[first] >= triangle_count;
+      // The walk tests a pieces' leaf without a loop (kernel/traverse.glsl).
+      if (pieces && count != 1)
+        throw std::logic_error("a BVH leaf holds more than one patch piece");
       std::vector<std::uint32_t>& order = pieces ? orders.pieces : orders.triangles;
       const std::uint32_t at = std::uint32_t(order.size());
       for (std::uint32_t k = first; k < first + count; ++k) {

@@ -119,14 +119,25 @@ float k_next_float(float x, bool up) {
   return uintBitsToFloat(away_from_zero ? bits + 1u : bits - 1u);
 }
 
-// 1/x for a normal x, within 2 ulps, from + - * and integer operations only:
-// the bit pattern 0x7EF311C3 - bits(|x|) is within 5.1 % of 1/|x| (the
-// exponent negated, the significand roughly so), and three Newton steps
-// y (2 - |x| y) square that error to under 2e-7. For the Newton iteration on
-// patches (patch_intersect.glsl), which needs the same bits on both backends
-// but not the correctly rounded quotient: k_div's exact routine there was
-// 7 % of lavapipe's instructions on the quad bunny. Not for 0, a denormal or
-// Inf (the callers test kMinNormal first).
+// The largest |x| k_reciprocal_approx takes, 2^125: beyond it the first
+// guess below would be a denormal, which a device may flush.
+const float kMaxReciprocable = 4.2535296e37f;
+
+// Whether k_reciprocal_approx takes x: kMinNormal <= |x| <= kMaxReciprocable
+// (false for 0, denormals, Inf and NaN).
+bool k_reciprocable(float x) {
+  float a = k_abs(x);
+  return a >= kMinNormal && a <= kMaxReciprocable;
+}
+
+// 1/x within 2 ulps for a k_reciprocable x, from + - * and integer
+// operations only: the bit pattern 0x7EF311C3 - bits(|x|) is within 5.1 % of
+// 1/|x| (the exponent negated, the significand roughly so), and three Newton
+// steps y (2 - |x| y) square that error to under 2e-7. For the patch test
+// (patch_intersect.glsl: the start's plane, each Newton step, the domain
+// margin), which needs the same bits on both backends but not the correctly
+// rounded quotient: k_div's exact routine there was 7 % of lavapipe's
+// instructions on the quad bunny.
 float k_reciprocal_approx(float x) {
   uint bits = floatBitsToUint(x);
   uint sign = bits & 0x80000000u;

@@ -14,8 +14,9 @@
 //     intersectors bound theirs), then the Newton step from there taken on
 //     the tangent plane (the point, its parameters and its depth), (s, t)
 //     inside the domain with a small margin, and t in (0, nearest hit).
-// Every loop is bounded (kNewtonSteps) and every operation is + - * or a
-// comparison (no division: k_reciprocal_approx), so the C++ and GLSL kernels
+// Every loop is bounded (kNewtonSteps) and every operation is + - *, a
+// comparison or an integer bit operation (no division: k_reciprocal_approx),
+// so the C++ and GLSL kernels
 // take the same steps bit for bit. A piece test reads its SubPatch and the
 // patch's points, whose w lanes carry the tolerance and the kind
 // (gpu::kPoints*Lane): no PatchHeader.
@@ -66,14 +67,15 @@ const float kLongestLastStep = 0.0625f;
 
 // Where the ray (the sheared frame's z axis) crosses the plane of the sheared
 // points a, b, c, as the weights of b and c, inside the triangle or not;
-// false when the triangle is seen edge-on.
+// false when the triangle is seen edge-on (its determinant 0, NaN or out of
+// k_reciprocal_approx's range).
 bool plane_weights(IN(vec3) a, IN(vec3) b, IN(vec3) c, OUT(vec2) weights) {
   float w0 = edge_function(b, c);
   float w1 = edge_function(c, a);
   float w2 = edge_function(a, b);
   precise float det = w0 + w1 + w2;
   weights = vec2(0.0f);
-  if (!(k_abs(det) >= kMinNormal)) {
+  if (!k_reciprocable(det)) {
     return false;
   }
   float inv_det = k_reciprocal_approx(det);
@@ -170,10 +172,10 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
     vec3 ju = shear(r, f.du);
     vec3 jv = shear(r, f.dv);
     precise float det = (ju.x * jv.y - ju.y * jv.x) * piece.size;
-    // No step (a converged point is taken as it is) where det is 0, below
-    // kMinNormal or NaN. The step needs the same bits on both backends, not
-    // a correctly rounded quotient: k_reciprocal_approx, no division.
-    bool singular = !(k_abs(det) >= kMinNormal);
+    // No step (a converged point is taken as it is) where det is 0, NaN or
+    // out of k_reciprocal_approx's range. The step needs the same bits on
+    // both backends, not a correctly rounded quotient: no division.
+    bool singular = !k_reciprocable(det);
     float inv_det = singular ? 0.0f : k_reciprocal_approx(det);
     precise float ds = (q.y * jv.x - q.x * jv.y) * inv_det;
     precise float dt = (q.x * ju.y - q.y * ju.x) * inv_det;
@@ -226,7 +228,7 @@ bool intersect_sub_patch(KCTX_DECL IN(Ray) r, uint index, INOUT(Hit) hit) {
   // own rounding, the residual tolerance) in the piece's parameters: near a
   // shared edge the ray's root can sit that far outside both neighbours.
   precise float miss = patch_tolerance + kResidualPerDistance * hit_z;
-  precise float spread = hit_extent >= kMinNormal ? 4.0f * miss * k_reciprocal_approx(hit_extent) : 0.0f;
+  precise float spread = k_reciprocable(hit_extent) ? 4.0f * miss * k_reciprocal_approx(hit_extent) : 0.0f;
   precise float margin = kDomainMargin + spread;
   if (!in_sub_patch_domain(hit_s, hit_t, quad, margin)) {
     return false;

@@ -143,7 +143,7 @@ Hit walk_hit(IN(WalkState) w) {
 // triangle tests then run together instead of each node step paying for a
 // neighbour's leaf.
 //
-// Every loop here tests its condition at its end. llvmpipe leaves a loop
+// The walk's loops test their condition at their end. llvmpipe leaves a loop
 // only at the end of an iteration with every lane masked off, and a
 // condition tested at the top masks the last lanes off at the top of one
 // more iteration, which then runs its whole body under an empty mask: for
@@ -188,7 +188,8 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget_left
       }
       if (todo == 0u) {
         // Back up, past every ancestor already known to have no child left:
-        // only its link up is read.
+        // only its link up is read. (Tested at the top: usually no lane has
+        // such an ancestor, and the body is one texel fetch.)
         uint link = up;
         while (link != kNoParent && (done_above & 1u) != 0u) {
           done_above = done_above >> 1u;
@@ -229,7 +230,7 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget_left
       if (count != 0u && intersect_sub_patch(KCTX r, first, hit) && any_hit) {
         at = kWalkDone;
       }
-    } else if (K_HAS_TRIANGLES && count != 0u) {
+    } else if (K_HAS_TRIANGLES && !pieces && count != 0u) {
       uint k = 0u;
       do {
         if (intersect_triangle(r, TRI_GEOM(first + k), first + k, hit) && any_hit) {
