@@ -119,8 +119,9 @@ float k_next_float(float x, bool up) {
   return uintBitsToFloat(away_from_zero ? bits + 1u : bits - 1u);
 }
 
-// The largest |x| k_reciprocal_approx takes, 2^125: beyond it the first
-// guess below would be a denormal, which a device may flush.
+// The largest |x| k_reciprocal_approx takes, 2^125: a round bound below
+// 8.07e37, above which its first guess would be a denormal, which a device
+// may flush.
 const float kMaxReciprocable = 4.2535296e37f;
 
 // Whether k_reciprocal_approx takes x: kMinNormal <= |x| <= kMaxReciprocable

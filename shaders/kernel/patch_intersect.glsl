@@ -16,10 +16,9 @@
 //     inside the domain with a small margin, and t in (0, nearest hit).
 // Every loop is bounded (kNewtonSteps) and every operation is + - *, a
 // comparison or an integer bit operation (no division: k_reciprocal_approx),
-// so the C++ and GLSL kernels
-// take the same steps bit for bit. A piece test reads its SubPatch and the
-// patch's points, whose w lanes carry the tolerance and the kind
-// (gpu::kPoints*Lane): no PatchHeader.
+// so the C++ and GLSL kernels take the same steps bit for bit. A piece test
+// reads its SubPatch and the patch's points, whose w lanes carry the
+// tolerance and the kind (gpu::kPoints*Lane): no PatchHeader.
 #ifndef SMOOTHRT_KERNEL_PATCH_INTERSECT_GLSL
 #define SMOOTHRT_KERNEL_PATCH_INTERSECT_GLSL
 
