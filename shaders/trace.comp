@@ -26,13 +26,9 @@ layout(constant_id = kSpecLeafKinds) const uint kLeafKinds = kLeafKindsAll;
 layout(constant_id = kSpecResumeRound) const bool kResumeRound = false;
 layout(constant_id = kSpecExactCheck) const bool kExactCheck = true;
 
-layout(std430, set = 0, binding = kBindingFrame) readonly buffer FrameBlock {
-  FrameParams frame_params;
-};
-// frame_params, read once per invocation (main): llvmpipe reads a storage
-// buffer one lane at a time in a loop, for every load instruction, and the
-// kernel reads FRAME fields in a dozen places (8 % of a depth pixel's
-// instructions).
+layout(set = 0, binding = kBindingFrame) uniform usamplerBuffer frame_texels;
+// The frame, read once per invocation (main): the kernel reads FRAME fields in
+// a dozen places, and each read of the texels is a gather.
 FrameParams g_frame;
 layout(set = 0, binding = kBindingNodes) uniform usamplerBuffer node_texels[kMaxChunks];
 layout(set = 0, binding = kBindingTriGeom) uniform usamplerBuffer tri_geom_texels[kMaxChunks];
@@ -121,6 +117,35 @@ TriShade read_tri_shade(uint i) {
   uvec4 c = fetch_tri_shade(i, 2u);
   return TriShade(uintBitsToFloat(a.xyz), uintBitsToFloat(a.w), uintBitsToFloat(b.xyz),
                   uintBitsToFloat(b.w), uintBitsToFloat(c.xyz), uintBitsToFloat(c.w));
+}
+
+FrameParams read_frame_params() {
+  uvec4 w[8];
+  for (int k = 0; k < 8; ++k) {
+    w[k] = texelFetch(frame_texels, k);
+  }
+  FrameParams f;
+  f.cam_eye = uintBitsToFloat(w[0].xyz);
+  f.width = w[0].w;
+  f.cam_forward = uintBitsToFloat(w[1].xyz);
+  f.height = w[1].w;
+  f.cam_right = uintBitsToFloat(w[2].xyz);
+  f.spp = w[2].w;
+  f.cam_up = uintBitsToFloat(w[3].xyz);
+  f.max_bounces = w[3].w;
+  f.background = uintBitsToFloat(w[4].xyz);
+  f.light_count = w[4].w;
+  f.ambient = uintBitsToFloat(w[5].xyz);
+  f.mode = w[5].w;
+  f.tan_half_vfov = uintBitsToFloat(w[6].x);
+  f.aspect = uintBitsToFloat(w[6].y);
+  f.node_count = w[6].z;
+  f.tri_count = w[6].w;
+  f.sub_patch_count = w[7].x;
+  f.bvh_width = w[7].y;
+  f.pad1 = w[7].z;
+  f.pad2 = w[7].w;
+  return f;
 }
 
 SubPatch read_sub_patch(uint i) {
@@ -228,7 +253,7 @@ void main() {
   if (local_px.x >= tile.width || local_px.y >= tile.height) {
     return;
   }
-  g_frame = frame_params;
+  g_frame = read_frame_params();
   // The buffers hold this tile only (bound at a dynamic offset).
   uint slot = local_px.y * tile.width + local_px.x;
   PixelState st;

@@ -18,9 +18,11 @@ namespace smoothrt::vk {
 
 // All in descriptor set 0.
 SMOOTHRT_START_BINDINGS(TraceBinding)
-  // A storage buffer rather than a uniform buffer: lavapipe inlines uniform
-  // values into the shader and recompiles it (seconds) for every new frame.
-  kBindingFrame = 0,      // storage buffer: one FrameParams
+  // A texel buffer rather than a uniform buffer, where lavapipe inlines the
+  // values into the shader and recompiles it (seconds) for every new frame,
+  // or a storage buffer, which llvmpipe reads in a loop over the lanes (the
+  // frame's eight words were an eighth of a depth pixel's instructions).
+  kBindingFrame = 0,      // uniform texel buffer: one FrameParams
   // The big arrays are uniform texel buffers of RGBA32UI texels (a WideNode
   // is 8, a TriGeom or TriShade 3): llvmpipe gathers a texel fetch with eight
   // vector loads, where it reads a storage buffer one lane and one component

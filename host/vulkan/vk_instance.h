@@ -11,11 +11,12 @@
 
 namespace smoothrt::vk {
 
-// Storage-buffer descriptors trace.comp uses in its one stage: frame,
-// materials, lights, samples, pixels, pixel states and the round's status.
-inline constexpr std::uint32_t kStorageBuffersNeeded = 7;
-// Uniform texel buffers (they count as sampled images): three chunked arrays.
-inline constexpr std::uint32_t kTexelBuffersNeeded = 3 * kMaxChunks;
+// Storage-buffer descriptors trace.comp uses in its one stage: materials,
+// lights, samples, pixels, pixel states and the round's status.
+inline constexpr std::uint32_t kStorageBuffersNeeded = 6;
+// Uniform texel buffers (they count as sampled images): five chunked arrays
+// (nodes, TriGeom, TriShade, patches, pieces) and the frame.
+inline constexpr std::uint32_t kTexelBuffersNeeded = 5 * kMaxChunks + 1;
 
 class Instance {
  public:

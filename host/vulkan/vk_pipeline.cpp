@@ -21,7 +21,7 @@ struct BindingShape {
 constexpr VkDescriptorType kTexels = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
 
 constexpr std::array<BindingShape, 12> kBindings = {{
-    {kBindingFrame, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
+    {kBindingFrame, kTexels, 1},
     {kBindingNodes, kTexels, kMaxChunks},
     {kBindingTriGeom, kTexels, kMaxChunks},
     {kBindingTriShade, kTexels, kMaxChunks},
@@ -233,7 +233,6 @@ void TracePipeline::write(const TraceDescriptors& d) const {
   };
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   const VkDescriptorType dynamic = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC;
-  add(kBindingFrame, storage, &d.frame, 1);
   add(kBindingMaterials, storage, &d.materials, 1);
   add(kBindingLights, storage, &d.lights, 1);
   add(kBindingSamples, storage, &d.samples, 1);
@@ -250,20 +249,21 @@ void TracePipeline::write(const TraceDescriptors& d) const {
                       .descriptorCount = std::uint32_t(g.count),
                       .descriptorType = g.type,
                       .pBufferInfo = infos.data() + g.first});
-  auto add_texels = [&](std::uint32_t binding, const std::array<VkBufferView, kMaxChunks>& views) {
+  auto add_texels = [&](std::uint32_t binding, const VkBufferView* views, std::uint32_t count) {
     writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
                       .dstSet = set_,
                       .dstBinding = binding,
                       .dstArrayElement = 0,
-                      .descriptorCount = kMaxChunks,
+                      .descriptorCount = count,
                       .descriptorType = kTexels,
-                      .pTexelBufferView = views.data()});
+                      .pTexelBufferView = views});
   };
-  add_texels(kBindingNodes, d.nodes);
-  add_texels(kBindingTriGeom, d.tri_geom);
-  add_texels(kBindingTriShade, d.tri_shade);
-  add_texels(kBindingPatches, d.patches);
-  add_texels(kBindingSubPatches, d.sub_patches);
+  add_texels(kBindingFrame, &d.frame, 1);
+  add_texels(kBindingNodes, d.nodes.data(), kMaxChunks);
+  add_texels(kBindingTriGeom, d.tri_geom.data(), kMaxChunks);
+  add_texels(kBindingTriShade, d.tri_shade.data(), kMaxChunks);
+  add_texels(kBindingPatches, d.patches.data(), kMaxChunks);
+  add_texels(kBindingSubPatches, d.sub_patches.data(), kMaxChunks);
   vkUpdateDescriptorSets(device_.handle(), std::uint32_t(writes.size()), writes.data(), 0,
                          nullptr);
 }

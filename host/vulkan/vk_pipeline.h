@@ -31,7 +31,7 @@ struct KernelMath {
 
 // What one trace binds, in the shader's binding order.
 struct TraceDescriptors {
-  BufferRange frame;
+  VkBufferView frame = VK_NULL_HANDLE;
   std::array<VkBufferView, kMaxChunks> nodes{}, tri_geom{}, tri_shade{}, patches{}, sub_patches{};
   BufferRange materials, lights, samples;
   BufferRange pixels, states;  // one tile's slot; the offset is dynamic

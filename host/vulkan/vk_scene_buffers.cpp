@@ -170,8 +170,11 @@ void SceneBuffers::upload_chunked(Uploader& uploader, Chunks& chunks, const Arra
 
 void SceneBuffers::upload(const PackedScene& scene, Buffer& staging) {
   Uploader uploader(device_, staging);
-  ensure_buffer(frame_, device_, sizeof(gpu::FrameParams),
-                kStorageUsage, MemoryUse::kDeviceLocal, "FrameParams");
+  if (!frame_) {
+    ensure_buffer(frame_, device_, sizeof(gpu::FrameParams), kTexelUsage, MemoryUse::kDeviceLocal,
+                  "FrameParams");
+    frame_view_ = TexelView(device_, frame_.handle(), sizeof(gpu::FrameParams));
+  }
   uploader.upload(frame_, &scene.frame, sizeof(gpu::FrameParams));
 
   auto upload_whole = [&](Buffer& buffer, VkDeviceSize& used, const auto& data,
@@ -197,7 +200,7 @@ void SceneBuffers::fill(TraceDescriptors& d, VkBuffer dummy, VkBufferView dummy_
   auto range = [&](const Buffer& buffer, VkDeviceSize used) {
     return used > 0 ? BufferRange{buffer.handle(), used} : BufferRange{dummy, VK_WHOLE_SIZE};
   };
-  d.frame = {frame_.handle(), sizeof(gpu::FrameParams)};
+  d.frame = frame_view_.handle();
   d.materials = range(materials_, materials_used_);
   d.lights = range(lights_, lights_used_);
   d.samples = range(samples_, samples_used_);

@@ -77,6 +77,7 @@ class SceneBuffers {
   std::uint32_t chunk_shift_;
   std::uint32_t chunk_count_ = 1;
   Buffer frame_, materials_, lights_, samples_;
+  TexelView frame_view_;
   Chunks nodes_, tri_geom_, tri_shade_, patches_, sub_patches_;
   // Bytes of each buffer the current scene uses (0: bind the dummy).
   VkDeviceSize materials_used_ = 0, lights_used_ = 0, samples_used_ = 0;
