@@ -249,7 +249,13 @@ uint k_le_mask4(vec4 a, vec4 b) {
 #include "trace_pixel_words.glsl"
 
 void main() {
-  uvec2 local_px = gl_GlobalInvocationID.xy;
+  // Invocation i of the 8x8 workgroup takes pixel (4 (v & 1) + (i & 3),
+  // 2 (v >> 1) + ((i >> 2) & 1)), v = i >> 3: each eight consecutive
+  // invocations (one llvmpipe vector) a 4x2 block rather than a row of 8.
+  uint i = gl_LocalInvocationIndex;
+  uint v = i >> 3u;
+  uvec2 in_group = uvec2(4u * (v & 1u) + (i & 3u), 2u * (v >> 1u) + ((i >> 2u) & 1u));
+  uvec2 local_px = gl_WorkGroupID.xy * uvec2(kWorkgroupSizeX, kWorkgroupSizeY) + in_group;
   if (local_px.x >= tile.width || local_px.y >= tile.height) {
     return;
   }
