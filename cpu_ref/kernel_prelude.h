@@ -140,6 +140,9 @@ inline KernelContext kernel_context(const PackedScene& s) {
 // Lane i of a vector: GLM's operator[] is a switch, an indirect jump per use.
 #define K_LANE(v, i) lane(v, i)
 #define K_LOWEST_BIT(m) static_cast<std::uint32_t>(__builtin_ctz(m))
+// Whether the walk keeps the node it left for a leaf, to go on there without
+// reading it again (traverse.glsl).
+#define K_KEEP_NODE true
 // IEEE division and sqrt are already correctly rounded; exact_math.glsl's
 // routines are compiled too, for tests/exact_math_test.cpp.
 #define K_EXACT_MATH false
@@ -216,6 +219,7 @@ inline std::uint32_t positions_after_lookup(std::uint32_t order, std::uint32_t s
 #undef K_POSITIONS_AFTER
 #undef K_LANE
 #undef K_LOWEST_BIT
+#undef K_KEEP_NODE
 #undef K_EXACT_MATH
 #undef K_EXACT_CHECK
 #undef K_HAS_TRIANGLES

@@ -236,6 +236,10 @@ uint k_le_mask4(vec4 a, vec4 b) {
 #define BUFFER_REF(T) T
 #define K_LANE(v, i) (v)[i]
 #define K_LOWEST_BIT(m) uint(findLSB(m))
+// llvmpipe reads the node whether or not a lane has it kept, as it runs both
+// sides of the `if`, and keeping it made eleven more values live across the
+// walk's loops (traverse.glsl).
+#define K_KEEP_NODE false
 #define K_EXACT_MATH kExactMath
 #define K_EXACT_CHECK kExactCheck
 #define K_HAS_TRIANGLES ((kLeafKinds & kLeafKindTriangles) != 0u)

@@ -130,7 +130,10 @@ Hit walk_hit(IN(WalkState) w) {
 // beyond the nearest hit drops out. That is exactly the set a fresh test of
 // the boxes would give (entry <= min(exit, t_old) and entry <= t is entry <=
 // min(exit, t) for t <= t_old), so a walk stopped by its budget and resumed
-// from next_node alone makes the same choices.
+// from next_node alone makes the same choices; and so does GLSL, which reads
+// the node again (K_KEEP_NODE false: llvmpipe runs both sides of the `if`
+// and read it anyway, and the kept node was eleven values live across the
+// loops, a twentieth of a depth pixel's instructions).
 //
 // Each node visited and each triangle tested costs one unit of `budget_left`,
 // a patch piece kSubPatchCost; the walk stops when it is spent (a leaf is
@@ -172,7 +175,7 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget_left
     do {
       budget = budget - 1;
       uint node_index = at & kWalkNodeMask;
-      if (node_index == cached) {
+      if (K_KEEP_NODE && node_index == cached) {
         todo = todo & K_ORDERED_HITS(K_LE_MASK4(t_near, vec4(hit.t)), order);
       } else {
         BUFFER_REF(WideNode) node = NODE(node_index);
