@@ -120,9 +120,9 @@ TriShade read_tri_shade(uint i) {
 }
 
 FrameParams read_frame_params() {
-  uvec4 w[8];
-  for (int k = 0; k < 8; ++k) {
-    w[k] = texelFetch(frame_texels, k);
+  uvec4 w[kFrameTexels];
+  for (uint k = 0u; k < kFrameTexels; ++k) {
+    w[k] = texelFetch(frame_texels, int(k));
   }
   FrameParams f;
   f.cam_eye = uintBitsToFloat(w[0].xyz);
@@ -237,7 +237,7 @@ uint k_le_mask4(vec4 a, vec4 b) {
 #define K_LANE(v, i) (v)[i]
 #define K_LOWEST_BIT(m) uint(findLSB(m))
 // llvmpipe reads the node whether or not a lane has it kept, as it runs both
-// sides of the `if`, and keeping it made eleven more values live across the
+// sides of the `if`, and keeping it made twelve more values live across the
 // walk's loops (traverse.glsl).
 #define K_KEEP_NODE false
 #define K_EXACT_MATH kExactMath

@@ -28,6 +28,10 @@ using glm::vec4;
 // Workgroup shape of trace.comp; the host's dispatch arithmetic uses the same numbers.
 SMOOTHRT_CONST uint kWorkgroupSizeX = 8u;
 SMOOTHRT_CONST uint kWorkgroupSizeY = 8u;
+#ifdef __cplusplus
+static_assert(kWorkgroupSizeX == 8u && kWorkgroupSizeY == 8u,
+              "trace.comp's main() maps invocations to 4x2 pixel blocks of an 8x8 workgroup");
+#endif
 
 // The 4-wide BVH (kernel/traverse.glsl walks it, bvh/bvh_flatten.h writes it).
 SMOOTHRT_CONST uint kBvhWidth = 4u;        // children per node, at most

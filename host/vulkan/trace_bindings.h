@@ -21,8 +21,8 @@ SMOOTHRT_START_BINDINGS(TraceBinding)
   // A texel buffer rather than a uniform buffer, where lavapipe inlines the
   // values into the shader and recompiles it (seconds) for every new frame,
   // or a storage buffer, which llvmpipe reads in a loop over the lanes (the
-  // frame's eight words were an eighth of a depth pixel's instructions).
-  kBindingFrame = 0,      // uniform texel buffer: one FrameParams
+  // frame's 128 bytes were 8 % of a depth pixel's instructions).
+  kBindingFrame = 0,      // uniform texel buffer: one FrameParams (kFrameTexels)
   // The big arrays are uniform texel buffers of RGBA32UI texels (a WideNode
   // is 8, a TriGeom or TriShade 3): llvmpipe gathers a texel fetch with eight
   // vector loads, where it reads a storage buffer one lane and one component
@@ -54,6 +54,7 @@ SMOOTHRT_CONST kTriGeomTexels = 3u;
 SMOOTHRT_CONST kTriShadeTexels = 3u;
 SMOOTHRT_CONST kPatchTexels = 24u;  // texels of one PatchGeom in the kBindingPatches array
 SMOOTHRT_CONST kSubPatchTexels = 1u;
+SMOOTHRT_CONST kFrameTexels = 8u;  // the one FrameParams
 // 16-byte words of each pixel's PixelOut and PixelState, which trace.comp
 // stores and loads as words (llvmpipe pays per store instruction, per lane).
 SMOOTHRT_CONST kPixelOutWords = 3u;

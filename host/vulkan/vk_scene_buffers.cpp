@@ -11,6 +11,7 @@ namespace {
 static_assert(sizeof(gpu::WideNode) == kNodeTexels * kTexelBytes);
 static_assert(sizeof(gpu::TriGeom) == kTriGeomTexels * kTexelBytes);
 static_assert(sizeof(gpu::TriShade) == kTriShadeTexels * kTexelBytes);
+static_assert(sizeof(gpu::FrameParams) == kFrameTexels * kTexelBytes);
 static_assert(sizeof(gpu::PatchGeom) == kPatchTexels * kTexelBytes);
 static_assert(sizeof(gpu::SubPatch) == kSubPatchTexels * kTexelBytes);
 // Patches are chunked texel by texel, so they are not among the elements.

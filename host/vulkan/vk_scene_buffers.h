@@ -1,8 +1,8 @@
 // The PackedScene on the device: the big arrays (nodes, tri_geom, tri_shade,
 // the patches as texels and their pieces)
 // as texel buffers split into chunks of 2^chunk_shift elements so that no
-// view exceeds maxTexelBufferElements, the small ones and FrameParams whole
-// as storage buffers.
+// view exceeds maxTexelBufferElements, FrameParams whole as one more texel
+// buffer, and the small ones as storage buffers.
 #pragma once
 
 #include <array>

@@ -22,7 +22,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr VkDeviceSize kStagingBytes = VkDeviceSize(32) << 20;
-constexpr VkDeviceSize kDummyBytes = 256;  // >= sizeof(FrameParams), stands in for any array
+constexpr VkDeviceSize kDummyBytes = 256;  // stands in for any empty array
 
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();

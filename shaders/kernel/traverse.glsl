@@ -125,15 +125,15 @@ Hit walk_hit(IN(WalkState) w) {
 // stack, no per-level trail, and the walk can stop after any node, its whole
 // position one word (WalkState::next_node, node | resume slot).
 //
-// Going on after a leaf does not read the node again: its children still to
-// visit and their entry distances are kept, and a child whose entry is now
-// beyond the nearest hit drops out. That is exactly the set a fresh test of
-// the boxes would give (entry <= min(exit, t_old) and entry <= t is entry <=
-// min(exit, t) for t <= t_old), so a walk stopped by its budget and resumed
-// from next_node alone makes the same choices; and so does GLSL, which reads
-// the node again (K_KEEP_NODE false: llvmpipe runs both sides of the `if`
-// and read it anyway, and the kept node was eleven values live across the
-// loops, a twentieth of a depth pixel's instructions).
+// In C++ (K_KEEP_NODE), going on after a leaf does not read the node again:
+// its children still to visit and their entry distances are kept, and a
+// child whose entry is now beyond the nearest hit drops out. That is exactly
+// the set a fresh test of the boxes would give (entry <= min(exit, t_old) and
+// entry <= t is entry <= min(exit, t) for t <= t_old), so a walk stopped by
+// its budget and resumed from next_node alone makes the same choices; and so
+// does GLSL, which reads the node again (K_KEEP_NODE false: llvmpipe runs
+// both sides of the `if` and so reads it anyway, and the kept node was twelve
+// values live across the loops, a twentieth of a depth pixel's instructions).
 //
 // Each node visited and each triangle tested costs one unit of `budget_left`,
 // a patch piece kSubPatchCost; the walk stops when it is spent (a leaf is
