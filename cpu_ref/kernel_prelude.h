@@ -63,6 +63,15 @@ inline std::uint32_t octant_order_byte(const WideNode& node, std::uint32_t octan
   static_assert(std::endian::native == std::endian::little);
   return reinterpret_cast<const unsigned char*>(&node)[offsetof(WideNode, order_lo) + octant];
 }
+// K_CHILD: a slot's child word loaded from the node itself, where a lane of
+// the walk's copy was a 16-byte spill and a 4-byte reload on the chain from
+// one node to the next.
+inline std::uint32_t node_child(const WideNode& node, std::uint32_t slot) {
+  std::uint32_t child;
+  std::memcpy(&child, reinterpret_cast<const char*>(&node) + offsetof(WideNode, child) +
+                          sizeof(std::uint32_t) * slot, sizeof child);
+  return child;
+}
 inline glm::vec4 sub4(const glm::vec4& a, const glm::vec4& b) {
   return store4(_mm_sub_ps(load4(a), load4(b)));
 }
@@ -139,6 +148,7 @@ inline KernelContext kernel_context(const PackedScene& s) {
 #define K_POSITIONS_AFTER(order, slot) positions_after_lookup(order, slot)
 // Lane i of a vector: GLM's operator[] is a switch, an indirect jump per use.
 #define K_LANE(v, i) lane(v, i)
+#define K_CHILD(children, node_index, slot) node_child(ctx.nodes[node_index], slot)
 #define K_LOWEST_BIT(m) static_cast<std::uint32_t>(__builtin_ctz(m))
 // Whether the walk keeps the node it left for a leaf, to go on there without
 // reading it again (traverse.glsl).
@@ -218,6 +228,7 @@ inline std::uint32_t positions_after_lookup(std::uint32_t order, std::uint32_t s
 #undef K_ORDERED_HITS
 #undef K_POSITIONS_AFTER
 #undef K_LANE
+#undef K_CHILD
 #undef K_LOWEST_BIT
 #undef K_KEEP_NODE
 #undef K_EXACT_MATH

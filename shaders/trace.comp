@@ -235,6 +235,7 @@ uint k_le_mask4(vec4 a, vec4 b) {
 #define K_POSITIONS_AFTER(order, slot) positions_after(order, slot)
 #define BUFFER_REF(T) T
 #define K_LANE(v, i) (v)[i]
+#define K_CHILD(children, node_index, slot) (children)[slot]
 #define K_LOWEST_BIT(m) uint(findLSB(m))
 // llvmpipe reads the node whether or not a lane has it kept, as it runs both
 // sides of the `if`, and keeping it made twelve more values live across the

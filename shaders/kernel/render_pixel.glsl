@@ -39,7 +39,7 @@ SurfacePoint no_surface() {
 // A pixel before its first sample.
 PixelState begin_pixel(uint px, uint py) {
   PixelState st;
-  st.walk = begin_walk(vec3(0.0f), vec3(0.0f), 0.0f);
+  reset_walk(st.walk, vec3(0.0f), vec3(0.0f), 0.0f);
   st.surface = no_surface();
   st.path_dir = vec3(0.0f);
   st.phase = kPhaseCamera;
@@ -65,7 +65,7 @@ PixelState begin_pixel(uint px, uint py) {
 }
 
 void start_walk(INOUT(PixelState) st, IN(vec3) origin, IN(vec3) dir, float t_max, uint phase) {
-  st.walk = begin_walk(origin, dir, t_max);
+  reset_walk(st.walk, origin, dir, t_max);
   st.result.rays = st.result.rays + 1u;
   st.phase = phase;
 }

@@ -91,9 +91,11 @@ uint positions_after(uint order, uint slot) {
 }
 
 
-// A walk of w.dir from w.origin over (0, t_max), ready to start.
-WalkState begin_walk(IN(vec3) origin, IN(vec3) dir, float t_max) {
-  WalkState w;
+// Makes w a walk of dir from origin over (0, t_max), ready to start. Set in
+// place, field by field: in C++ a WalkState built aside and copied in was
+// read back as 8-byte words over the 4-byte stores just made, a failed
+// store-to-load forward on every camera ray.
+void reset_walk(INOUT(WalkState) w, IN(vec3) origin, IN(vec3) dir, float t_max) {
   w.origin = origin;
   w.done_above = 0u;
   w.dir = dir;
@@ -102,6 +104,11 @@ WalkState begin_walk(IN(vec3) origin, IN(vec3) dir, float t_max) {
   w.hit_prim = kNoPrim;
   w.hit_u = 0.0f;
   w.hit_v = 0.0f;
+}
+
+WalkState begin_walk(IN(vec3) origin, IN(vec3) dir, float t_max) {
+  WalkState w;
+  reset_walk(w, origin, dir, t_max);
   return w;
 }
 
@@ -206,7 +213,7 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget_left
       uint position = K_LOWEST_BIT(todo);
       todo = todo & (todo - 1u);  // clears that lowest bit
       uint slot = (order >> (2u * position)) & 3u;
-      uint child = K_LANE(children, slot);
+      uint child = K_CHILD(children, node_index, slot);
       if (is_leaf_child(child)) {
         leaf = child;
         at = node_index | ((slot + 1u) << kWalkResumeShift);
