@@ -70,16 +70,22 @@ void start_walk(INOUT(PixelState) st, IN(vec3) origin, IN(vec3) dir, float t_max
   st.phase = phase;
 }
 
+// Only a colour render sums and divides: an AOV render's colour stays the
+// zero begin_pixel wrote (the division was a tenth of the set-up the CPU pays
+// per depth pixel).
 void finish_sample(KCTX_DECL INOUT(PixelState) st) {
-  st.sample_sum = st.sample_sum + st.radiance;
+  if (FRAME_MODE == kModeColor) {
+    st.sample_sum = st.sample_sum + st.radiance;
+  }
   st.sample_index = st.sample_index + 1u;
   uint samples = samples_per_pixel(FRAME_MODE, FRAME.spp);
   if (st.sample_index < samples) {
     st.phase = kPhaseCamera;
     return;
   }
-  float inv = k_div(1.0f, float(samples));
-  st.result.color = FRAME_MODE == kModeColor ? st.sample_sum * inv : vec3(0.0f);
+  if (FRAME_MODE == kModeColor) {
+    st.result.color = st.sample_sum * k_div(1.0f, float(samples));
+  }
   st.phase = kPhaseDone;
 }
 
