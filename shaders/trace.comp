@@ -35,15 +35,9 @@ layout(set = 0, binding = kBindingTriGeom) uniform usamplerBuffer tri_geom_texel
 layout(set = 0, binding = kBindingTriShade) uniform usamplerBuffer tri_shade_texels[kMaxChunks];
 layout(set = 0, binding = kBindingPatches) uniform usamplerBuffer patch_texels[kMaxChunks];
 layout(set = 0, binding = kBindingSubPatches) uniform usamplerBuffer sub_patch_texels[kMaxChunks];
-layout(std430, set = 0, binding = kBindingMaterials) readonly buffer MaterialBlock {
-  Material materials[];
-};
-layout(std430, set = 0, binding = kBindingLights) readonly buffer LightBlock {
-  Light lights[];
-};
-layout(std430, set = 0, binding = kBindingSamples) readonly buffer SampleBlock {
-  vec2 sample_offsets[];
-};
+layout(set = 0, binding = kBindingMaterials) uniform usamplerBuffer material_texels;
+layout(set = 0, binding = kBindingLights) uniform usamplerBuffer light_texels;
+layout(set = 0, binding = kBindingSamples) uniform usamplerBuffer sample_texels;
 // PixelOut and PixelState as their 16-byte words (trace_pixel_words.glsl):
 // llvmpipe (Mesa 22) stores and loads a storage buffer in a loop over the
 // lanes, a branch per lane, for every store or load instruction, and a vec3
@@ -148,6 +142,25 @@ FrameParams read_frame_params() {
   return f;
 }
 
+Material read_material(uint i) {
+  int t = int(i * kMaterialTexels);
+  uvec4 a = texelFetch(material_texels, t);
+  uvec4 b = texelFetch(material_texels, t + 1);
+  uvec4 c = texelFetch(material_texels, t + 2);
+  return Material(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b.xyz), uintBitsToFloat(b.w),
+                  uintBitsToFloat(c.xyz), uintBitsToFloat(c.w));
+}
+Light read_light(uint i) {
+  int t = int(i * kLightTexels);
+  uvec4 a = texelFetch(light_texels, t);
+  uvec4 b = texelFetch(light_texels, t + 1);
+  return Light(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b.xyz), uintBitsToFloat(b.w));
+}
+vec2 read_sample(uint i) {
+  uvec4 a = texelFetch(sample_texels, int(i / kSamplesPerTexel));
+  return uintBitsToFloat((i & 1u) == 0u ? a.xy : a.zw);
+}
+
 SubPatch read_sub_patch(uint i) {
   uvec4 a = fetch_sub_patch(i, 0u);
   return SubPatch(a.x, uintBitsToFloat(a.y), uintBitsToFloat(a.z), uintBitsToFloat(a.w));
@@ -195,9 +208,9 @@ PatchNormals read_patch_normals(uint p) {
 #define PATCH_HEADER(i) read_patch_header(i)
 #define PATCH_POINTS(i) read_patch_points(i)
 #define PATCH_NORMALS(i) read_patch_normals(i)
-#define MATERIAL(i) materials[i]
-#define LIGHT(i) lights[i]
-#define SAMPLE(i) sample_offsets[i]
+#define MATERIAL(i) read_material(i)
+#define LIGHT(i) read_light(i)
+#define SAMPLE(i) read_sample(i)
 #define K_NATIVE_SQRT(x) sqrt(x)
 #define K_OCTANT_ORDER(node, octant) octant_order(node, octant)
 #define K_NODE_PLANE(n, lo, hi, upper) ((upper) == 0u ? (n).lo : (n).hi)

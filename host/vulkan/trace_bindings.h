@@ -30,9 +30,11 @@ SMOOTHRT_START_BINDINGS(TraceBinding)
   kBindingNodes = 1,      // uniform texel buffer[kMaxChunks]: WideNode chunks
   kBindingTriGeom = 2,    // uniform texel buffer[kMaxChunks]: TriGeom chunks
   kBindingTriShade = 3,   // uniform texel buffer[kMaxChunks]: TriShade chunks
-  kBindingMaterials = 4,  // storage buffer: Material[]
-  kBindingLights = 5,     // storage buffer: Light[]
-  kBindingSamples = 6,    // storage buffer: vec2[] sub-pixel offsets
+  // The small arrays too, whole (one view each): shading read a Material and
+  // a Light lane by lane from storage buffers, and every sample its offset.
+  kBindingMaterials = 4,  // uniform texel buffer: Material[] (kMaterialTexels each)
+  kBindingLights = 5,     // uniform texel buffer: Light[] (kLightTexels each)
+  kBindingSamples = 6,    // uniform texel buffer: vec2[] sub-pixel offsets, kSamplesPerTexel a texel
   kBindingPixels = 7,     // dynamic storage buffer: PixelOut[] of one tile
   kBindingStates = 8,     // dynamic storage buffer: PixelState[] of one tile
   kBindingStatus = 9,     // storage buffer: unfinished and broken pixel counts
@@ -55,6 +57,9 @@ SMOOTHRT_CONST kTriShadeTexels = 3u;
 SMOOTHRT_CONST kPatchTexels = 24u;  // texels of one PatchGeom in the kBindingPatches array
 SMOOTHRT_CONST kSubPatchTexels = 1u;
 SMOOTHRT_CONST kFrameTexels = 8u;  // the one FrameParams
+SMOOTHRT_CONST kMaterialTexels = 3u;
+SMOOTHRT_CONST kLightTexels = 2u;
+SMOOTHRT_CONST kSamplesPerTexel = 2u;  // an odd count's last texel is padded
 // 16-byte words of each pixel's PixelOut and PixelState, which trace.comp
 // stores and loads as words (llvmpipe pays per store instruction, per lane).
 SMOOTHRT_CONST kPixelOutWords = 3u;

@@ -11,12 +11,13 @@
 
 namespace smoothrt::vk {
 
-// Storage-buffer descriptors trace.comp uses in its one stage: materials,
-// lights, samples, pixels, pixel states and the round's status.
-inline constexpr std::uint32_t kStorageBuffersNeeded = 6;
+// Storage-buffer descriptors trace.comp uses in its one stage: pixels, pixel
+// states and the round's status.
+inline constexpr std::uint32_t kStorageBuffersNeeded = 3;
 // Uniform texel buffers (they count as sampled images): five chunked arrays
-// (nodes, TriGeom, TriShade, patches, pieces) and the frame.
-inline constexpr std::uint32_t kTexelBuffersNeeded = 5 * kMaxChunks + 1;
+// (nodes, TriGeom, TriShade, patches, pieces), the frame, the materials, the
+// lights and the samples.
+inline constexpr std::uint32_t kTexelBuffersNeeded = 5 * kMaxChunks + 4;
 
 class Instance {
  public:

@@ -25,9 +25,9 @@ constexpr std::array<BindingShape, 12> kBindings = {{
     {kBindingNodes, kTexels, kMaxChunks},
     {kBindingTriGeom, kTexels, kMaxChunks},
     {kBindingTriShade, kTexels, kMaxChunks},
-    {kBindingMaterials, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
-    {kBindingLights, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
-    {kBindingSamples, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
+    {kBindingMaterials, kTexels, 1},
+    {kBindingLights, kTexels, 1},
+    {kBindingSamples, kTexels, 1},
     {kBindingPixels, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, 1},
     {kBindingStates, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, 1},
     {kBindingStatus, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
@@ -233,9 +233,6 @@ void TracePipeline::write(const TraceDescriptors& d) const {
   };
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   const VkDescriptorType dynamic = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC;
-  add(kBindingMaterials, storage, &d.materials, 1);
-  add(kBindingLights, storage, &d.lights, 1);
-  add(kBindingSamples, storage, &d.samples, 1);
   add(kBindingPixels, dynamic, &d.pixels, 1);
   add(kBindingStates, dynamic, &d.states, 1);
   add(kBindingStatus, storage, &d.status, 1);
@@ -259,6 +256,9 @@ void TracePipeline::write(const TraceDescriptors& d) const {
                       .pTexelBufferView = views});
   };
   add_texels(kBindingFrame, &d.frame, 1);
+  add_texels(kBindingMaterials, &d.materials, 1);
+  add_texels(kBindingLights, &d.lights, 1);
+  add_texels(kBindingSamples, &d.samples, 1);
   add_texels(kBindingNodes, d.nodes.data(), kMaxChunks);
   add_texels(kBindingTriGeom, d.tri_geom.data(), kMaxChunks);
   add_texels(kBindingTriShade, d.tri_shade.data(), kMaxChunks);

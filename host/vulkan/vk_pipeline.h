@@ -32,8 +32,8 @@ struct KernelMath {
 // What one trace binds, in the shader's binding order.
 struct TraceDescriptors {
   VkBufferView frame = VK_NULL_HANDLE;
+  VkBufferView materials = VK_NULL_HANDLE, lights = VK_NULL_HANDLE, samples = VK_NULL_HANDLE;
   std::array<VkBufferView, kMaxChunks> nodes{}, tri_geom{}, tri_shade{}, patches{}, sub_patches{};
-  BufferRange materials, lights, samples;
   BufferRange pixels, states;  // one tile's slot; the offset is dynamic
   BufferRange status;          // the round's unfinished and broken pixel counts
 };

@@ -12,6 +12,9 @@ static_assert(sizeof(gpu::WideNode) == kNodeTexels * kTexelBytes);
 static_assert(sizeof(gpu::TriGeom) == kTriGeomTexels * kTexelBytes);
 static_assert(sizeof(gpu::TriShade) == kTriShadeTexels * kTexelBytes);
 static_assert(sizeof(gpu::FrameParams) == kFrameTexels * kTexelBytes);
+static_assert(sizeof(gpu::Material) == kMaterialTexels * kTexelBytes);
+static_assert(sizeof(gpu::Light) == kLightTexels * kTexelBytes);
+static_assert(sizeof(glm::vec2) * kSamplesPerTexel == kTexelBytes);
 static_assert(sizeof(gpu::PatchGeom) == kPatchTexels * kTexelBytes);
 static_assert(sizeof(gpu::SubPatch) == kSubPatchTexels * kTexelBytes);
 // Patches are chunked texel by texel, so they are not among the elements.
@@ -26,8 +29,6 @@ std::span<const glm::uvec4> patch_texels(const std::vector<gpu::PatchGeom>& patc
 // binds first today (at 29), this guards the loop if that cap ever goes.
 constexpr std::uint32_t kMaxChunkShift = 30;
 
-constexpr VkBufferUsageFlags kStorageUsage =
-    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 constexpr VkBufferUsageFlags kTexelUsage =
     VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 
@@ -35,6 +36,21 @@ VkDeviceSize chunk_capacity(std::uint32_t chunk_shift) { return VkDeviceSize(1) 
 
 std::size_t chunks_needed(std::size_t count, std::uint32_t chunk_shift) {
   return std::size_t((count + chunk_capacity(chunk_shift) - 1) >> chunk_shift);
+}
+
+// `used` bytes from `data` into `buffer` (grown if it is too small), seen
+// through `view`; no view when there are none (the caller binds the dummy).
+void upload_texels(const Device& device, Uploader& uploader, Buffer& buffer, TexelView& view,
+                   const void* data, VkDeviceSize used, const char* label) {
+  if (used == 0) {
+    view = TexelView();
+    return;
+  }
+  if (!buffer || buffer.size() < used) view = TexelView();  // before its buffer goes
+  ensure_buffer(buffer, device, used, kTexelUsage, MemoryUse::kDeviceLocal, label);
+  if (view.handle() == VK_NULL_HANDLE || view.range() != used)
+    view = TexelView(device, buffer.handle(), used);
+  uploader.upload(buffer, data, used);
 }
 
 }  // namespace
@@ -154,18 +170,8 @@ void SceneBuffers::upload_chunked(Uploader& uploader, Chunks& chunks, const Arra
   for (std::uint32_t c = 0; c < kMaxChunks; ++c) {
     const std::size_t first = std::min(data.size(), std::size_t(c) * capacity);
     const std::size_t count = std::min(data.size() - first, capacity);
-    const VkDeviceSize used = VkDeviceSize(count) * sizeof(T);
-    Buffer& buffer = chunks.buffers[c];
-    TexelView& view = chunks.views[c];
-    if (count == 0) {
-      view = TexelView();
-      continue;
-    }
-    if (!buffer || buffer.size() < used) view = TexelView();  // before its buffer goes
-    ensure_buffer(buffer, device_, used, kTexelUsage, MemoryUse::kDeviceLocal, label);
-    if (view.handle() == VK_NULL_HANDLE || view.range() != used)
-      view = TexelView(device_, buffer.handle(), used);
-    uploader.upload(buffer, data.data() + first, used);
+    upload_texels(device_, uploader, chunks.buffers[c], chunks.views[c], data.data() + first,
+                  VkDeviceSize(count) * sizeof(T), label);
   }
 }
 
@@ -178,16 +184,18 @@ void SceneBuffers::upload(const PackedScene& scene, Buffer& staging) {
   }
   uploader.upload(frame_, &scene.frame, sizeof(gpu::FrameParams));
 
-  auto upload_whole = [&](Buffer& buffer, VkDeviceSize& used, const auto& data,
-                          const char* label) {
-    used = VkDeviceSize(data.size() * sizeof(data[0]));
-    if (used == 0) return;
-    ensure_buffer(buffer, device_, used, kStorageUsage, MemoryUse::kDeviceLocal, label);
-    uploader.upload(buffer, data.data(), used);
+  // The small arrays whole, one view each.
+  auto upload_whole = [&](Buffer& buffer, TexelView& view, const auto& data, const char* label) {
+    upload_texels(device_, uploader, buffer, view, data.data(),
+                  VkDeviceSize(data.size() * sizeof(data[0])), label);
   };
-  upload_whole(materials_, materials_used_, scene.materials, "materials");
-  upload_whole(lights_, lights_used_, scene.lights, "lights");
-  upload_whole(samples_, samples_used_, scene.samples, "samples");
+  upload_whole(materials_, materials_view_, scene.materials, "materials");
+  upload_whole(lights_, lights_view_, scene.lights, "lights");
+  // Whole texels of kSamplesPerTexel offsets: an odd count gets a zero pad.
+  std::vector<glm::vec2> samples = scene.samples;
+  samples.resize((samples.size() + kSamplesPerTexel - 1) / kSamplesPerTexel * kSamplesPerTexel,
+                 glm::vec2(0.0f));
+  upload_whole(samples_, samples_view_, samples, "samples");
   chunk_count_ = 1;
   upload_chunked(uploader, nodes_, scene.nodes, "BVH node");
   upload_chunked(uploader, tri_geom_, scene.tri_geom, "TriGeom");
@@ -197,19 +205,16 @@ void SceneBuffers::upload(const PackedScene& scene, Buffer& staging) {
   uploader.finish();
 }
 
-void SceneBuffers::fill(TraceDescriptors& d, VkBuffer dummy, VkBufferView dummy_texels) const {
-  auto range = [&](const Buffer& buffer, VkDeviceSize used) {
-    return used > 0 ? BufferRange{buffer.handle(), used} : BufferRange{dummy, VK_WHOLE_SIZE};
+void SceneBuffers::fill(TraceDescriptors& d, VkBufferView dummy_texels) const {
+  auto view_or_dummy = [&](const TexelView& view) {
+    return view.handle() != VK_NULL_HANDLE ? view.handle() : dummy_texels;
   };
   d.frame = frame_view_.handle();
-  d.materials = range(materials_, materials_used_);
-  d.lights = range(lights_, lights_used_);
-  d.samples = range(samples_, samples_used_);
+  d.materials = view_or_dummy(materials_view_);
+  d.lights = view_or_dummy(lights_view_);
+  d.samples = view_or_dummy(samples_view_);
   auto views = [&](const Chunks& chunks, std::array<VkBufferView, kMaxChunks>& out) {
-    for (std::uint32_t c = 0; c < kMaxChunks; ++c) {
-      const VkBufferView view = chunks.views[c].handle();
-      out[c] = view != VK_NULL_HANDLE ? view : dummy_texels;
-    }
+    for (std::uint32_t c = 0; c < kMaxChunks; ++c) out[c] = view_or_dummy(chunks.views[c]);
   };
   views(nodes_, d.nodes);
   views(tri_geom_, d.tri_geom);

@@ -1,8 +1,8 @@
 // The PackedScene on the device: the big arrays (nodes, tri_geom, tri_shade,
 // the patches as texels and their pieces)
 // as texel buffers split into chunks of 2^chunk_shift elements so that no
-// view exceeds maxTexelBufferElements, FrameParams whole as one more texel
-// buffer, and the small ones as storage buffers.
+// view exceeds maxTexelBufferElements, and FrameParams, the materials, the
+// lights and the samples whole as one texel buffer each.
 #pragma once
 
 #include <array>
@@ -59,9 +59,9 @@ class SceneBuffers {
   // Chunks the uploaded scene's longest array takes (at least 1).
   std::uint32_t chunk_count() const { return chunk_count_; }
 
-  // The scene's bindings; `dummy` and `dummy_texels` stand in for empty
+  // The scene's bindings; `dummy_texels` stands in for empty
   // arrays and unused chunks.
-  void fill(TraceDescriptors& descriptors, VkBuffer dummy, VkBufferView dummy_texels) const;
+  void fill(TraceDescriptors& descriptors, VkBufferView dummy_texels) const;
 
  private:
   // One chunked array: its buffers and, where the scene uses a chunk, the
@@ -77,10 +77,8 @@ class SceneBuffers {
   std::uint32_t chunk_shift_;
   std::uint32_t chunk_count_ = 1;
   Buffer frame_, materials_, lights_, samples_;
-  TexelView frame_view_;
+  TexelView frame_view_, materials_view_, lights_view_, samples_view_;
   Chunks nodes_, tri_geom_, tri_shade_, patches_, sub_patches_;
-  // Bytes of each buffer the current scene uses (0: bind the dummy).
-  VkDeviceSize materials_used_ = 0, lights_used_ = 0, samples_used_ = 0;
 };
 
 }  // namespace smoothrt::vk

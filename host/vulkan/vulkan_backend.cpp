@@ -91,7 +91,7 @@ class VulkanBackend final : public TraceBackend {
         dispatcher_(device_, pipeline_, options.tile_size, options.max_tiles_per_batch),
         scene_(device_, chunk_shift_),
         dummy_(device_, kDummyBytes,
-               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
+               VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
                vk::MemoryUse::kDeviceLocal, "placeholder"),
         dummy_texels_(device_, dummy_.handle(), kDummyBytes) {
     // No pipeline yet: each trace makes (and warms up) the variant its scene
@@ -148,7 +148,7 @@ class VulkanBackend final : public TraceBackend {
                       vk::MemoryUse::kUpload, "staging");
     scene_.upload(scene, staging_);
     vk::TraceDescriptors descriptors;
-    scene_.fill(descriptors, dummy_.handle(), dummy_texels_.handle());
+    scene_.fill(descriptors, dummy_texels_.handle());
     dispatcher_.fill(descriptors);
     pipeline_.write(descriptors);
     // A scene in another number of chunks, mode or leaf kinds than before may
