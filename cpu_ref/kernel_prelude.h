@@ -153,6 +153,10 @@ inline KernelContext kernel_context(const PackedScene& s) {
 // Whether the walk keeps the node it left for a leaf, to go on there without
 // reading it again (traverse.glsl).
 #define K_KEEP_NODE true
+// Whether the walk loads the first child in its node's order before the box
+// test, and takes it behind a predicted branch (traverse.glsl).
+#define K_GUESS_FIRST true
+#define K_LIKELY(c) __builtin_expect(c, 1)
 // IEEE division and sqrt are already correctly rounded; exact_math.glsl's
 // routines are compiled too, for tests/exact_math_test.cpp.
 #define K_EXACT_MATH false
@@ -231,6 +235,8 @@ inline std::uint32_t positions_after_lookup(std::uint32_t order, std::uint32_t s
 #undef K_CHILD
 #undef K_LOWEST_BIT
 #undef K_KEEP_NODE
+#undef K_GUESS_FIRST
+#undef K_LIKELY
 #undef K_EXACT_MATH
 #undef K_EXACT_CHECK
 #undef K_HAS_TRIANGLES

@@ -254,6 +254,9 @@ uint k_le_mask4(vec4 a, vec4 b) {
 // sides of the `if`, and keeping it made twelve more values live across the
 // walk's loops (traverse.glsl).
 #define K_KEEP_NODE false
+// A select here, both sides run anyway: nothing to win (traverse.glsl).
+#define K_GUESS_FIRST false
+#define K_LIKELY(c) (c)
 #define K_EXACT_MATH kExactMath
 #define K_EXACT_CHECK kExactCheck
 #define K_HAS_TRIANGLES ((kLeafKinds & kLeafKindTriangles) != 0u)

@@ -142,6 +142,14 @@ Hit walk_hit(IN(WalkState) w) {
 // both sides of the `if` and so reads it anyway, and the kept node was twelve
 // values live across the loops, a twentieth of a depth pixel's instructions).
 //
+// In C++ (K_GUESS_FIRST) the child in the first position of the node's order,
+// the one entered whenever its box is hit, is loaded with the node, before
+// its boxes are tested, and taken behind a branch rather than a data
+// dependency: the core predicts that branch and goes on to read that child's
+// node while the box test of this one is still in flight, where the slot
+// picked from the test's result put the box test, the hit table and the
+// slot's shift on the walk's chain of loads (3-6 % of a depth render).
+//
 // Each node visited and each triangle tested costs one unit of `budget_left`,
 // a patch piece kSubPatchCost; the walk stops when it is spent (a leaf is
 // finished first, so by at most kMaxLeafSize * kSubPatchCost more). With
@@ -177,6 +185,7 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget_left
   vec4 t_near = vec4(0.0f);
   uint todo = 0u;
   uint done_above = w.done_above;
+  uint first_child = 0u;  // K_GUESS_FIRST: the child in position 0 of the node last read
   if (at != kWalkDone && budget > 0) do {
     uint leaf = 0u;  // child word of the next hit leaf; 0: none
     do {
@@ -190,6 +199,9 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget_left
         up = node.up;
         cached = node_index;
         order = K_OCTANT_ORDER(node, octant);
+        if (K_GUESS_FIRST) {
+          first_child = K_CHILD(children, node_index, order & 3u);
+        }
         todo = K_ORDERED_HITS(child_hits(box_ray, node, hit.t, t_near), order);
         uint resume = at >> kWalkResumeShift;
         if (resume != 0u) {
@@ -213,7 +225,12 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget_left
       uint position = K_LOWEST_BIT(todo);
       todo = todo & (todo - 1u);  // clears that lowest bit
       uint slot = (order >> (2u * position)) & 3u;
-      uint child = K_CHILD(children, node_index, slot);
+      uint child = 0u;
+      if (K_GUESS_FIRST && K_LIKELY(position == 0u)) {
+        child = first_child;
+      } else {
+        child = K_CHILD(children, node_index, slot);
+      }
       if (is_leaf_child(child)) {
         leaf = child;
         at = node_index | ((slot + 1u) << kWalkResumeShift);
