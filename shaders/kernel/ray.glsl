@@ -43,8 +43,11 @@ float k_safe_reciprocal(float d) {
 // pays for it.
 Ray make_box_ray(IN(vec3) origin, IN(vec3) dir) {
   Ray r;
-  r.origin = origin;
-  r.dir = dir;
+  // Component by component: GCC copies a whole vec3 as an 8-byte and a
+  // 4-byte move, and the 8-byte load over the two floats the camera ray has
+  // just stored cannot be forwarded from them (1-4 % of a CPU depth render).
+  r.origin = vec3(origin.x, origin.y, origin.z);
+  r.dir = vec3(dir.x, dir.y, dir.z);
   r.inv_dir = vec3(k_safe_reciprocal(dir.x), k_safe_reciprocal(dir.y), k_safe_reciprocal(dir.z));
   precise vec3 term = origin * r.inv_dir;
   r.origin_term = term;
