@@ -33,6 +33,44 @@ gpu::PixelOut render_pixel(const kernel::KernelContext& ctx, std::uint32_t x, st
   return state.result;
 }
 
+// A block of pixels: columns [x0, x1) of rows [y0, y1).
+struct PixelBlock {
+  std::uint32_t x0, x1, y0, y1;
+};
+
+// Renders `block` into `band` (the band's rows from `band_y0`, frame.width
+// pixels each), with the frame mode a constant: trace.comp has it as a
+// specialization constant, and here too the compiler then drops what the mode
+// never runs, shading and the state it keeps, once everything is inlined
+// into the loop (flatten). Returns the rays traced.
+template <std::uint32_t kMode>
+[[gnu::flatten]] std::uint64_t render_block_as(const kernel::KernelContext& scene,
+                                               const PixelBlock& block, int budget,
+                                               gpu::PixelOut* band, std::uint32_t band_y0) {
+  kernel::KernelContext ctx = scene;
+  ctx.frame.mode = kMode;
+  std::uint64_t rays = 0;
+  for (std::uint32_t y = block.y0; y < block.y1; ++y)
+    for (std::uint32_t x = block.x0; x < block.x1; ++x) {
+      const gpu::PixelOut pixel = render_pixel(ctx, x, y, budget);
+      band[std::size_t(y - band_y0) * ctx.frame.width + x] = pixel;
+      rays += pixel.rays;
+    }
+  return rays;
+}
+
+std::uint64_t render_block(const kernel::KernelContext& scene, const PixelBlock& block, int budget,
+                           gpu::PixelOut* band, std::uint32_t band_y0) {
+  switch (scene.frame.mode) {
+    case gpu::kModeDepthIds:
+      return render_block_as<gpu::kModeDepthIds>(scene, block, budget, band, band_y0);
+    case gpu::kModePrimary:
+      return render_block_as<gpu::kModePrimary>(scene, block, budget, band, band_y0);
+    default:
+      return render_block_as<gpu::kModeColor>(scene, block, budget, band, band_y0);
+  }
+}
+
 }  // namespace
 
 std::string CpuBackend::device_name() const {
@@ -63,14 +101,9 @@ TraceResult CpuBackend::trace(const PackedScene& scene, const TraceOptions& opti
     std::uint64_t local_rays = 0;
     for (std::uint32_t t = next_tile++; t < tile_count; t = next_tile++) {
       const std::uint32_t x0 = (t % tiles_x) * tile, y0 = band.y0 + (t / tiles_x) * tile;
-      const std::uint32_t x1 = std::min(x0 + tile, frame.width);
-      const std::uint32_t y1 = std::min(y0 + tile, band.y1);
-      for (std::uint32_t y = y0; y < y1; ++y)
-        for (std::uint32_t x = x0; x < x1; ++x) {
-          const gpu::PixelOut out = render_pixel(ctx, x, y, budget);
-          result.pixels[std::size_t(y - band.y0) * frame.width + x] = out;
-          local_rays += out.rays;
-        }
+      const PixelBlock block{x0, std::min(x0 + tile, frame.width), y0,
+                             std::min(y0 + tile, band.y1)};
+      local_rays += render_block(ctx, block, budget, result.pixels.data(), band.y0);
       ++done_tiles;
     }
     rays += local_rays;

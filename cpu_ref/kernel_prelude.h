@@ -122,6 +122,8 @@ inline KernelContext kernel_context(const PackedScene& s) {
 #define KCTX_DECL const KernelContext &ctx,
 #define KCTX ctx,
 #define FRAME ctx.frame
+// A constant where CpuBackend renders (cpu_backend.cpp sets it in its own
+// copy of the context and inlines the kernel), as kFrameMode is in GLSL.
 #define FRAME_MODE ctx.frame.mode
 #define NODE(i) ctx.nodes[i]
 #define NODE_UP(i) ctx.nodes[i].up
