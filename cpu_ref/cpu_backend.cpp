@@ -33,6 +33,20 @@ gpu::PixelOut render_pixel(const kernel::KernelContext& ctx, std::uint32_t x, st
   return state.result;
 }
 
+// Field by field: a whole-struct copy was built in a stack temporary with
+// 4- and 8-byte stores and read back as 16-byte words, three failed
+// store-to-load forwards a pixel (a sixth of a depth render's samples).
+void store_pixel(gpu::PixelOut& to, const gpu::PixelOut& from) {
+  to.color = from.color;
+  to.primid = from.primid;
+  to.normal = from.normal;
+  to.depth = from.depth;
+  to.objid = from.objid;
+  to.rays = from.rays;
+  to.pad0 = from.pad0;
+  to.pad1 = from.pad1;
+}
+
 // A block of pixels: columns [x0, x1) of rows [y0, y1).
 struct PixelBlock {
   std::uint32_t x0, x1, y0, y1;
@@ -53,7 +67,7 @@ template <std::uint32_t kMode>
   for (std::uint32_t y = block.y0; y < block.y1; ++y)
     for (std::uint32_t x = block.x0; x < block.x1; ++x) {
       const gpu::PixelOut pixel = render_pixel(ctx, x, y, budget);
-      band[std::size_t(y - band_y0) * ctx.frame.width + x] = pixel;
+      store_pixel(band[std::size_t(y - band_y0) * ctx.frame.width + x], pixel);
       rays += pixel.rays;
     }
   return rays;
