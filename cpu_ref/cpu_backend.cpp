@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <limits>
+#include <stdexcept>
 #include <thread>
 
 #include "cpu_ref/kernel_prelude.h"
@@ -35,7 +36,8 @@ gpu::PixelOut render_pixel(const kernel::KernelContext& ctx, std::uint32_t x, st
 
 // Field by field: a whole-struct copy was built in a stack temporary with
 // 4- and 8-byte stores and read back as 16-byte words, three failed
-// store-to-load forwards a pixel (a sixth of a depth render's samples).
+// store-to-load forwards a pixel (1-1.5 % of a depth render's time).
+static_assert(sizeof(gpu::PixelOut) == 48, "store_pixel copies every field of PixelOut");
 void store_pixel(gpu::PixelOut& to, const gpu::PixelOut& from) {
   to.color = from.color;
   to.primid = from.primid;
@@ -80,8 +82,10 @@ std::uint64_t render_block(const kernel::KernelContext& scene, const PixelBlock&
       return render_block_as<gpu::kModeDepthIds>(scene, block, budget, band, band_y0);
     case gpu::kModePrimary:
       return render_block_as<gpu::kModePrimary>(scene, block, budget, band, band_y0);
-    default:
+    case gpu::kModeColor:
       return render_block_as<gpu::kModeColor>(scene, block, budget, band, band_y0);
+    default:
+      throw std::invalid_argument("CPU backend: frame.mode " + std::to_string(scene.frame.mode));
   }
 }
 

@@ -36,13 +36,6 @@ inline glm::vec4 store4(__m128 m) {
   _mm_storeu_ps(&v.x, m);
   return v;
 }
-// Lane i (< 4) of v through a copy of its 16 bytes, which compiles to one
-// indexed load, where indexing from &v.x would step outside the member.
-inline std::uint32_t lane(const glm::uvec4& v, std::uint32_t i) {
-  std::uint32_t lanes[4];
-  std::memcpy(lanes, &v, sizeof lanes);
-  return lanes[i];
-}
 inline glm::vec4 mul_sub4(const glm::vec4& a, const glm::vec4& s, const glm::vec4& t) {
   return store4(_mm_sub_ps(_mm_mul_ps(load4(a), load4(s)), load4(t)));
 }
@@ -148,8 +141,6 @@ inline KernelContext kernel_context(const PackedScene& s) {
 #define K_LE_MASK4(a, b) le_mask4(a, b)
 #define K_ORDERED_HITS(slot_hits, order) ordered_hits_lookup(slot_hits, order)
 #define K_POSITIONS_AFTER(order, slot) positions_after_lookup(order, slot)
-// Lane i of a vector: GLM's operator[] is a switch, an indirect jump per use.
-#define K_LANE(v, i) lane(v, i)
 #define K_CHILD(children, node_index, slot) node_child(ctx.nodes[node_index], slot)
 #define K_LOWEST_BIT(m) static_cast<std::uint32_t>(__builtin_ctz(m))
 // Whether the walk keeps the node it left for a leaf, to go on there without
@@ -233,7 +224,6 @@ inline std::uint32_t positions_after_lookup(std::uint32_t order, std::uint32_t s
 #undef K_LE_MASK4
 #undef K_ORDERED_HITS
 #undef K_POSITIONS_AFTER
-#undef K_LANE
 #undef K_CHILD
 #undef K_LOWEST_BIT
 #undef K_KEEP_NODE

@@ -158,7 +158,7 @@ Light read_light(uint i) {
 }
 vec2 read_sample(uint i) {
   uvec4 a = texelFetch(sample_texels, int(i / kSamplesPerTexel));
-  return uintBitsToFloat((i & 1u) == 0u ? a.xy : a.zw);
+  return uintBitsToFloat(i % kSamplesPerTexel == 0u ? a.xy : a.zw);
 }
 
 SubPatch read_sub_patch(uint i) {
@@ -247,7 +247,6 @@ uint k_le_mask4(vec4 a, vec4 b) {
 #define K_ORDERED_HITS(slot_hits, order) ordered_hits(slot_hits, order)
 #define K_POSITIONS_AFTER(order, slot) positions_after(order, slot)
 #define BUFFER_REF(T) T
-#define K_LANE(v, i) (v)[i]
 #define K_CHILD(children, node_index, slot) (children)[slot]
 #define K_LOWEST_BIT(m) uint(findLSB(m))
 // llvmpipe reads the node whether or not a lane has it kept, as it runs both

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "gpu_layout/gpu_layout.h"
+#include "vulkan/vk_instance.h"
 #include "trace_spv.h"  // generated: const uint32_t kTraceSpirv[]
 
 namespace smoothrt::vk {
@@ -34,6 +35,16 @@ constexpr std::array<BindingShape, 12> kBindings = {{
     {kBindingPatches, kTexels, kMaxChunks},
     {kBindingSubPatches, kTexels, kMaxChunks},
 }};
+
+// The device check (vk_instance.cpp) asks for what these bindings take.
+constexpr std::uint32_t descriptors(bool texel_buffers) {
+  std::uint32_t count = 0;
+  for (const BindingShape& shape : kBindings)
+    if ((shape.type == kTexels) == texel_buffers) count += shape.count;
+  return count;
+}
+static_assert(descriptors(true) == kTexelBuffersNeeded);
+static_assert(descriptors(false) == kStorageBuffersNeeded);
 
 }  // namespace
 

@@ -29,7 +29,7 @@ struct KernelMath {
   std::uint32_t imprecise_ulps = 0;  // the device's own made off by up to this many ulp
 };
 
-// What one trace binds, in the shader's binding order.
+// What one trace binds, by kind of descriptor (trace_bindings.h has the order).
 struct TraceDescriptors {
   VkBufferView frame = VK_NULL_HANDLE;
   VkBufferView materials = VK_NULL_HANDLE, lights = VK_NULL_HANDLE, samples = VK_NULL_HANDLE;

@@ -147,6 +147,21 @@ SceneFootprint scene_footprint(const PackedScene& scene, const Device& device,
               "Trace fewer objects as patches.");
   check_array(scene.sub_patches.size(), sizeof(gpu::SubPatch), "sub-patches",
               "Trace fewer objects as patches.");
+  // The small arrays are one texel buffer each, not chunked.
+  auto check_whole = [&](std::size_t count, std::uint64_t texels, const char* what,
+                         const char* remedy) {
+    const std::uint32_t limit = device.limits().maxTexelBufferElements;
+    if (!footprint.problem.empty() || texels <= limit) return;
+    footprint.problem = where + std::to_string(count) + " " + what + " take " +
+                        std::to_string(texels) + " texels, more than one texel buffer holds " +
+                        "(maxTexelBufferElements is " + std::to_string(limit) + "). " + remedy;
+  };
+  check_whole(scene.materials.size(), std::uint64_t(scene.materials.size()) * kMaterialTexels,
+              "materials", "Use fewer materials.");
+  check_whole(scene.lights.size(), std::uint64_t(scene.lights.size()) * kLightTexels, "lights",
+              "Use fewer lights.");
+  check_whole(scene.samples.size(), (scene.samples.size() + kSamplesPerTexel - 1) / kSamplesPerTexel,
+              "sample offsets", "Use fewer samples per pixel.");
 
   const VkDeviceSize heap = device_local_heap_size(device);
   if (footprint.problem.empty() && footprint.device_bytes > heap)

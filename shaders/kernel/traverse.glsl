@@ -148,7 +148,7 @@ Hit walk_hit(IN(WalkState) w) {
 // dependency: the core predicts that branch and goes on to read that child's
 // node while the box test of this one is still in flight, where the slot
 // picked from the test's result put the box test, the hit table and the
-// slot's shift on the walk's chain of loads (3-6 % of a depth render).
+// slot's shift on the walk's chain of loads (3-5 % of a depth render).
 //
 // Each node visited and each triangle tested costs one unit of `budget_left`,
 // a patch piece kSubPatchCost; the walk stops when it is spent (a leaf is
