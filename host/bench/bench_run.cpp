@@ -93,22 +93,29 @@ std::string bench(const std::vector<std::string>& inputs, const BenchSettings& s
     const SceneDesc desc = load_scene_input(input);
     check_outputs_distinct(scene_input_files(input, desc), {{"--json", settings.json_output}});
     SceneStats stats;
-    const PackedScene scene = build_scene(desc, overrides, stats);
+    PackedScene scene = build_scene(desc, overrides, stats);
     const double prep_ms = ms_since(start);
-    PackedScene primary = scene;
     // The primary figure is a depth render (camera rays, closest hit,
-    // depth and ids written): the work Embree's comparison does.
-    primary.frame.mode = gpu::kModeDepthIds;
+    // depth and ids written): the work Embree's comparison does. The same
+    // arrays with the frame mode switched, not a copy of the scene: on this
+    // project's VM the copy traced up to 1.15x slower than the arrays as built
+    // in some runs (README, issue 12's tenth round), and it cost their memory
+    // twice.
+    const std::uint32_t full_mode = scene.frame.mode;
+    auto in_mode = [&](std::uint32_t mode) -> const PackedScene& {
+      scene.frame.mode = mode;
+      return scene;
+    };
     for (const auto& backend : backends) {
       TraceOptions options;
       options.threads = threads;
       // Warm-ups, so that --repeat 1 times a warm trace too: a Vulkan
       // backend compiles each frame mode's pipeline at its first trace (into
       // upload_ms), and a first trace on either faults its buffers in.
-      backend->trace(primary, options);
-      const TraceResult prim = best_of(*backend, primary, options, settings.repeat);
-      backend->trace(scene, options);
-      const TraceResult full = best_of(*backend, scene, options, settings.repeat);
+      backend->trace(in_mode(gpu::kModeDepthIds), options);
+      const TraceResult prim = best_of(*backend, in_mode(gpu::kModeDepthIds), options, settings.repeat);
+      backend->trace(in_mode(full_mode), options);
+      const TraceResult full = best_of(*backend, in_mode(full_mode), options, settings.repeat);
       nlohmann::json j = make_stats_json(backend->name(), backend->device_name(), scene, stats,
                                          full, prep_ms + full.upload_ms + full.trace_ms);
       j["input"] = input;
@@ -142,7 +149,8 @@ std::string bench(const std::vector<std::string>& inputs, const BenchSettings& s
       // Embree traces triangles: with patches it would see the floor only.
       if (backend->name() == "cpu" && stats.geometry == GeometryKind::Triangles) {
         const benchmarks::EmbreeFigures e =
-            benchmarks::run_embree_comparison(primary, threads, settings.repeat);
+            benchmarks::run_embree_comparison(in_mode(gpu::kModeDepthIds), threads, settings.repeat);
+        in_mode(full_mode);
         benchmarks::report_embree_figures(e, stats.bvh_build_ms,
                                           j["primary_mrays_per_s"].get<double>(), j, print);
       }
