@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -58,13 +59,15 @@ struct PixelBlock {
 // pixels each), with the frame mode a constant: trace.comp has it as a
 // specialization constant, and here too the compiler then drops what the mode
 // never runs, shading and the state it keeps, once everything is inlined
-// into the loop (flatten). Returns the rays traced.
-template <std::uint32_t kMode>
+// into the loop (flatten). Without a loop budget (kBudgeted false) the
+// walk's budget tests go too. Returns the rays traced.
+template <std::uint32_t kMode, bool kBudgeted>
 [[gnu::flatten]] std::uint64_t render_block_as(const kernel::KernelContext& scene,
                                                const PixelBlock& block, int budget,
                                                gpu::PixelOut* band, std::uint32_t band_y0) {
   kernel::KernelContext ctx = scene;
   ctx.frame.mode = kMode;
+  ctx.budgeted = kBudgeted;
   std::uint64_t rays = 0;
   for (std::uint32_t y = block.y0; y < block.y1; ++y)
     for (std::uint32_t x = block.x0; x < block.x1; ++x) {
@@ -75,18 +78,27 @@ template <std::uint32_t kMode>
   return rays;
 }
 
-std::uint64_t render_block(const kernel::KernelContext& scene, const PixelBlock& block, int budget,
-                           gpu::PixelOut* band, std::uint32_t band_y0) {
+template <bool kBudgeted>
+std::uint64_t render_block_budgeted(const kernel::KernelContext& scene, const PixelBlock& block,
+                                    int budget, gpu::PixelOut* band, std::uint32_t band_y0) {
   switch (scene.frame.mode) {
     case gpu::kModeDepthIds:
-      return render_block_as<gpu::kModeDepthIds>(scene, block, budget, band, band_y0);
+      return render_block_as<gpu::kModeDepthIds, kBudgeted>(scene, block, budget, band, band_y0);
     case gpu::kModePrimary:
-      return render_block_as<gpu::kModePrimary>(scene, block, budget, band, band_y0);
+      return render_block_as<gpu::kModePrimary, kBudgeted>(scene, block, budget, band, band_y0);
     case gpu::kModeColor:
-      return render_block_as<gpu::kModeColor>(scene, block, budget, band, band_y0);
+      return render_block_as<gpu::kModeColor, kBudgeted>(scene, block, budget, band, band_y0);
     default:
       throw std::invalid_argument("CPU backend: frame.mode " + std::to_string(scene.frame.mode));
   }
+}
+
+// `budget`: the loop budget of each pixel, none when it is nullopt.
+std::uint64_t render_block(const kernel::KernelContext& scene, const PixelBlock& block,
+                           std::optional<int> budget, gpu::PixelOut* band, std::uint32_t band_y0) {
+  if (budget.has_value())
+    return render_block_budgeted<true>(scene, block, std::max(*budget, 1), band, band_y0);
+  return render_block_budgeted<false>(scene, block, std::numeric_limits<int>::max(), band, band_y0);
 }
 
 }  // namespace
@@ -111,7 +123,6 @@ TraceResult CpuBackend::trace(const PackedScene& scene, const TraceOptions& opti
   const std::uint32_t tile_count = tiles_x * tiles_y;
   std::atomic<std::uint32_t> next_tile{0}, done_tiles{0};
   std::atomic<std::uint64_t> rays{0};
-  const int budget = std::max(options.loop_budget.value_or(std::numeric_limits<int>::max()), 1);
 
   // Every pixel is independent and written by exactly one thread, so the
   // bytes do not depend on the thread count or the tile size.
@@ -121,7 +132,7 @@ TraceResult CpuBackend::trace(const PackedScene& scene, const TraceOptions& opti
       const std::uint32_t x0 = (t % tiles_x) * tile, y0 = band.y0 + (t / tiles_x) * tile;
       const PixelBlock block{x0, std::min(x0 + tile, frame.width), y0,
                              std::min(y0 + tile, band.y1)};
-      local_rays += render_block(ctx, block, budget, result.pixels.data(), band.y0);
+      local_rays += render_block(ctx, block, options.loop_budget, result.pixels.data(), band.y0);
       ++done_tiles;
     }
     rays += local_rays;

@@ -96,6 +96,10 @@ struct KernelContext {
   const Light* lights;
   const vec2* samples;
   FrameParams frame;
+  // Whether walks may be stopped by their budget (K_BUDGETED). CpuBackend
+  // renders without a loop budget with it a constant false, so the walk's
+  // budget tests compile away.
+  bool budgeted = true;
 };
 
 // The kernel's view of a packed scene, read in place.
@@ -149,6 +153,7 @@ inline KernelContext kernel_context(const PackedScene& s) {
 // Whether the walk loads the first child in its node's order before the box
 // test, and takes it behind a predicted branch (traverse.glsl).
 #define K_GUESS_FIRST true
+#define K_BUDGETED ctx.budgeted
 #define K_LIKELY(c) __builtin_expect(c, 1)
 // IEEE division and sqrt are already correctly rounded; exact_math.glsl's
 // routines are compiled too, for tests/exact_math_test.cpp.
@@ -228,6 +233,7 @@ inline std::uint32_t positions_after_lookup(std::uint32_t order, std::uint32_t s
 #undef K_LOWEST_BIT
 #undef K_KEEP_NODE
 #undef K_GUESS_FIRST
+#undef K_BUDGETED
 #undef K_LIKELY
 #undef K_EXACT_MATH
 #undef K_EXACT_CHECK

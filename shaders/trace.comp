@@ -255,6 +255,8 @@ uint k_le_mask4(vec4 a, vec4 b) {
 #define K_KEEP_NODE false
 // A select here, both sides run anyway: nothing to win (traverse.glsl).
 #define K_GUESS_FIRST false
+// Every dispatch has a budget (llvmpipe's loop limit, render_pixel.glsl).
+#define K_BUDGETED true
 #define K_LIKELY(c) (c)
 #define K_EXACT_MATH kExactMath
 #define K_EXACT_CHECK kExactCheck

@@ -150,6 +150,9 @@ Hit walk_hit(IN(WalkState) w) {
 // picked from the test's result put the box test, the hit table and the
 // slot's shift on the walk's chain of loads (3-5 % of a depth render).
 //
+// Without K_BUDGETED (a C++ render with no loop budget) the walk runs to its
+// end and the budget tests compile away (3 % of a CPU depth render).
+//
 // Each node visited and each triangle tested costs one unit of `budget_left`,
 // a patch piece kSubPatchCost; the walk stops when it is spent (a leaf is
 // finished first, so by at most kMaxLeafSize * kSubPatchCost more). With
@@ -186,7 +189,7 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget_left
   uint todo = 0u;
   uint done_above = w.done_above;
   uint first_child = 0u;  // K_GUESS_FIRST: the child in position 0 of the node last read
-  if (at != kWalkDone && budget > 0) do {
+  if (at != kWalkDone && (!K_BUDGETED || budget > 0)) do {
     uint leaf = 0u;  // child word of the next hit leaf; 0: none
     do {
       budget = budget - 1;
@@ -241,7 +244,7 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget_left
       // whose bit is clear is read and tested again (which is always right).
       done_above = (done_above << 1u) | (todo == 0u ? 1u : 0u);
       at = child;
-    } while (at != kWalkDone && budget > 0);
+    } while (at != kWalkDone && (!K_BUDGETED || budget > 0));
     uint count = leaf == 0u ? 0u : leaf_count(leaf);
     uint first = leaf_first(leaf);
     bool pieces = is_sub_patch_leaf(leaf);
@@ -267,7 +270,7 @@ void walk_bvh(KCTX_DECL INOUT(WalkState) w, bool any_hit, INOUT(int) budget_left
         k = k + 1u;
       } while (k < count);
     }
-  } while (at != kWalkDone && budget > 0);
+  } while (at != kWalkDone && (!K_BUDGETED || budget > 0));
   budget_left = budget;
   w.next_node = at;
   w.done_above = done_above;
