@@ -38,6 +38,12 @@ std::size_t chunks_needed(std::size_t count, std::uint32_t chunk_shift) {
   return std::size_t((count + chunk_capacity(chunk_shift) - 1) >> chunk_shift);
 }
 
+// Texels of `count` sample offsets, kSamplesPerTexel a texel (the last one
+// padded when the count is odd).
+std::size_t sample_texels(std::size_t count) {
+  return (count + kSamplesPerTexel - 1) / kSamplesPerTexel;
+}
+
 // `used` bytes from `data` into `buffer` (grown if it is too small), seen
 // through `view`; no view when there are none (the caller binds the dummy).
 void upload_texels(const Device& device, Uploader& uploader, Buffer& buffer, TexelView& view,
@@ -160,8 +166,8 @@ SceneFootprint scene_footprint(const PackedScene& scene, const Device& device,
               "materials", "Use fewer materials.");
   check_whole(scene.lights.size(), std::uint64_t(scene.lights.size()) * kLightTexels, "lights",
               "Use fewer lights.");
-  check_whole(scene.samples.size(), (scene.samples.size() + kSamplesPerTexel - 1) / kSamplesPerTexel,
-              "sample offsets", "Use fewer samples per pixel.");
+  check_whole(scene.samples.size(), sample_texels(scene.samples.size()), "sample offsets",
+              "Use fewer samples per pixel.");
 
   const VkDeviceSize heap = device_local_heap_size(device);
   if (footprint.problem.empty() && footprint.device_bytes > heap)
@@ -192,12 +198,8 @@ void SceneBuffers::upload_chunked(Uploader& uploader, Chunks& chunks, const Arra
 
 void SceneBuffers::upload(const PackedScene& scene, Buffer& staging) {
   Uploader uploader(device_, staging);
-  if (!frame_) {
-    ensure_buffer(frame_, device_, sizeof(gpu::FrameParams), kTexelUsage, MemoryUse::kDeviceLocal,
-                  "FrameParams");
-    frame_view_ = TexelView(device_, frame_.handle(), sizeof(gpu::FrameParams));
-  }
-  uploader.upload(frame_, &scene.frame, sizeof(gpu::FrameParams));
+  upload_texels(device_, uploader, frame_, frame_view_, &scene.frame, sizeof(gpu::FrameParams),
+                "FrameParams");
 
   // The small arrays whole, one view each.
   auto upload_whole = [&](Buffer& buffer, TexelView& view, const auto& data, const char* label) {
@@ -208,8 +210,7 @@ void SceneBuffers::upload(const PackedScene& scene, Buffer& staging) {
   upload_whole(lights_, lights_view_, scene.lights, "lights");
   // Whole texels of kSamplesPerTexel offsets: an odd count gets a zero pad.
   std::vector<glm::vec2> samples = scene.samples;
-  samples.resize((samples.size() + kSamplesPerTexel - 1) / kSamplesPerTexel * kSamplesPerTexel,
-                 glm::vec2(0.0f));
+  samples.resize(sample_texels(samples.size()) * kSamplesPerTexel, glm::vec2(0.0f));
   upload_whole(samples_, samples_view_, samples, "samples");
   chunk_count_ = 1;
   upload_chunked(uploader, nodes_, scene.nodes, "BVH node");
