@@ -40,6 +40,17 @@ struct WorldTriangles {
   PatchPieces pieces;
   Aabb object_bounds;  // of the objects only, not the floor
 
+  // Before adding an object's `more` triangles: a million of them make 96 MB
+  // of these two arrays, which vector's growth would copy and fault in 4 KiB
+  // at a time, object after object and once more for the floor (a tenth of a
+  // level-16 render's time on this project's VM). Room for the floor's two
+  // triangles, added last, is kept each time.
+  void reserve_more(std::size_t more) {
+    reserve_more_on_huge_pages(geom, more + kFloorTriangles);
+    reserve_more_on_huge_pages(shade, more + kFloorTriangles);
+  }
+  static constexpr std::size_t kFloorTriangles = 2;
+
   void add(const glm::vec3 p[3], const glm::vec3 n[3], std::uint32_t prim_id,
            std::uint32_t material, std::uint32_t object, float skip = 0.0f) {
     gpu::TriGeom g{};
@@ -100,6 +111,7 @@ void add_object(WorldTriangles& world, const TriMesh& mesh, const glm::mat4& tra
   auto orient = [&](const glm::vec3& n) {
     return identity ? n : glm::vec3(glm::normalize(normal_matrix * glm::dvec3(n)));
   };
+  world.reserve_more(mesh.triangles.size());
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const glm::uvec3 v = mesh.triangles[t], ni = mesh.normal_index(t);
     glm::vec3 p[3], n[3];
@@ -228,8 +240,8 @@ void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
   stats.bvh_build_ms = ms_since(start);
   stats.sah_cost = sah_cost(tree);  // Ct = Ci = 1 for both kinds, as Embree's comparison takes it
   scene.nodes = std::move(flat.nodes);
-  scene.tri_geom.resize(geom.size());
-  scene.tri_shade.resize(shade.size());
+  resize_on_huge_pages(scene.tri_geom, geom.size());
+  resize_on_huge_pages(scene.tri_shade, shade.size());
   for (std::size_t k = 0; k < orders.triangles.size(); ++k) {
     scene.tri_geom[k] = geom[orders.triangles[k]];
     scene.tri_shade[k] = shade[orders.triangles[k]];

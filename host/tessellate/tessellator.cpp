@@ -5,6 +5,7 @@
 #include "mesh/mesh_cleanup.h"
 #include "mesh/polygon_triangulation.h"
 #include "smooth/vertex_normals.h"
+#include "util/huge_pages.h"
 
 namespace smoothrt {
 namespace {
@@ -63,11 +64,11 @@ class Tessellator {
       triangles += (quad ? 2u : 1u) * std::size_t(L_) * L_;
       lattice += quad ? std::size_t(L_ + 1) * (L_ + 1) : std::size_t(L_ + 1) * (L_ + 2) / 2;
     }
-    out_.positions.reserve(vertices);
-    out_.normals.reserve(geometric_ ? 0 : vertices);
-    if (geometric_) extra_normals_.reserve(lattice);
-    out_.triangles.reserve(triangles);
-    if (split_) out_.normal_indices.reserve(triangles);
+    reserve_on_huge_pages(out_.positions, vertices);
+    reserve_on_huge_pages(out_.normals, geometric_ ? 0 : vertices);
+    if (geometric_) reserve_on_huge_pages(extra_normals_, lattice);
+    reserve_on_huge_pages(out_.triangles, triangles);
+    if (split_) reserve_on_huge_pages(out_.normal_indices, triangles);
   }
 
   // A position and, unless every patch writes normals of its own

@@ -2,6 +2,7 @@
 // triangle boxes, a trace's pixels.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -31,15 +32,30 @@ inline void advise_huge_pages([[maybe_unused]] const void* p,
 #endif
 }
 
-// `v` resized to n value-initialised elements, on huge pages where it needs
-// fresh memory for them.
+// Room for n elements in `v`, on huge pages where that needs fresh memory.
 template <class T>
-void resize_on_huge_pages(std::vector<T>& v, std::size_t n) {
+void reserve_on_huge_pages(std::vector<T>& v, std::size_t n) {
   if (v.capacity() < n) {
     v.reserve(n);
     advise_huge_pages(v.data(), n * sizeof(T));
   }
+}
+
+// `v` resized to n value-initialised elements, on huge pages where it needs
+// fresh memory for them.
+template <class T>
+void resize_on_huge_pages(std::vector<T>& v, std::size_t n) {
+  reserve_on_huge_pages(v, n);
   v.resize(n);
+}
+
+// Room for `more` elements after v.size(), growing geometrically (so that
+// appending object after object stays linear) and on huge pages: for arrays
+// filled in runs whose lengths are known only run by run.
+template <class T>
+void reserve_more_on_huge_pages(std::vector<T>& v, std::size_t more) {
+  const std::size_t need = v.size() + more;
+  if (v.capacity() < need) reserve_on_huge_pages(v, std::max(need, v.capacity() + v.capacity() / 2));
 }
 
 }  // namespace smoothrt
