@@ -74,6 +74,20 @@ TEST(CliTessellate, BadInputExitsWithTwoNamesTheLineAndWritesNothing) {
                                        " -o " + out_dir.file("o.obj") + " --level 257");
   EXPECT_EQ(huge_level.exit_code, 2);
   EXPECT_TRUE(out_dir.empty());
+  // OBJ text is written under an OBJ name only (or to a device), so an image
+  // of the same name is never overwritten with it.
+  const std::string image = out_dir.write("o.png", "an image");
+  for (const std::string& name : {image, out_dir.file("o")}) {
+    auto r = test::run_smoothrt("tessellate " + test::mesh_path("catmark_cube.obj") + " -o " + name);
+    EXPECT_EQ(r.exit_code, 2) << name << ": " << r.output;
+    EXPECT_NE(r.output.find("name the output .obj"), std::string::npos) << r.output;
+  }
+  EXPECT_EQ(test::read_file(image), "an image");
+  EXPECT_EQ(out_dir.count(), 1u);
+  EXPECT_EQ(test::run_smoothrt("tessellate " + test::mesh_path("catmark_cube.obj") +
+                               " -o /dev/null --quiet")
+                .exit_code,
+            0);
 }
 
 TEST(CliTessellate, ToleratedProblemsAreWarnedAboutOnOneLineEach) {

@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <limits>
 
+#include <sys/stat.h>
+
 #include "bvh/aabb.h"
 #include "mesh/assimp_loader.h"
 #include "mesh_file_writers.h"
@@ -239,6 +241,19 @@ TEST(MeshImport, HostileFilesAreRefusedWithExitTwoNamingTheFile) {
   huge.replace(huge.find("vertex 8"), 8, "vertex 4000000000");
   std::string bad_off = test::off_text(m);
   bad_off.replace(bad_off.rfind('\n', bad_off.size() - 2) + 1, std::string::npos, "4 0 1 2 80\n");
+  // The last face line of a text format replaced by `face`.
+  auto last_face = [](const std::string& text, const std::string& face) {
+    return text.substr(0, text.rfind('\n', text.size() - 2) + 1) + face;
+  };
+  // A face count one past the faces the data holds.
+  std::string ply_short = ply;
+  ply_short.replace(ply_short.find("element face 6"), 14, "element face 7");
+  // A glTF whose last index names vertex 80 of 8.
+  std::string gltf_bad_index = test::gltf_buffer(m);
+  gltf_bad_index.replace(gltf_bad_index.size() - 4, 4, std::string("\x50\0\0\0", 4));
+  nlohmann::json gltf_doc = test::gltf_document(m, gltf_bad_index, {glm::vec3(0.0f)});
+  gltf_doc["buffers"][0]["uri"] =
+      "data:application/octet-stream;base64," + test::base64(gltf_bad_index);
   const std::string nan_ply = ply.substr(0, ply.find("end_header\n") + 11) + "nan 0 0\n" +
                               ply.substr(ply.find('\n', ply.find("end_header\n") + 11) + 1);
   struct Case {
@@ -264,6 +279,13 @@ TEST(MeshImport, HostileFilesAreRefusedWithExitTwoNamingTheFile) {
       {"negative_index.ply", binary_ply_cube_with(std::string("\xff\xff\xff\xff", 4), 97),
        "out of range"},
       {"bad_index.off", bad_off, "out of range"},
+      // assimp's readers took these for vertex 0, or repeated the last face.
+      {"negative_index.off", last_face(test::off_text(m), "4 0 1 2 -1\n"), "not a whole number"},
+      {"letter_index.off", last_face(test::off_text(m), "4 0 1 2 x\n"), "not a whole number"},
+      {"letter_index.ply", last_face(ply, "4 0 1 2 x\n"), "not a whole number"},
+      {"bad_index_ascii.ply", last_face(ply, "4 0 1 2 80\n"), "out of range"},
+      {"short_faces.ply", ply_short, "the file ends before face 6"},
+      {"bad_index.gltf", gltf_doc.dump(), "out-of-range"},
       {"truncated.ply", bin.substr(0, bin.size() - 30), "cannot read it as .ply"},
       {"header_only.ply", header_only, "the header declares more data"},
       // The fuzzer's first find: assimp allocates what the header declares.
@@ -298,6 +320,54 @@ TEST(MeshImport, HostileFilesAreRefusedWithExitTwoNamingTheFile) {
     EXPECT_TRUE(contains(r.output, c.says)) << c.name << ": " << r.output;
     EXPECT_FALSE(fs::exists(out)) << c.name;
   }
+}
+
+// The usual glTF: the JSON in m.gltf, its data in m.bin beside it. The .bin
+// is an input like the mesh: no output may overwrite it, a tile's render hash
+// covers it, and a FIFO in its place is refused rather than waited on.
+TEST(MeshImport, AGltfsExternalBufferIsAnInputOfTheRender) {
+  test::TempDir dir("gltf_external");
+  const PolyMesh m = cube();
+  const std::string buffer = test::gltf_buffer(m);
+  nlohmann::json doc = test::gltf_document(m, buffer, {glm::vec3(0.0f)});
+  doc["buffers"][0]["uri"] = "m.bin";
+  const std::string gltf = dir.write("m.gltf", doc.dump()), bin = dir.write("m.bin", buffer);
+  const std::string small = " --backend cpu --width 16 --height 12 --level 2 --quiet";
+
+  for (const std::string& args :
+       {"render " + gltf + " -o " + dir.file("o.png") + " --stats " + bin + small,
+        "bench " + gltf + " --repeat 1 --width 16 --height 12 --level 2 --json " + bin,
+        "tessellate " + gltf + " -o " + bin}) {
+    auto r = test::run_smoothrt(args, "timeout 60");
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.output;
+    EXPECT_TRUE(contains(r.output, "glTF buffer")) << args << ": " << r.output;
+    EXPECT_EQ(test::read_file(bin), buffer) << args;
+  }
+  EXPECT_FALSE(fs::exists(dir.file("o.png")));
+
+  // Two bands of one render, the buffer changed between them: not one render.
+  auto band = [&](int k) {
+    return test::run_smoothrt("render " + gltf + " --tile " + std::to_string(k) + "/2 -o " +
+                              dir.file("t" + std::to_string(k) + ".png") + small);
+  };
+  ASSERT_EQ(band(0).exit_code, 0);
+  std::string moved = buffer;
+  moved[8] = char(moved[8] ^ 0x01);  // vertex 0's z, one bit
+  dir.write("m.bin", moved);
+  ASSERT_EQ(band(1).exit_code, 0);
+  auto r = test::run_smoothrt("stitch " + dir.file("t0.png") + " " + dir.file("t1.png") + " -o " +
+                              dir.file("whole.png"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "render hash")) << r.output;
+  EXPECT_FALSE(fs::exists(dir.file("whole.png")));
+
+  // A FIFO named as the buffer: refused at once, never opened.
+  fs::remove(bin);
+  ASSERT_EQ(::mkfifo(bin.c_str(), 0600), 0);
+  r = test::run_smoothrt("render " + gltf + " -o " + dir.file("f.png") + small, "timeout 60");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "not a regular file")) << r.output;
+  EXPECT_FALSE(fs::exists(dir.file("f.png")));
 }
 
 TEST(MeshImport, AMeshInASceneWithAnUnknownExtensionIsRefusedNamingTheScene) {

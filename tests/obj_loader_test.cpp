@@ -64,6 +64,34 @@ TEST(ObjLoader, RejectsNonFiniteCoordinates) {
             std::string::npos);
 }
 
+// strtod reads "0x10" as 16, tinyobjloader as 0: refused, not moved.
+TEST(ObjLoader, RejectsHexadecimalCoordinates) {
+  const std::string e = test::obj_error_of("v 0 0 0\nv 0x10 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_NE(e.find("bad.obj:2:"), std::string::npos) << e;
+  EXPECT_NE(e.find("'0x10' is not a number"), std::string::npos) << e;
+}
+
+// A bare "f" or "v" is a statement without its words, not a line to skip.
+TEST(ObjLoader, RejectsAFaceOrVertexLineWithNothingOnIt) {
+  std::string e = test::obj_error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf\n");
+  EXPECT_NE(e.find("bad.obj:5: a face needs at least 3 vertices, this one has 0"), std::string::npos)
+      << e;
+  e = test::obj_error_of("v 0 0 0\nv 1 0 0\nv\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_NE(e.find("bad.obj:3: a 'v' line needs three coordinates"), std::string::npos) << e;
+}
+
+// tinyobjloader reads a '#' on a face line as vertex index 0; the comment is
+// the face's own business, as on every other line.
+TEST(ObjLoader, AcceptsACommentAtTheEndOfAFaceLine) {
+  const LoadedMesh m = parse_obj(
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 4 3 # the quad\nf 2 4 1#no space\n", "x.obj");
+  ASSERT_EQ(m.mesh.face_count(), 2u);
+  EXPECT_EQ(m.mesh.face_size(0), 4u);
+  EXPECT_EQ(m.mesh.face(0)[2], 3u);
+  EXPECT_EQ(m.mesh.face(1)[2], 0u);
+  EXPECT_EQ(m.mesh.face_lines[1], 6u);
+}
+
 TEST(ObjLoader, RejectsBinaryData) {
   std::string garbage = "v 0 0 0\n";
   garbage += std::string("\x7f" "ELF\x02\x01\x01\x00\x00", 9);

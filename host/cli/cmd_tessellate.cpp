@@ -6,8 +6,12 @@
 #include "cli/common_options.h"
 #include "cli/progress.h"
 #include "smoothrt/smoothrt.h"
+#include "mesh/mesh_import.h"
+#include "scene/scene_input.h"
 #include "util/atomic_file.h"
+#include "util/errors.h"
 #include "util/file_overlap.h"
+#include "util/output_target.h"
 
 namespace smoothrt::cli {
 
@@ -41,7 +45,12 @@ void add_tessellate_command(CLI::App& app) {
   cmd->add_flag("--quiet", args->quiet, "print nothing but errors");
   cmd->callback([args] {
     check_output_path(args->output);
-    check_outputs_distinct({{"the input", args->input}}, {{"-o", args->output}});
+    // The mesh and, for a glTF, the buffers it reads.
+    check_outputs_distinct(scene_input_files(args->input, SceneDesc{}), {{"-o", args->output}});
+    // OBJ text under an image's name would be garbage to whatever opens it
+    // next; a device or FIFO (/dev/stdout) has no name to go by.
+    if (!resolve_output_target(args->output).special && mesh_extension(args->output) != ".obj")
+      throw InputError(args->output, 0, "tessellate writes OBJ text: name the output .obj");
     SmoothSettings settings = args->surface.settings();
     settings.normal_indices = true;  // OBJ's f v//n: positions stay shared along sharp edges
     ProgressBar bar("tessellate", args->quiet);

@@ -7,16 +7,19 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/DefaultLogger.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/Logger.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <optional>
 #include <vector>
 
+#include "mesh/ascii_faces_check.h"
 #include "mesh/mesh_cleanup.h"
 #include "mesh/mesh_header_check.h"
 #include "mesh/mesh_import.h"
@@ -35,8 +38,8 @@ constexpr unsigned kJoinFlags = aiProcess_JoinIdenticalVertices;
 
 // Some readers report a bad index only to assimp's log and go on: the OFF
 // reader replaces an index out of range by the last vertex, which changes
-// the surface. So while a file is read the log is ours, and an error about
-// something "out of range" refuses the file. Other logged errors are about
+// the surface. So while a file is read the log is ours, and an error or
+// warning about something "out of range" refuses the file. Other messages are about
 // what smoothrt ignores anyway (an FBX's normal layer, a material) and pass.
 class ErrorLog : public Assimp::Logger {
  public:
@@ -48,9 +51,12 @@ class ErrorLog : public Assimp::Logger {
   void OnDebug(const char*) override {}
   void OnVerboseDebug(const char*) override {}
   void OnInfo(const char*) override {}
-  void OnWarn(const char*) override {}
+  // The glTF reader drops a face with an index out of range, and only warns.
+  void OnWarn(const char* message) override { OnError(message); }
   void OnError(const char* message) override {
-    if (first_error_.empty() && std::strstr(message, "out of range")) first_error_ = message;
+    if (first_error_.empty() &&
+        (std::strstr(message, "out of range") || std::strstr(message, "out-of-range")))
+      first_error_ = message;
   }
   std::string& first_error_;
 };
@@ -63,6 +69,31 @@ class LogScope {
   LogScope(const LogScope&) = delete;
   LogScope& operator=(const LogScope&) = delete;
   std::string first_error;
+};
+
+// assimp opens the files a mesh refers to (a .gltf's buffers) itself, past
+// read_input_file's checks: this lets it open regular files only, since a
+// FIFO named there would block the read forever (even assimp's test of
+// whether a file exists opens it).
+class RegularFilesOnly : public Assimp::DefaultIOSystem {
+ public:
+  bool Exists(const char* file) const override {
+    return admits(file) && DefaultIOSystem::Exists(file);
+  }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    return admits(file) ? DefaultIOSystem::Open(file, mode) : nullptr;
+  }
+  mutable std::string refused;  // the first file it would not open
+
+ private:
+  bool admits(const char* file) const {
+    std::error_code ec;
+    const auto status = std::filesystem::status(file, ec);
+    if (ec || !std::filesystem::exists(status) || std::filesystem::is_regular_file(status))
+      return true;  // missing files are assimp's to report
+    if (refused.empty()) refused = file;
+    return false;
+  }
 };
 
 bool finite(const aiVector3D& p) {
@@ -163,6 +194,7 @@ LoadedMesh load_scene(const std::string& bytes, const std::string& name,
                       const CleanupOptions& options, Read&& read) {
   if (bytes.empty()) throw InputError(name, 0, "the file is empty");
   check_declared_counts(bytes, name, mesh_extension(name));
+  check_ascii_faces(bytes, name, mesh_extension(name));
   LogScope log;
   Assimp::Importer importer;
   const aiScene* scene = read(importer);
@@ -202,7 +234,14 @@ LoadedMesh load_with_assimp(const std::string& path, const CleanupOptions& optio
   // finds its .bin beside it.
   const std::string bytes = read_input_file(path);
   return load_scene(bytes, path, options, [&](Assimp::Importer& importer) {
-    return importer.ReadFile(path, kReadFlags);
+    auto* io = new RegularFilesOnly;
+    importer.SetIOHandler(io);  // the importer owns it
+    const aiScene* scene = importer.ReadFile(path, kReadFlags);
+    if (!io->refused.empty())
+      throw InputError(path, 0,
+                       "it refers to '" + io->refused +
+                           "', which is not a regular file (a directory, device or FIFO)");
+    return scene;
   });
 }
 

@@ -33,6 +33,9 @@ struct LineIndex {
   std::vector<std::uint32_t> face_sizes;   // tinyobjloader keeps these in 8 bits
   std::vector<std::uint32_t> face_groups;  // the smoothing group in force at each face
   std::vector<CreaseTag> creases;          // 0-based vertex indices, as OpenSubdiv writes them
+  // Where a comment starts on an `f` line, and its line's end: tinyobjloader
+  // would read the '#' as a vertex index 0.
+  std::vector<std::pair<std::size_t, std::size_t>> face_comments;
 };
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
@@ -51,7 +54,9 @@ void check_vertex_line(const std::string& name, std::uint32_t line_no, const cha
     char* parsed_end = nullptr;
     errno = 0;
     double value = std::strtod(token.c_str(), &parsed_end);
-    if (parsed_end == token.c_str() || *parsed_end != '\0')
+    // strtod reads hexadecimal ("0x10") too, which tinyobjloader reads as 0.
+    if (parsed_end == token.c_str() || *parsed_end != '\0' ||
+        token.find_first_of("xX") != std::string::npos)
       throw InputError(name, line_no, "vertex coordinate '" + token + "' is not a number");
     if (!std::isfinite(value) || !std::isfinite(static_cast<float>(value)))
       throw InputError(name, line_no,
@@ -211,13 +216,20 @@ LineIndex index_lines(const std::string& text, const std::string& name) {
         throw InputError(name, line_no, "binary data, not a Wavefront OBJ text file");
     }
     while (p < end && is_space(*p)) ++p;
-    if (end - p >= 2 && p[0] == 'v' && is_space(p[1])) {
+    // A statement's keyword: followed by a space, or alone on its line (a
+    // bare "v" or "f", which tinyobjloader would skip without a word).
+    auto is_keyword = [&](char k) {
+      return end - p >= 1 && p[0] == k && (end - p == 1 || is_space(p[1]));
+    };
+    if (is_keyword('v')) {
       index.vertex_lines.push_back(line_no);
-      check_vertex_line(name, line_no, p + 2, end);
-    } else if (end - p >= 2 && p[0] == 'f' && is_space(p[1])) {
+      check_vertex_line(name, line_no, p + 1, end);
+    } else if (is_keyword('f')) {
       index.face_lines.push_back(line_no);
       index.face_groups.push_back(group);
-      int refs = count_face_refs(name, line_no, p + 2, end);
+      if (const char* hash = std::find(p, end, '#'); hash != end)
+        index.face_comments.emplace_back(hash - text.data(), end - text.data());
+      int refs = count_face_refs(name, line_no, p + 1, end);
       index.face_sizes.push_back(static_cast<std::uint32_t>(refs));
       if (refs < 3)
         throw InputError(name, line_no,
@@ -253,7 +265,16 @@ LoadedMesh parse_obj(const std::string& text, const std::string& name,
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
   std::string warn, err;
-  std::istringstream stream(body);
+  // Comments on face lines blanked out (in a copy, and only when there are
+  // any), so that tinyobjloader sees the faces the line index counted.
+  std::string uncommented;
+  if (!index.face_comments.empty()) {
+    uncommented = body;
+    for (const auto& [from, to] : index.face_comments)
+      std::fill(uncommented.begin() + std::ptrdiff_t(from),
+                uncommented.begin() + std::ptrdiff_t(to), ' ');
+  }
+  std::istringstream stream(index.face_comments.empty() ? body : uncommented);
   std::istringstream empty;  // materials are the scene file's business: mtllib is ignored
   tinyobj::MaterialStreamReader material_reader(empty);
   bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream,

@@ -2,6 +2,7 @@
 
 #include <cctype>
 
+#include "mesh/gltf_buffers.h"
 #include "mesh/mesh_import.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_parser.h"
@@ -30,11 +31,23 @@ SceneDesc load_scene_input(const std::string& input, const std::function<void(do
 
 std::vector<NamedPath> scene_input_files(const std::string& input, const SceneDesc& desc) {
   std::vector<NamedPath> files;
-  if (!input.empty()) files.push_back({"the input", input});
+  // A mesh and the buffers a glTF reads beside it.
+  auto add_mesh = [&files](const std::string& role, const std::string& path) {
+    files.push_back({role, path});
+    for (const std::string& buffer : gltf_buffer_files(path))
+      files.push_back({"the glTF buffer of " + path, buffer});
+  };
+  if (!input.empty()) {
+    if (is_mesh_path(input)) {
+      add_mesh("the input", input);
+    } else {
+      files.push_back({"the input", input});
+    }
+  }
   for (std::size_t i = 0; i < desc.objects.size(); ++i) {
     const ObjectDesc& object = desc.objects[i];
     if (!object.mesh_text.empty() || object.mesh_path == input) continue;
-    files.push_back({"the mesh of /objects/" + std::to_string(i), object.mesh_path});
+    add_mesh("the mesh of /objects/" + std::to_string(i), object.mesh_path);
   }
   return files;
 }

@@ -18,9 +18,10 @@ namespace smoothrt {
 SceneDesc load_scene_input(const std::string& input,
                            const std::function<void(double)>& progress = {});
 
-// The files a render of `desc` (loaded from `input`) reads: INPUT itself and
+// The files a render of `desc` (loaded from `input`) reads: INPUT itself,
 // every mesh its objects name (a mesh held as text, like the demo's, is no
-// file), for check_outputs_distinct.
+// file) and the external buffers of each glTF among them, for
+// check_outputs_distinct and a tile's render hash.
 std::vector<NamedPath> scene_input_files(const std::string& input, const SceneDesc& desc);
 
 }  // namespace smoothrt
