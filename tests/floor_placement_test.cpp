@@ -98,6 +98,36 @@ TEST(FloorPlacement, SizeTooSmallForTheObjectsIsWarnedAbout) {
       << floor.warnings[0];
 }
 
+// A hit's distance on a triangle 1e7 times the objects' size is off by a
+// tenth of it near the camera: the floor speckled and lost its shadows. So a
+// floor reaching more than 1e5 times their size (which looks unbounded
+// already) is refused, with the key and line to change.
+TEST(FloorPlacement, AFloorTooLargeToTraceIsRefusedNamingTheKey) {
+  test::TempDir dir("floor_reach");
+  const std::string cube = test::mesh_path("catmark_cube.obj");
+  auto scene = [&](const std::string& floor) {
+    return parse_scene("{\"objects\": [{\"mesh\": \"" + cube + "\", \"smoothing\": \"flat\"}],\n" +
+                           "\"floor\": " + floor + "}",
+                       dir.file("s.json"));
+  };
+  // catmark_cube.obj is 2 sqrt 2 across, so 1e5 E is about 2.8e5.
+  EXPECT_NO_THROW(build_floor(scene(R"({"size": 5e5})")));
+  for (const auto& [floor, pointer] :
+       {std::pair{R"({"size": 1e9})", "/floor/size"}, std::pair{R"({"size": 6e5})", "/floor/size"},
+        std::pair{R"({"center": [1e6, 0]})", "/floor/center"}}) {
+    try {
+      (void)build_floor(scene(floor));
+      ADD_FAILURE() << floor << " was accepted";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(dir.file("s.json") + ":2: " + pointer + ": the floor reaches"),
+                std::string::npos)
+          << what;
+      EXPECT_NE(what.find("at most 100000 times"), std::string::npos) << what;
+    }
+  }
+}
+
 TEST(FloorPlacement, WithoutObjectsTheFloorIsTenUnitsAtTheOrigin) {
   const FloorSquare square = place_floor(FloorDesc{}, Aabb());
   EXPECT_EQ(square.center, glm::vec2(0.0f));

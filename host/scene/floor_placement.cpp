@@ -36,6 +36,26 @@ FloorSquare place_floor(const FloorDesc& floor, const Aabb& objects) {
   return square;
 }
 
+std::optional<std::string> floor_reach_problem(const FloorSquare& square, const Aabb& objects) {
+  const double extent =
+      objects.empty() ? 1.0
+                      : std::max({double(objects.extent().x), double(objects.extent().y),
+                                  double(objects.extent().z)});
+  const glm::dvec2 middle = objects.empty() ? glm::dvec2(0.0)
+                                            : 0.5 * (glm::dvec2(footprint_lo(objects)) +
+                                                     glm::dvec2(footprint_hi(objects)));
+  const glm::dvec2 offset = glm::abs(glm::dvec2(square.center) - middle) + double(square.half_size);
+  const double reach = std::max(offset.x, offset.y);
+  if (reach <= kMaxFloorReach * extent) return std::nullopt;
+  char what[320];
+  std::snprintf(what, sizeof what,
+                "the floor reaches %.3g units from the objects, %.3g times their size (%.3g); "
+                "single precision traces a floor reaching at most %g times it (%.3g units), "
+                "which already looks unbounded from the objects",
+                reach, reach / extent, extent, kMaxFloorReach, kMaxFloorReach * extent);
+  return std::string(what);
+}
+
 std::optional<std::string> floor_coverage_problem(const FloorSquare& square, const Aabb& objects) {
   if (objects.empty()) return std::nullopt;
   const glm::dvec2 lo(square.center - square.half_size), hi(square.center + square.half_size);

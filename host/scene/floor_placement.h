@@ -28,6 +28,17 @@ inline constexpr float kFloorMargin = 4.5f;
 // floor is a 10 x 10 square at the origin unless the file says otherwise).
 FloorSquare place_floor(const FloorDesc& floor, const Aabb& objects);
 
+// How far past the objects a floor can reach, in units of their largest
+// extent E. A hit's distance along a ray is a weighted mean of the
+// triangle's vertices' distances, so its error grows with the triangle's
+// size: a floor 1e7 E across speckles and loses shadows at the camera's
+// usual distance. 1e5 E is far enough past the horizon to look unbounded.
+inline constexpr double kMaxFloorReach = 1e5;
+
+// Why the floor reaches too far from the objects to be traced (see
+// kMaxFloorReach), or nothing when it does not.
+std::optional<std::string> floor_reach_problem(const FloorSquare& square, const Aabb& objects);
+
 // Why the floor does not lie under every object (a `size` too small for the
 // objects' footprint, or a `center` beside them), or nothing when it does.
 std::optional<std::string> floor_coverage_problem(const FloorSquare& square, const Aabb& objects);

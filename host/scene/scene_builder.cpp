@@ -138,10 +138,14 @@ void add_overlay_lines(std::vector<Segment>& out, const SurfaceResult& surface, 
 }
 
 void add_floor(WorldTriangles& world, const FloorDesc& floor, std::uint32_t object,
-               std::vector<std::string>& warnings, const std::string& source) {
+               std::vector<std::string>& warnings, const SceneDesc& desc) {
   const FloorSquare square = place_floor(floor, world.object_bounds);
+  if (auto problem = floor_reach_problem(square, world.object_bounds)) {
+    const std::string pointer = floor.size > 0.0f || !floor.center ? "/floor/size" : "/floor/center";
+    throw InputError(desc.source, scene_line(desc, pointer), pointer + ": " + *problem);
+  }
   if (auto problem = floor_coverage_problem(square, world.object_bounds))
-    warnings.push_back(source + ": /floor: " + *problem);
+    warnings.push_back(desc.source + ": /floor: " + *problem);
   const glm::vec2 lo = square.center - square.half_size, hi = square.center + square.half_size;
   const float y = square.y;
   const glm::vec3 c[4] = {{lo.x, y, lo.y}, {lo.x, y, hi.y}, {hi.x, y, hi.y}, {hi.x, y, lo.y}};
@@ -344,7 +348,7 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
   stats.object_bounds = world.object_bounds;
   if (desc.floor)
     add_floor(world, *desc.floor, static_cast<std::uint32_t>(desc.objects.size()),
-              stats.warnings, desc.source);
+              stats.warnings, desc);
 
   report_stage(overrides.stage,
                "building the BVH over " + std::to_string(world.geom.size()) + " triangles" +
