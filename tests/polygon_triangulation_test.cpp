@@ -189,6 +189,32 @@ TEST(ConcaveNgons, ASelfIntersectingNgonFallsBackToTheCentroidFanWithAWarning) {
   EXPECT_NEAR(glm::length(mesh.positions[5]), 0.0f, 1e-6f);  // the hub: the centroid
 }
 
+// Past kMaxEarClippedCorners corners a polygon the centroid fan does not
+// fit is fanned without the quadratic test of whether it is simple: the
+// warning says so, rather than calling it self-intersecting.
+TEST(ConcaveNgons, AnNgonTooLargeToClipIsWarnedAboutAsSuch) {
+  // A 300-degree ring sector, 2600 corners on each arc: simple, and its
+  // corners' centroid lies in the ring's hole.
+  constexpr int kArc = 2600;
+  std::string text;
+  for (int ring = 0; ring < 2; ++ring)
+    for (int i = 0; i < kArc; ++i) {
+      const double a = (ring ? kArc - 1 - i : i) * (300.0 / (kArc - 1)) * 3.14159265358979 / 180.0;
+      const double r = ring ? 1.0 : 2.0;
+      text += "v " + std::to_string(r * std::cos(a)) + " " + std::to_string(r * std::sin(a)) + " 0\n";
+    }
+  text += face_line(1, 2 * kArc);
+  const LoadedMesh ring = parse_obj(text, "ring.obj");
+  EXPECT_EQ(ring.diagnostics.oversized_ngons, 1u);
+  EXPECT_EQ(ring.diagnostics.self_intersecting_ngons, 0u);
+  bool warned = false;
+  for (const std::string& w : ring.diagnostics.warnings()) {
+    EXPECT_EQ(w.find("self-intersecting"), std::string::npos) << w;
+    warned = warned || w.find("1 n-gon(s) of more than 4096 corners") != std::string::npos;
+  }
+  EXPECT_TRUE(warned);
+}
+
 // Signed area of every flat triangle in the outline's plane (z = 0 here):
 // all positive and summing to the outline's area means they tile it.
 void expect_tiles(const TriMesh& mesh, const Outline& outline, const std::string& what) {

@@ -375,6 +375,16 @@ TEST(HostileFiles, AMeshPathEscapingIntoAMissingFolderNamesTheResolvedPath) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("o.png")));
 }
 
+// A scene naming itself as its mesh is still a scene: the error points into it.
+TEST(HostileFiles, ASceneNamingItselfAsItsMeshIsToldWhere) {
+  test::TempDir dir("self_mesh");
+  const std::string scene = dir.write("s.json", "{\n  \"objects\": [{\"mesh\": \"s.json\"}]\n}");
+  auto r = render_on_cpu(scene, dir);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, scene + ":2: /objects/0/mesh: ")) << r.output;
+  EXPECT_TRUE(contains(r.output, "unknown mesh format '.json'")) << r.output;
+}
+
 TEST(HostileFiles, EveryOutputPathIsCheckedBeforeAnyWork) {
   test::TempDir dir("outputs");
   const std::string mesh = test::mesh_path("catmark_cube.obj");

@@ -320,6 +320,13 @@ TEST(SceneParserErrors, EachProblemNamesTheFileThePointerAndTheFault) {
        "/camera/vfov", "too large for single precision"},
       {"eye equals target", R"({"camera": {"eye": [1, 2, 3], "target": [1, 2, 3]}, "objects": []})",
        "/camera/target", "different point from eye"},
+      // Apart, but the squared distance overflows or underflows float.
+      {"eye too far from target",
+       R"({"camera": {"eye": [0, 0, 1e20], "target": [0, 0, 0]}, "objects": []})",
+       "/camera/target", "is 1e+20 units from eye, too far"},
+      {"eye too close to target",
+       R"({"camera": {"eye": [0, 0, 1e-30], "target": [0, 0, 0]}, "objects": []})",
+       "/camera/target", "is 1e-30 units from eye, too close"},
       {"up parallel to view",
        R"({"camera": {"eye": [0, 5, 0], "target": [0, 0, 0]}, "objects": []})", "/camera/up",
        "parallel to the view direction"},

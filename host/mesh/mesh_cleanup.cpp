@@ -208,7 +208,7 @@ void clean_mesh(PolyMesh& mesh, const CleanupOptions& options, MeshDiagnostics& 
     (n == 3 ? diag.triangles : n == 4 ? diag.quads : diag.ngons)++;
     if (n > 4 && triangulate_polygon(cleaned, last).method ==
                      PolygonTriangulation::Method::FallbackFan)
-      ++diag.self_intersecting_ngons;
+      ++(n > kMaxEarClippedCorners ? diag.oversized_ngons : diag.self_intersecting_ngons);
   }
 
   // Crease tags follow their vertices to the welded ones.
@@ -243,6 +243,11 @@ std::vector<std::string> MeshDiagnostics::warnings() const {
   add(self_intersecting_ngons,
       "self-intersecting n-gon(s): fanned around the centroid of their corners, which may "
       "cover more than their outline");
+  if (oversized_ngons)
+    out.push_back(std::to_string(oversized_ngons) + " n-gon(s) of more than " +
+                  std::to_string(kMaxEarClippedCorners) +
+                  " corners, too many to triangulate along their outline: fanned around the "
+                  "centroid of their corners, which may cover more than their outline");
   add(repeated_indices_removed, "repeated vertex index(es) removed from faces");
   add(unreferenced_vertices, "unreferenced vertex(es) ignored");
   add(nonmanifold_edges, "non-manifold edge(s) (more than two faces): extra faces split off there");

@@ -61,6 +61,9 @@ struct MeshDiagnostics {
   std::string first_degenerate_reason;      // why, e.g. "has fewer than three distinct vertices"
   std::size_t duplicate_faces_dropped = 0;  // the same corners as an earlier face
   std::size_t self_intersecting_ngons = 0;  // fanned around their centroid as a fallback
+  // Past kMaxEarClippedCorners and not convex enough for the centroid fan:
+  // fanned around their centroid too, without the test of whether they are simple.
+  std::size_t oversized_ngons = 0;
   std::size_t repeated_indices_removed = 0;
   std::size_t unreferenced_vertices = 0;
   std::size_t welded_vertices = 0;

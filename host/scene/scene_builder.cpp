@@ -314,7 +314,9 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
                     ? build_surface_from_file(object.mesh_path, options)
                     : build_surface_from_text(object.mesh_text, object.mesh_path, options);
     } catch (const InputError& e) {
-      if (desc.source == object.mesh_path) throw;  // a bare mesh: no scene to point into
+      // A bare mesh has no scene file to point into (a scene naming itself
+      // as its mesh does, and is told where).
+      if (!desc.source_text) throw;
       const std::string pointer = "/objects/" + std::to_string(i) + "/mesh";
       throw InputError(desc.source, scene_line(desc, pointer), pointer + ": " + e.what());
     }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <initializer_list>
 #include <limits>
@@ -215,8 +216,17 @@ class SceneReader {
         fail(p / "vfov", "must be between 0 and 180 degrees (both excluded), got " + v->dump());
     }
     glm::vec3 forward;
-    if (!normalise(camera.target - camera.eye, forward))
-      fail(p / "target", "must be a different point from eye");
+    if (!normalise(camera.target - camera.eye, forward)) {
+      // The squared distance overflows or underflows float short of equality.
+      const double apart = glm::length(glm::dvec3(camera.target) - glm::dvec3(camera.eye));
+      char what[160];
+      std::snprintf(what, sizeof what,
+                    "is %.3g units from eye, too %s to give the view direction in single "
+                    "precision",
+                    apart, apart > 1.0 ? "far" : "close");
+      fail(p / "target", camera.target == camera.eye ? std::string("must be a different point from eye")
+                                                     : std::string(what));
+    }
     glm::vec3 up;
     if (!normalise(camera.up, up)) fail(p / "up", "must be a non-zero vector");
     // sin of the angle between them: below this the camera's right vector,
