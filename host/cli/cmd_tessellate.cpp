@@ -1,13 +1,13 @@
 // smoothrt tessellate MESH.obj -o OUT.obj [--level L] [--smoothing MODE],
 // through the public API (smoothrt::smooth_file, smoothrt::write_obj).
+#include <cctype>
+#include <filesystem>
 #include <iostream>
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
 #include "cli/progress.h"
 #include "smoothrt/smoothrt.h"
-#include "mesh/mesh_import.h"
-#include "scene/scene_input.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
 #include "util/file_overlap.h"
@@ -45,11 +45,23 @@ void add_tessellate_command(CLI::App& app) {
   cmd->add_flag("--quiet", args->quiet, "print nothing but errors");
   cmd->callback([args] {
     check_output_path(args->output);
-    // The mesh and, for a glTF, the buffers it reads.
-    check_outputs_distinct(scene_input_files(args->input, SceneDesc{}), {{"-o", args->output}});
+    auto extension = [](const std::string& path) {
+      std::string ext = std::filesystem::path(path).extension().string();
+      for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+      return ext;
+    };
+    // The mesh and, for a glTF, the buffers it reads (its default scene
+    // names them; loading it reads nothing yet).
+    std::vector<NamedPath> inputs{{"the input", args->input}};
+    if (const std::string ext = extension(args->input); ext == ".gltf" || ext == ".glb") {
+      inputs.clear();
+      for (Scene::File& f : Scene::load(args->input).files())
+        inputs.push_back({std::move(f.role), std::move(f.path)});
+    }
+    check_outputs_distinct(inputs, {{"-o", args->output}});
     // OBJ text under an image's name would be garbage to whatever opens it
     // next; a device or FIFO (/dev/stdout) has no name to go by.
-    if (!resolve_output_target(args->output).special && mesh_extension(args->output) != ".obj")
+    if (!resolve_output_target(args->output).special && extension(args->output) != ".obj")
       throw InputError(args->output, 0, "tessellate writes OBJ text: name the output .obj");
     SmoothSettings settings = args->surface.settings();
     settings.normal_indices = true;  // OBJ's f v//n: positions stay shared along sharp edges

@@ -14,6 +14,7 @@
 #include "bvh/bvh_kinds.h"
 #include "bvh/bvh_sah.h"
 #include "util/huge_pages.h"
+#include "util/permute.h"
 #include "scene/camera_setup.h"
 #include "scene/floor_placement.h"
 #include "scene/scene_parser.h"
@@ -229,7 +230,11 @@ void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
   // Triangles and patch pieces get a tree each, joined at the root, so no
   // leaf holds both kinds.
   const auto triangle_count = static_cast<std::uint32_t>(geom.size());
+  // Each stage's input is freed as soon as the next has what it needs, so
+  // that the next stage's arrays reuse its pages: fresh ones are what the
+  // stage waited on most on this project's VM.
   BvhTree binary = build_bvh(bounds);
+  std::vector<Aabb>().swap(bounds);
   if (!pieces.pieces.empty()) {
     // One piece a leaf: a piece test costs kSubPatchCost box tests, so its
     // own box in the parent always pays for itself.
@@ -237,19 +242,21 @@ void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
     piece_options.max_leaf_size = 1;
     binary = join_bvh(binary, build_bvh(pieces.bounds, piece_options), triangle_count);
   }
-  const WideTree tree = collapse_bvh(binary, bvh_width);
+  WideTree tree = collapse_bvh(binary, bvh_width);
+  binary = BvhTree();
   FlatBvh flat = flatten_wide(tree);
   const KindOrders orders = split_leaf_kinds(flat, triangle_count);
   scene.frame.bvh_width = bvh_width;
   stats.bvh_build_ms = ms_since(start);
   stats.sah_cost = sah_cost(tree);  // Ct = Ci = 1 for both kinds, as Embree's comparison takes it
+  tree = WideTree();
   scene.nodes = std::move(flat.nodes);
-  resize_on_huge_pages(scene.tri_geom, geom.size());
-  resize_on_huge_pages(scene.tri_shade, shade.size());
-  for (std::size_t k = 0; k < orders.triangles.size(); ++k) {
-    scene.tri_geom[k] = geom[orders.triangles[k]];
-    scene.tri_shade[k] = shade[orders.triangles[k]];
-  }
+  // Into walk order where they are: a copy would be 96 bytes a triangle of
+  // fresh memory again.
+  gather_in_place(geom, orders.triangles);
+  gather_in_place(shade, orders.triangles);
+  scene.tri_geom = std::move(geom);
+  scene.tri_shade = std::move(shade);
   scene.sub_patches.resize(pieces.pieces.size());
   for (std::size_t k = 0; k < orders.pieces.size(); ++k)
     scene.sub_patches[k] = pieces.pieces[orders.pieces[k]];
