@@ -3,6 +3,7 @@
 // the library's two exception classes as smoothrt.InputError (a ValueError)
 // and smoothrt.Error (a RuntimeError) with the CLI's messages.
 #include <algorithm>
+#include <cmath>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -15,7 +16,6 @@ namespace py = pybind11;
 namespace {
 
 using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
-using IndexArray = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>;
 
 // A vector's contents as a numpy array of `shape`, without a copy: the array
 // owns the vector through a capsule.
@@ -33,36 +33,81 @@ std::vector<float> positions_from(const py::handle& vertices) {
   return {v.data(), v.data() + v.size()};
 }
 
-std::uint32_t vertex_index(std::int64_t i) {
-  // Out of range for uint32 becomes an index the library rejects by name.
-  return i < 0 || i > 0xFFFFFFFEll ? 0xFFFFFFFFu : std::uint32_t(i);
+// One face's (or every face's) vertex indices, as given: integers, or
+// floats that are whole numbers (numpy's default for a list with a 1.0 in
+// it). A fraction, NaN or a value out of range is refused naming the face
+// and the value as written, where a cast would truncate it (1.7 -> 1) or wrap
+// it (-1 -> 4294967295).
+void append_indices(const py::handle& values, std::size_t vertex_count, std::size_t first_face,
+                    std::size_t corners_per_face, std::vector<std::uint32_t>& corners) {
+  const py::array given = py::array::ensure(values);
+  if (!given) throw smoothrt::InputError("mesh: the faces must hold vertex indices");
+  const char kind = given.dtype().kind();
+  if (kind != 'i' && kind != 'u' && kind != 'f')
+    throw smoothrt::InputError("mesh: vertex indices must be integers, got an array of dtype " +
+                               std::string(py::str(given.dtype())));
+  using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
+  using Integers = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>;
+  using Unsigned = py::array_t<std::uint64_t, py::array::c_style | py::array::forcecast>;
+  auto refuse = [&](py::ssize_t i, const std::string& value) {
+    const std::size_t face = first_face + std::size_t(i) / corners_per_face;
+    throw smoothrt::InputError("mesh: face " + std::to_string(face) + " uses vertex " + value +
+                               " of " + std::to_string(vertex_count));
+  };
+  if (kind == 'f') {
+    const Doubles d = Doubles::ensure(given);
+    for (py::ssize_t i = 0; i < d.size(); ++i) {
+      const double x = d.data()[i];
+      const std::string written = py::str(py::float_(x)).cast<std::string>();
+      if (std::isfinite(x) && x != std::floor(x))
+        throw smoothrt::InputError("mesh: face " +
+                                   std::to_string(first_face + std::size_t(i) / corners_per_face) +
+                                   ": vertex index " + written + " is not a whole number");
+      if (!(x >= 0.0 && x < double(vertex_count))) refuse(i, written);
+      corners.push_back(std::uint32_t(x));
+    }
+    return;
+  }
+  // Each kind through its own 64-bit type, so that no value wraps on the way.
+  auto take = [&](const auto& n) {
+    for (py::ssize_t i = 0; i < n.size(); ++i) {
+      const auto v = n.data()[i];
+      if (v < 0 || std::uint64_t(v) >= vertex_count) refuse(i, std::to_string(v));
+      corners.push_back(std::uint32_t(v));
+    }
+  };
+  if (kind == 'u')
+    take(Unsigned::ensure(given));
+  else
+    take(Integers::ensure(given));
 }
 
-// Faces as an (m, k) integer array (every face k corners) or as a sequence
-// of index sequences (any sizes).
-void faces_from(const py::handle& faces, std::vector<std::uint32_t>& sizes,
-                std::vector<std::uint32_t>& corners) {
+// Faces as an (m, k) array (every face k corners) or as a sequence of index
+// sequences (any sizes).
+void faces_from(const py::handle& faces, std::size_t vertex_count,
+                std::vector<std::uint32_t>& sizes, std::vector<std::uint32_t>& corners) {
   if (py::isinstance<py::array>(faces)) {
-    const IndexArray f = IndexArray::ensure(faces);
+    const py::array f = py::array::ensure(faces);
     if (!f || f.ndim() != 2)
       throw smoothrt::InputError("mesh: the faces must be an (m, k) array or a list of lists");
     sizes.assign(std::size_t(f.shape(0)), std::uint32_t(f.shape(1)));
-    for (py::ssize_t i = 0; i < f.size(); ++i) corners.push_back(vertex_index(f.data()[i]));
+    if (f.shape(1) > 0) append_indices(f, vertex_count, 0, std::size_t(f.shape(1)), corners);
     return;
   }
   for (const py::handle face : faces) {
-    const IndexArray f = IndexArray::ensure(face);
+    const py::array f = py::array::ensure(face);
     if (!f || f.ndim() != 1)
       throw smoothrt::InputError("mesh: each face must be a sequence of vertex indices");
+    const std::size_t face_index = sizes.size();
     sizes.push_back(std::uint32_t(f.size()));
-    for (py::ssize_t i = 0; i < f.size(); ++i) corners.push_back(vertex_index(f.data()[i]));
+    if (f.size() > 0) append_indices(f, vertex_count, face_index, std::size_t(f.size()), corners);
   }
 }
 
 smoothrt::MeshArrays mesh_from(const py::handle& vertices, const py::handle& faces) {
   smoothrt::MeshArrays mesh;
   mesh.positions = positions_from(vertices);
-  faces_from(faces, mesh.face_sizes, mesh.face_vertices);
+  faces_from(faces, mesh.positions.size() / 3, mesh.face_sizes, mesh.face_vertices);
   return mesh;
 }
 
@@ -89,6 +134,9 @@ py::tuple mesh_to_python(smoothrt::MeshArrays&& mesh) {
 smoothrt::Scene scene_from(const py::object& scene, const std::string& base_dir) {
   if (scene.is_none()) return smoothrt::Scene::load("");
   if (py::isinstance<py::str>(scene)) return smoothrt::Scene::load(scene.cast<std::string>());
+  // A pathlib.Path or any other os.PathLike.
+  if (py::hasattr(scene, "__fspath__"))
+    return smoothrt::Scene::load(py::module_::import("os").attr("fspath")(scene).cast<std::string>());
   if (py::isinstance<py::dict>(scene)) {
     const std::string text = py::module_::import("json").attr("dumps")(scene).cast<std::string>();
     return smoothrt::Scene::parse(text, base_dir, "<scene dict>");

@@ -2,6 +2,7 @@
 // frames (or bands of frames) of it, with their summed statistics. This is
 // `smoothrt render`'s whole path: the CLI only names files and prints.
 #include <chrono>
+#include <mutex>
 #include <iostream>
 
 #include "api/api_options.h"
@@ -87,6 +88,10 @@ struct Renderer::State {
   SceneStats stats;
   PackedScene scene;
   TraceResult totals;  // rays and times of every frame so far
+  // One frame at a time: a frame sets the shared scene's camera, and the
+  // backend's buffers are one set. Callers on several threads (Python's
+  // threads share a Renderer freely) wait their turn.
+  mutable std::mutex busy;
 
   State(const Scene& s, const RenderSettings& r)
       : start(std::chrono::steady_clock::now()),
@@ -125,6 +130,7 @@ const std::vector<std::string>& Renderer::warnings() const { return state_->stat
 
 Image Renderer::render(std::uint32_t frame) {
   State& s = *state_;
+  const std::lock_guard<std::mutex> one_at_a_time(s.busy);
   if (frame >= s.views.count())
     throw InputError("frame " + std::to_string(frame) + ": the render has frames 0 to " +
                      std::to_string(s.views.count() - 1));
@@ -154,6 +160,7 @@ Image Renderer::render(std::uint32_t frame) {
 void Renderer::save_part(const Image& image, const std::string& path,
                          const std::string& render_hash) const {
   const State& s = *state_;
+  const std::lock_guard<std::mutex> one_at_a_time(s.busy);
   const RowBand rows = s.band.value_or(RowBand{0, s.scene.frame.height});
   if (image.width != s.scene.frame.width || image.first_row != rows.y0 ||
       image.height != rows.rows() || image.frame >= s.views.count())
@@ -183,6 +190,7 @@ void Renderer::save_part(const Image& image, const std::string& path,
 
 std::string Renderer::stats_json() const {
   const State& s = *state_;
+  const std::lock_guard<std::mutex> one_at_a_time(s.busy);
   const double total_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s.start)
           .count();

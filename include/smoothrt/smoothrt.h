@@ -138,9 +138,10 @@ class SMOOTHRT_API Scene {
   ~Scene();
 
   // The files a render of it reads, so that no output overwrites one: the
-  // file it was loaded from, and every mesh file its objects name (not a
-  // mesh held in memory). `role` names each in messages: "the input", "the
-  // mesh of /objects/2".
+  // file it was loaded from, every mesh file its objects name (not a mesh
+  // held in memory) and the external buffers of each glTF among them.
+  // `role` names each in messages: "the input", "the mesh of /objects/2",
+  // "the glTF buffer of m.gltf".
   struct File {
     std::string role, path;
   };
@@ -223,7 +224,8 @@ SMOOTHRT_API void check_render_settings(const RenderSettings& settings);
 // tessellating its meshes, and the BVH), then renders frames of it: the
 // frames of a turntable (CameraSettings::frames), or the same frame again.
 // It keeps a copy of the settings, callbacks included: what they capture by
-// reference must outlive it.
+// reference must outlive it. Its calls from several threads run one at a
+// time (each frame sets the one scene's camera and uses the one backend).
 class SMOOTHRT_API Renderer {
  public:
   explicit Renderer(const Scene& scene, const RenderSettings& settings = {});

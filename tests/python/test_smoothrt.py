@@ -134,6 +134,56 @@ def test_errors_carry_the_cli_messages(tmp_path):
         smoothrt.render((V, F), backend="gpu")
 
 
+def test_face_indices_are_whole_numbers_in_range_or_refused_as_written():
+    """A cast would truncate 1.7 to 1 and wrap -1 to 4294967295; whole floats
+    (numpy's dtype for a list with 1.0 in it) are indices like any other."""
+    assert np.array_equal(smoothrt.smooth(V, F.astype(float)).triangles,
+                          smoothrt.smooth(V, F).triangles)
+    for faces, message in [
+        (F.astype(float) + 0.5, r"^mesh: face 0: vertex index 0.5 is not a whole number$"),
+        ([[0, 1.7, 2]], r"^mesh: face 0: vertex index 1.7 is not a whole number$"),
+        (F - 1, r"^mesh: face 0 uses vertex -1 of 8$"),
+        ([[0, 1, 2], [0, 2, -3]], r"^mesh: face 1 uses vertex -3 of 8$"),
+        (F + 2**40, r"^mesh: face 0 uses vertex 1099511627776 of 8$"),
+        (F.astype(np.uint64) + np.uint64(2**63), r"^mesh: face 0 uses vertex 9223372036854775808 of 8$"),
+        (np.where(F == 0, np.nan, F), r"^mesh: face 0 uses vertex nan of 8$"),
+        (F.astype(bool), "must be integers, got an array of dtype bool"),
+        ([[0, None, 2]], "must be integers, got an array of dtype object"),
+    ]:
+        with pytest.raises(smoothrt.InputError, match=message):
+            smoothrt.smooth(V, faces)
+
+
+def test_a_path_object_is_a_path():
+    import pathlib
+    mesh = os.path.join(MESHES, "catmark_cube.obj")
+    kw = dict(backend="cpu", width=16, height=12, level=2)
+    assert np.array_equal(smoothrt.render(pathlib.Path(mesh), **kw)[0], smoothrt.render(mesh, **kw)[0])
+
+
+@pytest.mark.parametrize("backend", ["cpu", "vulkan"])
+def test_threads_sharing_a_renderer_take_turns(backend):
+    """Each frame sets the one scene's camera on the one backend: threads
+    rendering one Renderer at once got other frames' pixels on the CPU and
+    crashed the interpreter on Vulkan."""
+    r = smoothrt.Renderer((V, F), backend=backend, width=32, height=24, level=2, frames=6)
+    alone = [r.render(k)[0] for k in range(6)]
+    wrong = []
+
+    def work(i):
+        for k in range(6):
+            frame = (k + i) % 6
+            if not np.array_equal(r.render(frame)[0], alone[frame]):
+                wrong.append((i, frame))
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert wrong == []
+
+
 def test_the_gil_is_released_while_rendering():
     """A Python thread keeps running while another renders: the longest gap
     between its ticks stays far below the render's time."""
