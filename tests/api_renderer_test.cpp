@@ -147,6 +147,31 @@ TEST(ApiRenderer, ImagePathsAreCheckedBeforeTheWork) {
   EXPECT_EQ(error_of([] { check_image_path("x.exr", "all"); }), "no error");
 }
 
+// A 0x0 IHDR is a file no PNG reader opens: refused, nothing written.
+TEST(ApiRenderer, SavePngRefusesAnImageWithoutPixels) {
+  const test::TempDir dir("api_png");
+  const std::string path = dir.file("z.png");
+  EXPECT_EQ(error_of([&] { save_png(0, 0, {}, path); }),
+            path + ": a PNG needs at least one pixel, not 0x0");
+  EXPECT_EQ(error_of([&] { save_png(0, 5, {}, path); }),
+            path + ": a PNG needs at least one pixel, not 0x5");
+  EXPECT_TRUE(dir.empty());
+  const std::vector<std::uint8_t> one_pixel{255, 0, 0};
+  EXPECT_EQ(error_of([&] { save_png(1, 1, one_pixel, path); }), "no error");
+}
+
+// A .gltf's external buffer is a file the render reads too.
+TEST(ApiRenderer, SceneFilesIncludeAGltfsExternalBuffers) {
+  const test::TempDir dir("api_gltf_files");
+  const std::string gltf = dir.write(
+      "m.gltf", R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 4, "uri": "m%20data.bin"},)"
+                R"( {"byteLength": 4, "uri": "data:application/octet-stream;base64,AAAAAA=="}]})");
+  const std::vector<Scene::File> gltf_files = Scene::load(gltf).files();
+  ASSERT_EQ(gltf_files.size(), 2u);
+  EXPECT_EQ(gltf_files[1].role, "the glTF buffer of " + gltf);
+  EXPECT_EQ(gltf_files[1].path, dir.file("m data.bin"));
+}
+
 TEST(ApiRenderer, SceneFilesNameTheInputAndItsMeshes) {
   const test::TempDir dir("api_files");
   const std::string scene_path = dir.write(

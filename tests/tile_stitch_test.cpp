@@ -3,6 +3,8 @@
 // every kind of part stitch must refuse.
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <nlohmann/json.hpp>
 
 #include "image/part_record.h"
@@ -90,6 +92,19 @@ TEST(PartRecord, RoundTripsAndRefusesWhatIsNotOne) {
   j["rows"] = {8, 12};
   j["tile"] = {2, 4000000000u};  // more bands than rows
   EXPECT_NE(message(j.dump()).find("out of range"), std::string::npos);
+  // nlohmann's get<uint32_t> took 2.5 for 2 and -20 for 4294967276.
+  j["tile"] = {2, 2.5};
+  EXPECT_NE(message(j.dump()).find("p.json: broken placement record: \"tile\" must be a whole number"),
+            std::string::npos)
+      << message(j.dump());
+  j["tile"] = {2, 3};
+  j["width"] = -20;
+  EXPECT_NE(message(j.dump()).find("\"width\" must be a whole number from 0 to 4294967295, got -20"),
+            std::string::npos)
+      << message(j.dump());
+  j["width"] = 40;
+  j["rows"] = {8};
+  EXPECT_NE(message(j.dump()).find("\"rows\" must be two whole numbers"), std::string::npos);
 }
 
 // Byte identity for several N, N > height/2 and N = height included; the
@@ -274,6 +289,30 @@ TEST_F(StitchRefuses, AnImageThatIsNotTheBandItsRecordNames) {
   std::filesystem::copy_file(parts_[1] + ".json", other.file("t.png.json"));
   expect_refused({parts_[0], other.file("t.png"), parts_[2], parts_[3]},
                  other.file("t.png") + ": not a readable PNG");
+}
+
+// The record's AOV is what the joined image is called; its bands must
+// hold that AOV's channels (a depth PFM relabelled "normal" was stitched and
+// announced as a normal image).
+TEST(StitchRefusesAnAov, ThatItsImagesDoNotHold) {
+  test::TempDir dir("stitch_aov");
+  for (const auto& [format, aov, other] :
+       {std::tuple{"pfm", "depth", "normal"}, std::tuple{"pfm", "color", "primid"},
+        std::tuple{"exr", "all", "color"}, std::tuple{"exr", "depth", "objid"}}) {
+    const std::vector<std::string> parts =
+        render_tiles(dir, std::string(aov) + "_" + format, format, 2, kTileArgs + " --aov " + aov);
+    for (const std::string& part : parts) {
+      nlohmann::json j = nlohmann::json::parse(test::read_file(part + ".json"));
+      j["aov"] = other;
+      dir.write(std::filesystem::path(part).filename().string() + ".json", j.dump());
+    }
+    const std::string out = dir.file(std::string("out_") + aov + "." + format);
+    const test::CommandResult r = stitch(parts, out);
+    EXPECT_EQ(r.exit_code, 2) << aov << " as " << other << ": " << r.output;
+    EXPECT_NE(r.output.find(parts[0] + ": holds "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(std::string("of the AOV '") + other + "'"), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
 }
 
 TEST_F(StitchRefuses, AnotherBinary) {

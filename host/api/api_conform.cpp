@@ -108,6 +108,11 @@ std::uint64_t Conformance::validation_messages() {
 
 void save_png(std::uint32_t width, std::uint32_t height, std::span<const std::uint8_t> rgb,
               const std::string& path) {
+  // PNG has no empty image: a 0-pixel IHDR is a file no reader opens.
+  if (width == 0 || height == 0)
+    throw InputError(path, 0,
+                     "a PNG needs at least one pixel, not " + std::to_string(width) + "x" +
+                         std::to_string(height));
   if (rgb.size() != std::size_t(width) * height * 3)
     throw InputError(path, 0, "the image holds " + std::to_string(rgb.size()) + " bytes, not " +
                                   std::to_string(std::size_t(width) * height * 3) +

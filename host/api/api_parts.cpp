@@ -110,10 +110,13 @@ void check_engines(const std::vector<Part>& parts) {
   }
 }
 
-std::string join(ImageFormat format, std::uint32_t width, const std::vector<const Part*>& bands) {
+std::string join(ImageFormat format, Aov aov, std::uint32_t width,
+                 const std::vector<const Part*>& bands) {
   std::vector<ImageBand> images;
   for (const Part* p : bands)
     images.push_back({p->path, read_input_file(p->path), p->record.rows.rows()});
+  // The first band as its record says; the join holds every other to it.
+  check_image_holds_aov(images.front().bytes, format, aov, images.front().name);
   switch (format) {
     case ImageFormat::Png: return join_png_bands(width, images);
     case ImageFormat::Pfm: return join_pfm_bands(width, images);
@@ -181,7 +184,7 @@ StitchedImage stitch(const std::vector<std::string>& parts_given, const std::str
     throw InputError(output, 0,
                      std::string("the parts are ") + r.format + " images; name the output ." +
                          r.format + " (stitch joins bands, it does not convert)");
-  write_file_atomically(output, join(format, r.width, bands));
+  write_file_atomically(output, join(format, *aov, r.width, bands));
   return {r.width, r.height, std::uint32_t(bands.size()), r.aov, r.format};
 }
 

@@ -1,5 +1,8 @@
 #include "image/part_record.h"
 
+#include <array>
+#include <cstdint>
+
 #include <nlohmann/json.hpp>
 
 #include "util/errors.h"
@@ -12,6 +15,26 @@ namespace {
 // by name rather than misread.
 constexpr const char* kKind = "smoothrt partial image";
 constexpr int kLayout = 1;
+
+// A count or index: a whole number from 0 to 2^32 - 1 (get<uint32_t>
+// would truncate 2.5 and wrap -20).
+std::uint32_t whole(const nlohmann::json& value, const std::string& key, const std::string& name) {
+  if (!value.is_number_unsigned() || value.get<std::uint64_t>() > UINT32_MAX)
+    throw InputError(name, 0,
+                     "broken placement record: \"" + key +
+                         "\" must be a whole number from 0 to 4294967295, got " + value.dump());
+  return value.get<std::uint32_t>();
+}
+
+std::array<std::uint32_t, 2> whole_pair(const nlohmann::json& j, const std::string& key,
+                                        const std::string& name) {
+  const nlohmann::json& value = j.at(key);
+  if (!value.is_array() || value.size() != 2)
+    throw InputError(name, 0,
+                     "broken placement record: \"" + key + "\" must be two whole numbers, got " +
+                         value.dump());
+  return {whole(value[0], key, name), whole(value[1], key, name)};
+}
 
 }  // namespace
 
@@ -51,13 +74,13 @@ PartRecord decode_part_record(const std::string& text, const std::string& name) 
     r.version = j.at("version").get<std::string>();
     r.binary = j.at("binary").get<std::string>();
     r.render_hash = j.at("render_hash").get<std::string>();
-    const auto tile = j.at("tile").get<std::array<std::uint32_t, 2>>();
+    const auto tile = whole_pair(j, "tile", name);
     r.tile = {tile[0], tile[1]};
-    const auto rows = j.at("rows").get<std::array<std::uint32_t, 2>>();
+    const auto rows = whole_pair(j, "rows", name);
     r.rows = {rows[0], rows[1]};
-    r.width = j.at("width").get<std::uint32_t>();
-    r.height = j.at("height").get<std::uint32_t>();
-    if (!j.at("frame").is_null()) r.frame = j.at("frame").get<std::uint32_t>();
+    r.width = whole(j.at("width"), "width", name);
+    r.height = whole(j.at("height"), "height", name);
+    if (!j.at("frame").is_null()) r.frame = whole(j.at("frame"), "frame", name);
     r.aov = j.at("aov").get<std::string>();
     r.format = j.at("format").get<std::string>();
     r.backend = j.at("backend").get<std::string>();

@@ -77,6 +77,14 @@ bool primary_rays_only(Aov aov) { return aov != Aov::Color && aov != Aov::All; }
 
 int aov_channel_count(Aov aov) { return int(entry(aov).exr_channels.size()); }
 
+std::vector<std::string> aov_exr_channels(Aov aov) {
+  std::vector<std::string> names;
+  for (const AovName& a : kAovNames)
+    if (a.aov != Aov::All && (aov == Aov::All || aov == a.aov))
+      names.insert(names.end(), a.exr_channels.begin(), a.exr_channels.end());
+  return names;
+}
+
 std::vector<glm::vec3> color_buffer(const TraceResult& result) {
   std::vector<glm::vec3> rgb(result.pixels.size());
   for (std::size_t i = 0; i < rgb.size(); ++i) rgb[i] = result.pixels[i].color;

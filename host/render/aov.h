@@ -38,6 +38,10 @@ int aov_channel_count(Aov aov);
 // channel. Throws InputError when the extension cannot hold `aov`.
 std::string encode_aov(const TraceResult& result, Aov aov, const std::string& path);
 
+// The EXR channels encode_aov writes for `aov` (`all`: every AOV's), in
+// the order it writes them; a PFM of a single AOV has as many.
+std::vector<std::string> aov_exr_channels(Aov aov);
+
 // The linear colour of every pixel.
 std::vector<glm::vec3> color_buffer(const TraceResult& result);
 

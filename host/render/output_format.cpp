@@ -4,7 +4,10 @@
 #include <cctype>
 #include <filesystem>
 #include <optional>
+#include <vector>
 
+#include "image/exr_io.h"
+#include "image/image_io.h"
 #include "util/errors.h"
 #include "util/output_target.h"
 
@@ -82,6 +85,38 @@ const char* to_string(ImageFormat format) {
   for (const FormatRow& r : kFormats)
     if (r.format == format) return r.extension + 1;
   return "";
+}
+
+void check_image_holds_aov(const std::string& bytes, ImageFormat format, Aov aov,
+                           const std::string& name) {
+  std::vector<std::string> want = aov_exr_channels(aov), have;
+  auto refuse = [&](const std::string& holds) {
+    throw InputError(name, 0,
+                     "holds " + holds + ", not what a render of the AOV '" + to_string(aov) +
+                         "' its placement record names writes");
+  };
+  switch (format) {
+    case ImageFormat::Png: return;  // colour only, which output_format has checked
+    case ImageFormat::Pfm: {
+      int channels = 0;
+      try {
+        channels = decode_pfm(bytes).channels;
+      } catch (const InputError& e) {
+        throw InputError(name, 0, e.what());
+      }
+      if (channels != int(want.size())) refuse(std::to_string(channels) + " channel(s)");
+      return;
+    }
+    case ImageFormat::Exr: {
+      for (const ExrChannel& c : decode_exr(bytes, name).channels) have.push_back(c.name);
+      std::sort(want.begin(), want.end());
+      std::sort(have.begin(), have.end());
+      if (want == have) return;
+      std::string list;
+      for (const std::string& n : have) list += (list.empty() ? "" : " ") + n;
+      refuse("the channels " + list);
+    }
+  }
 }
 
 }  // namespace smoothrt

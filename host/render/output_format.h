@@ -22,4 +22,10 @@ ImageFormat output_format(const std::string& path, Aov aov);
 // "png", "pfm" or "exr".
 const char* to_string(ImageFormat format);
 
+// Throws InputError naming `name` unless `bytes`, an image file in
+// `format`, holds the channels a render of `aov` writes there (stitch: a
+// part whose record names another AOV than its image holds).
+void check_image_holds_aov(const std::string& bytes, ImageFormat format, Aov aov,
+                           const std::string& name);
+
 }  // namespace smoothrt
