@@ -4,6 +4,8 @@
 
 #include <unistd.h>
 
+#include <filesystem>
+
 #include "tessellate/surface_pipeline.h"
 #include "test_support.h"
 
@@ -55,6 +57,29 @@ TEST(MemoryMessage, AMeshInASceneKeepsTheSceneAndItsPointer) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("s.json:1: /objects/0/mesh: "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("MiB allowed"), std::string::npos) << r.output;
+}
+
+// Objects that each fit but not together: refused before any is smoothed
+// (the check summed what was tessellated so far, so 16 copies of a mesh ran
+// for 19 s and 7 GB before the refusal), pointing at the scene's objects.
+TEST(MemoryMessage, ObjectsThatFitAloneButNotTogetherAreRefusedBeforeAnyWork) {
+  test::TempDir dir("memory_message_together");
+  const std::uint64_t memory =
+      std::uint64_t(::sysconf(_SC_PHYS_PAGES)) * std::uint64_t(::sysconf(_SC_PAGE_SIZE));
+  // Each object 0.6 of the limit: the level-256 quads of a strip of n quads
+  // are 2 * 65536 * n triangles of kBytesPerTriangleEstimate bytes each.
+  const std::uint64_t limit_triangles = memory / 4 * 3 / kBytesPerTriangleEstimate;
+  const int quads = int(0.6 * double(limit_triangles) / (2.0 * 65536.0)) + 1;
+  dir.write("strip.obj", quad_strip_obj(quads));
+  const std::string scene = dir.write(
+      "s.json", "{\"objects\": [\n  {\"mesh\": \"strip.obj\", \"level\": 256},\n"
+                "  {\"mesh\": \"strip.obj\", \"level\": 256}]}");
+  auto r = test::run_smoothrt("render " + scene + " -o " + dir.file("o.png") + " --backend cpu");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("s.json:1: /objects: its 2 objects together: would produce"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("o.png")));
 }
 
 }  // namespace

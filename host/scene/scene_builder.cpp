@@ -270,6 +270,43 @@ void pack_geometry(PackedScene& scene, std::vector<gpu::TriGeom> geom,
   scene.frame.tri_count = static_cast<std::uint32_t>(scene.tri_geom.size());
 }
 
+// What smoothing and tessellating `object` takes: its own settings, with the
+// command line's overrides for every object.
+SurfaceOptions surface_options(const ObjectDesc& object, const SceneOverrides& overrides) {
+  SurfaceOptions options;
+  options.level = overrides.level.value_or(object.level.value_or(kDefaultLevel));
+  options.smooth.mode =
+      overrides.smoothing.value_or(object.smoothing.value_or(SmoothingMode::Auto));
+  options.smooth.weighting = overrides.weighting;
+  options.weld = object.weld && !overrides.no_weld;
+  options.keep_duplicates = object.keep_duplicates || overrides.keep_duplicates;
+  options.smooth.sharp.crease_angle_degrees =
+      overrides.crease_angle ? overrides.crease_angle : object.crease_angle;
+  options.smooth.sharp.smoothing_groups =
+      object.smoothing_groups && !overrides.no_smoothing_groups;
+  options.normals =
+      overrides.normals.value_or(object.normals.value_or(NormalsMode::Interpolated));
+  options.keep_surface = overrides.overlay != OverlayKind::None;
+  options.geometry =
+      overrides.geometry.value_or(object.geometry.value_or(GeometryKind::Triangles));
+  options.stage = overrides.stage;
+  return options;
+}
+
+// Runs `work` on object i's mesh, its InputError prefixed with the scene's
+// line and pointer of the mesh. A bare mesh has no scene file to point into
+// (a scene naming itself as its mesh does, and is told where).
+template <typename Work>
+void in_object_mesh(const SceneDesc& desc, std::size_t i, Work&& work) {
+  try {
+    work();
+  } catch (const InputError& e) {
+    if (!desc.source_text) throw;
+    const std::string pointer = "/objects/" + std::to_string(i) + "/mesh";
+    throw InputError(desc.source, scene_line(desc, pointer), pointer + ": " + e.what());
+  }
+}
+
 PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
                         SceneStats& stats) {
   PackedScene scene;
@@ -284,51 +321,51 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
   frame.background = desc.background;
   frame.ambient = desc.ambient;
 
-  // Tessellate every object; a mesh's own errors name its file, prefixed
+  // Every object's mesh read and counted first, so that meshes which cannot
+  // fit together are refused before any is smoothed; then each is smoothed
+  // and tessellated in turn. A mesh's own errors name its file, prefixed
   // with where the scene asked for it.
-  WorldTriangles world;
-  std::uint64_t predicted = 0;
+  std::vector<SurfaceOptions> object_options;
+  std::vector<SurfaceInput> inputs;
+  std::uint64_t predicted = desc.floor ? 2 : 0;
   for (std::size_t i = 0; i < desc.objects.size(); ++i) {
     const ObjectDesc& object = desc.objects[i];
-    SurfaceOptions options;
-    options.level = overrides.level.value_or(object.level.value_or(kDefaultLevel));
-    options.smooth.mode = overrides.smoothing.value_or(object.smoothing.value_or(SmoothingMode::Auto));
-    options.smooth.weighting = overrides.weighting;
-    options.weld = object.weld && !overrides.no_weld;
-    options.keep_duplicates = object.keep_duplicates || overrides.keep_duplicates;
-    options.smooth.sharp.crease_angle_degrees =
-        overrides.crease_angle ? overrides.crease_angle : object.crease_angle;
-    options.smooth.sharp.smoothing_groups =
-        object.smoothing_groups && !overrides.no_smoothing_groups;
-    options.normals = overrides.normals.value_or(object.normals.value_or(NormalsMode::Interpolated));
-    options.keep_surface = overrides.overlay != OverlayKind::None;
-    options.geometry =
-        overrides.geometry.value_or(object.geometry.value_or(GeometryKind::Triangles));
-    options.stage = overrides.stage;
-    if (overrides.check_size)
-      options.before_tessellating = [&](std::uint64_t triangles) {
-        SceneCounts counts;
-        counts.triangles = predicted + triangles + (desc.floor ? 2 : 0);
-        counts.materials = std::max<std::size_t>(desc.materials.size(), 1);
-        counts.lights = std::max<std::size_t>(desc.lights.size(), 1);
-        counts.samples = frame.spp;
-        counts.bvh_width = overrides.bvh_width;
-        overrides.check_size(counts);
-      };
-    SurfaceResult surface;
+    object_options.push_back(surface_options(object, overrides));
+    in_object_mesh(desc, i, [&] {
+      inputs.push_back(object.mesh_text.empty()
+                           ? read_surface_input(object.mesh_path, object_options.back())
+                           : read_surface_input_text(object.mesh_text, object.mesh_path,
+                                                     object_options.back()));
+    });
+    predicted += inputs.back().predicted_triangles;
+  }
+  if (desc.objects.size() > 1) {
     try {
-      surface = object.mesh_text.empty()
-                    ? build_surface_from_file(object.mesh_path, options)
-                    : build_surface_from_text(object.mesh_text, object.mesh_path, options);
+      check_memory_budget(predicted,
+                          "its " + std::to_string(desc.objects.size()) + " objects together");
     } catch (const InputError& e) {
-      // A bare mesh has no scene file to point into (a scene naming itself
-      // as its mesh does, and is told where).
       if (!desc.source_text) throw;
-      const std::string pointer = "/objects/" + std::to_string(i) + "/mesh";
-      throw InputError(desc.source, scene_line(desc, pointer), pointer + ": " + e.what());
+      throw InputError(desc.source, scene_line(desc, "/objects"), std::string("/objects: ") + e.what());
     }
-    predicted += surface.mesh.triangles.size();
-    check_memory_budget(predicted, desc.source);
+  }
+  if (overrides.check_size) {
+    SceneCounts counts;
+    counts.triangles = predicted;
+    counts.materials = std::max<std::size_t>(desc.materials.size(), 1);
+    counts.lights = std::max<std::size_t>(desc.lights.size(), 1);
+    counts.samples = frame.spp;
+    counts.bvh_width = overrides.bvh_width;
+    overrides.check_size(counts);
+  }
+
+  WorldTriangles world;
+  for (std::size_t i = 0; i < desc.objects.size(); ++i) {
+    const ObjectDesc& object = desc.objects[i];
+    const SurfaceOptions& options = object_options[i];
+    SurfaceResult surface;
+    in_object_mesh(desc, i, [&] {
+      surface = build_surface_from_input(std::move(inputs[i]), options);
+    });
     for (const std::string& w : surface.diagnostics.warnings())
       stats.warnings.push_back(object.mesh_path + ": " + w);
     stats.input_faces += surface.input_faces;

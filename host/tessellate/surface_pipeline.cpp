@@ -94,46 +94,63 @@ ObjLoadOptions load_options(const SurfaceOptions& options) {
 }
 
 template <typename Load>
-SurfaceResult build_surface_with(const std::string& path, const SurfaceOptions& options,
-                                 Load&& load) {
+SurfaceInput read_surface_with(const std::string& path, const SurfaceOptions& options,
+                               Load&& load) {
   check_level(options.level);
+  report_stage(options.stage, path + ": loading");
+  SurfaceInput input;
+  input.name = path;
+  const auto start = Clock::now();
+  input.loaded = load();
+  input.load_ms = ms_since(start);
+  input.predicted_triangles =
+      options.patches()
+          ? 0
+          : predicted_triangle_count(input.loaded.mesh, options.smooth.mode, options.level);
+  check_memory_budget(input.predicted_triangles, path);
+  return input;
+}
+
+}  // namespace
+
+SurfaceInput read_surface_input(const std::string& path, const SurfaceOptions& options) {
+  return read_surface_with(path, options, [&] { return load_mesh(path, load_options(options)); });
+}
+
+SurfaceInput read_surface_input_text(const std::string& text, const std::string& name,
+                                     const SurfaceOptions& options) {
+  return read_surface_with(name, options,
+                           [&] { return parse_obj(text, name, load_options(options)); });
+}
+
+SurfaceResult build_surface_from_input(SurfaceInput input, const SurfaceOptions& options) {
+  const std::string& path = input.name;
   // The stages of this mesh, named by its file.
   SurfaceOptions named = options;
   if (options.stage)
     named.stage = [&](const std::string& label) { options.stage(path + ": " + label); };
   SurfaceResult result;
-  auto start = Clock::now();
-  report_stage(named.stage, "loading");
-  LoadedMesh loaded = load();
-  result.timings.load_ms = ms_since(start);
-  result.diagnostics = loaded.diagnostics;
-  result.input_faces = loaded.mesh.face_count();
-  const std::uint64_t predicted =
-      options.patches() ? 0
-                        : predicted_triangle_count(loaded.mesh, options.smooth.mode, options.level);
-  check_memory_budget(predicted, path);
-  if (options.before_tessellating) options.before_tessellating(predicted);
+  result.timings.load_ms = input.load_ms;
+  result.diagnostics = input.loaded.diagnostics;
+  result.input_faces = input.loaded.mesh.face_count();
   try {
-    result.mesh = build_surface(loaded.mesh, named, result.diagnostics, &result.timings,
+    result.mesh = build_surface(input.loaded.mesh, named, result.diagnostics, &result.timings,
                                 options.keep_surface || options.patches() ? &result.surface
                                                                           : nullptr);
   } catch (const InputError& e) {
     throw InputError(path, 0, e.what());  // name the file
   }
-  if (options.keep_surface) result.input = std::move(loaded.mesh);
+  if (options.keep_surface) result.input = std::move(input.loaded.mesh);
   return result;
 }
 
-}  // namespace
-
 SurfaceResult build_surface_from_file(const std::string& path, const SurfaceOptions& options) {
-  return build_surface_with(path, options, [&] { return load_mesh(path, load_options(options)); });
+  return build_surface_from_input(read_surface_input(path, options), options);
 }
 
 SurfaceResult build_surface_from_text(const std::string& text, const std::string& name,
                                       const SurfaceOptions& options) {
-  return build_surface_with(name, options,
-                            [&] { return parse_obj(text, name, load_options(options)); });
+  return build_surface_from_input(read_surface_input_text(text, name, options), options);
 }
 
 }  // namespace smoothrt

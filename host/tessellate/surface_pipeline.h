@@ -30,9 +30,6 @@ struct SurfaceOptions {
     return geometry == GeometryKind::Patches && smooth.mode != SmoothingMode::Flat;
   }
   StageCallback stage;        // told as loading, smoothing and tessellating begin
-  // Called with the predicted output triangles once the mesh is loaded and
-  // before it is smoothed and tessellated; may throw to stop there.
-  std::function<void(std::uint64_t triangles)> before_tessellating;
 };
 
 struct SurfaceTimings {
@@ -67,6 +64,22 @@ SurfaceResult build_surface_from_file(const std::string& path, const SurfaceOpti
 // The same from OBJ text in memory; `name` stands for the file in messages.
 SurfaceResult build_surface_from_text(const std::string& text, const std::string& name,
                                       const SurfaceOptions& options);
+
+// The same in two steps, for a scene: every object's mesh read and its
+// output counted first, so that work the scene's meshes cannot fit together
+// is refused before any of it is smoothed.
+struct SurfaceInput {
+  std::string name;  // the file, or what a text stands for, in messages
+  LoadedMesh loaded;
+  double load_ms = 0.0;
+  std::uint64_t predicted_triangles = 0;  // what tessellation will make (0: patches)
+};
+// Each throws InputError as build_surface_from_* does for the mesh alone
+// (its file's errors, more than the memory limit by itself).
+SurfaceInput read_surface_input(const std::string& path, const SurfaceOptions& options);
+SurfaceInput read_surface_input_text(const std::string& text, const std::string& name,
+                                     const SurfaceOptions& options);
+SurfaceResult build_surface_from_input(SurfaceInput input, const SurfaceOptions& options);
 
 // Throws InputError unless 1 <= level <= kMaxLevel.
 void check_level(std::uint32_t level);
