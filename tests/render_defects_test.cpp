@@ -198,6 +198,35 @@ TEST(RenderDefects, PointLightFallsOffFromTheHitPoint) {
   }
 }
 
+// A point light exactly on the point a ray hits has no direction from it
+// (0 / 0): the shadow ray's NaN direction walked for ever on both backends.
+// It now lights nothing there, and a light so near that 1 / d^2 overflows
+// gives the brightest finite radiance: every pixel finite.
+TEST(RenderDefects, APointLightOnTheHitPointLightsNothingThere) {
+  SceneDesc desc;
+  desc.source = "light_on_surface";
+  desc.image = {3, 3, 1};
+  // The centre ray meets the flat cube's front face (z = 1, a diamond)
+  // exactly at its centre, where the light is.
+  ObjectDesc cube;
+  cube.mesh_path = test::mesh_path("catmark_cube.obj");
+  desc.objects.push_back(cube);
+  desc.camera = look_at({0.0f, 0.0f, 5.0f}, {0.0f, 0.0f, 1.0f});
+  for (const glm::vec3& at : {glm::vec3(0.0f, 0.0f, 1.0f), glm::vec3(0.0f, 0.0f, 1.0000001f)}) {
+    LightDesc light;
+    light.type = LightDesc::Type::Point;
+    light.position = at;
+    light.intensity = 1e30f;  // 1 / d^2 of the second overflows
+    desc.lights = {light};
+    SceneOverrides flat;
+    flat.smoothing = SmoothingMode::Flat;
+    const TraceResult r = trace_on_cpu(desc, flat);
+    for (const gpu::PixelOut& p : r.pixels)
+      for (int c = 0; c < 3; ++c) EXPECT_TRUE(std::isfinite(p.color[c])) << at.z;
+    ASSERT_NE(r.pixels[4].primid, gpu::kNoPrim);
+  }
+}
+
 // Reflectance m blends: (1 - m) x the surface's own shading + m x the
 // reflection, so a perfect mirror facing the sky shows exactly the sky.
 TEST(RenderDefects, APerfectMirrorShowsExactlyWhatItReflects) {

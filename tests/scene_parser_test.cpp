@@ -383,6 +383,11 @@ TEST(SceneParserErrors, EachProblemNamesTheFileThePointerAndTheFault) {
        R"({"lights": [{"type": "point", "position": [0, 1, 0], "intensity": -1}],
          "objects": []})",
        "/lights/0/intensity", "must not be negative"},
+      // color * intensity is what the kernel gets; inf there made inf * 0 = NaN pixels.
+      {"radiance past float",
+       R"({"lights": [{"type": "directional", "direction": [0, 0, -1], "color": [1e30, 1, 1],
+         "intensity": 1e30}], "objects": []})",
+       "/lights/0/intensity", "times intensity 1e+30 is past single precision"},
       {"floor size 0", R"({"floor": {"size": 0}, "objects": []})", "/floor/size", "greater than 0"},
       {"floor of unknown material", R"({"floor": {"material": "marble"}, "objects": []})",
        "/floor/material", "unknown material 'marble'"},

@@ -437,6 +437,15 @@ class SceneReader {
       light.intensity = real(*v, p / "intensity");
       if (light.intensity < 0.0f) fail(p / "intensity", "must not be negative, got " + v->dump());
     }
+    // The radiance the kernel is given, color * intensity, must be a float.
+    const glm::vec3 radiance = light.color * light.intensity;
+    if (!std::isfinite(radiance.x) || !std::isfinite(radiance.y) || !std::isfinite(radiance.z)) {
+      const Json* intensity = find(value, "intensity");
+      fail(intensity ? p / "intensity" : p / "color",
+           "color " + format(light.color) + " times intensity " +
+               (intensity ? intensity->dump() : std::string("1")) +
+               " is past single precision (3.4e38)");
+    }
     return light;
   }
 

@@ -195,7 +195,7 @@ void next_light(KCTX_DECL INOUT(PixelState) st) {
     return;
   }
   LightSample ls = sample_light(LIGHT(st.light), st.surface);
-  if (ls.n_dot_l <= 0.0f) {
+  if (!(ls.n_dot_l > 0.0f)) {  // behind the surface, on it, or NaN: no shadow ray
     st.light = st.light + 1u;
     return;
   }

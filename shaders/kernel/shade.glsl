@@ -23,7 +23,7 @@ struct LightSample {
   vec3 to_light;   // unit, from the hit point
   float distance;  // to the light from the hit point; kFar for a directional light
   vec3 radiance;   // arriving at the hit point
-  float n_dot_l;   // with the shading normal; <= 0: the light is behind
+  float n_dot_l;   // with the shading normal; <= 0: the light is behind (or on the point)
 };
 
 // Direction, distance and falloff are measured from the hit point itself;
@@ -39,10 +39,23 @@ LightSample sample_light(IN(Light) light, IN(SurfacePoint) sp) {
   } else {
     precise vec3 d = light.position - sp.position;
     float d2 = k_dot(d, d);
+    if (!(d2 > 0.0f)) {
+      // The light on the point itself (or nearer than float's squares
+      // reach): no direction to it. It lights nothing here; the NaN
+      // direction of 0 / 0 made a shadow ray the device walked for ever.
+      ls.to_light = sp.shading_normal;
+      ls.distance = 0.0f;
+      ls.radiance = vec3(0.0f);
+      ls.n_dot_l = 0.0f;
+      return ls;
+    }
     float dist = k_sqrt(d2);
     ls.distance = dist;
     ls.to_light = k_div3(d, dist);
-    ls.radiance = k_div3(light.radiance, d2);
+    // Near enough, 1 / d2 overflows: the brightest finite radiance instead
+    // of infinity, which a zero channel of the BRDF would turn into NaN.
+    vec3 r = k_div3(light.radiance, d2);
+    ls.radiance = vec3(k_min(r.x, kFar), k_min(r.y, kFar), k_min(r.z, kFar));
   }
   ls.n_dot_l = k_dot(sp.shading_normal, ls.to_light);
   return ls;
@@ -56,7 +69,9 @@ vec3 light_contribution(IN(LightSample) ls, IN(SurfacePoint) sp, IN(vec3) view_d
   float spec = k_pow_int(n_dot_h, m.specular_exponent);
   precise vec3 brdf = albedo * ls.n_dot_l + m.specular * spec;
   precise vec3 contribution = ls.radiance * brdf;
-  return contribution;
+  // Finite, so that a path's zero throughput cannot make inf * 0 = NaN of it.
+  return vec3(k_min(contribution.x, kFar), k_min(contribution.y, kFar),
+              k_min(contribution.z, kFar));
 }
 
 // The mirror direction of `dir` about the shading normal.
