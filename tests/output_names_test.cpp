@@ -47,5 +47,29 @@ TEST(OutputNames, ConformKeepsOneImageSetPerInputWhenFileNamesCollide) {
           << name << kind << "\n" << r.output;
 }
 
+// A bad input after a good one: exit 2 and no output at all, the folder
+// included (the good input's three images had been written already).
+TEST(OutputNames, ConformWritesNothingWhenALaterInputIsBad) {
+  if (test::run_smoothrt("devices").output.find("auto picks:") == std::string::npos)
+    GTEST_SKIP() << "no Vulkan device";
+  test::TempDir dir("conform_bad_later");
+  const std::string bad = dir.write("bad.obj", "v 0 0 0\nf 1 2 3\n");
+  for (const std::string& second : {bad, dir.file("missing.obj")}) {
+    auto r = test::run_smoothrt("conform " + test::mesh_path("catmark_cube.obj") + " " + second +
+                                " --width 8 --height 8 --level 1 --quiet --out-dir " +
+                                dir.file("out/sub"));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(second), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("out"))) << second;
+  }
+  // A folder that cannot be made is refused before any work.
+  const std::string file = dir.write("a_file", "");
+  auto r = test::run_smoothrt("conform " + test::mesh_path("catmark_cube.obj") + " --quiet --out-dir " +
+                              file + "/sub");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("cannot create the output folder"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("catmark_cube "), std::string::npos) << r.output;  // no table row
+}
+
 }  // namespace
 }  // namespace smoothrt

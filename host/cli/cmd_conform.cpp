@@ -2,6 +2,8 @@
 // through the public API (smoothrt::Conformance).
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <memory>
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
@@ -53,9 +55,13 @@ void add_conform_command(CLI::App& app) {
                 "pass only scenes whose every pixel (colour, AOVs, ray count) has the same bits");
   cmd->add_flag("--quiet", args->quiet, "print only the table");
   cmd->callback([args] {
-    std::error_code ec;
-    std::filesystem::create_directories(args->out_dir, ec);
-    if (!std::filesystem::is_directory(args->out_dir))
+    // The folder is made, and the images written, only once every input has
+    // been compared: a bad input later on the line leaves nothing behind.
+    // Whether it can be made is known now, before any work.
+    std::filesystem::path existing = std::filesystem::absolute(args->out_dir);
+    while (!std::filesystem::exists(existing) && existing != existing.parent_path())
+      existing = existing.parent_path();
+    if (!std::filesystem::is_directory(existing))
       throw InputError(args->out_dir, 0, "cannot create the output folder");
     auto wants = [&](const char* aov) {
       if (args->aovs.empty()) return true;
@@ -77,23 +83,31 @@ void add_conform_command(CLI::App& app) {
     bool all_passed = true;
     // Inputs sharing a file name (ca/x.json, cb/x.json) get distinct outputs.
     const std::vector<std::string> names = distinct_output_names(args->inputs);
+    std::vector<std::function<void()>> writes;
     for (std::size_t k = 0; k < args->inputs.size(); ++k) {
-      const ConformanceResult r =
-          conformance.compare(load_scene(args->inputs[k], args->quiet), aovs, args->bit_identical);
-      all_passed = all_passed && r.passed;
+      auto r = std::make_shared<const ConformanceResult>(
+          conformance.compare(load_scene(args->inputs[k], args->quiet), aovs, args->bit_identical));
+      all_passed = all_passed && r->passed;
       const std::string& name = names[k];
       const std::string base = (std::filesystem::path(args->out_dir) / name).string();
-      save_image(r.vulkan, base + ".gpu.png");
-      save_image(r.cpu, base + ".cpu.png");
-      save_png(r.vulkan.width, r.vulkan.height, r.diff_rgb8, base + ".diff.png");
+      writes.push_back([r, base] {
+        save_image(r->vulkan, base + ".gpu.png");
+        save_image(r->cpu, base + ".cpu.png");
+        save_png(r->vulkan.width, r->vulkan.height, r->diff_rgb8, base + ".diff.png");
+      });
       std::printf("%-28s %9llu %8llu %7llu %6d %7.1f %8llu %11.3g %10.3g %12lld  %s %s\n",
-                  name.c_str(), (unsigned long long)r.pixels,
-                  (unsigned long long)r.primid_mismatches, (unsigned long long)r.objid_mismatches,
-                  r.max_color_diff, r.p999_color_diff, (unsigned long long)r.over_tolerance,
-                  r.max_depth_rel_diff, r.max_normal_diff, (long long)r.ray_count_difference,
-                  r.passed ? "PASS" : "FAIL", r.passed ? "" : (base + ".diff.png").c_str());
+                  name.c_str(), (unsigned long long)r->pixels,
+                  (unsigned long long)r->primid_mismatches, (unsigned long long)r->objid_mismatches,
+                  r->max_color_diff, r->p999_color_diff, (unsigned long long)r->over_tolerance,
+                  r->max_depth_rel_diff, r->max_normal_diff, (long long)r->ray_count_difference,
+                  r->passed ? "PASS" : "FAIL", r->passed ? "" : (base + ".diff.png").c_str());
     }
     std::fflush(stdout);
+    std::error_code ec;
+    std::filesystem::create_directories(args->out_dir, ec);
+    if (!std::filesystem::is_directory(args->out_dir))
+      throw InputError(args->out_dir, 0, "cannot create the output folder");
+    for (const auto& write : writes) write();
     if (const std::uint64_t messages = Conformance::validation_messages())
       throw RuntimeError("the Vulkan validation layer reported " + std::to_string(messages) +
                          " message(s)");
