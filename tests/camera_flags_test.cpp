@@ -294,16 +294,46 @@ TEST(CameraFlags, BadCameraFlagsAreRefusedBeforeAnyWork) {
   }
 }
 
+// The fraction of a primid image's pixels that hit something.
+double hit_fraction(const std::string& pfm) {
+  const PfmImage p = decode_pfm(test::read_file(pfm));
+  std::size_t hits = 0;
+  for (float v : p.values) hits += v >= 0.0f;
+  return double(hits) / double(std::max<std::size_t>(p.values.size(), 1));
+}
+
+// A field of view so narrow that a pixel is a few float steps of the
+// distance: the auto-framed eye went 1e7 units off, the cube broke into
+// blocks at 1e-5 degrees and vanished at 1e-6, all with exit 0.
+TEST(CameraFlags, AFieldOfViewTooNarrowForFloatIsRefusedWithTheLeastThatWorks) {
+  test::TempDir dir("camera_narrow");
+  const std::string mesh = test::mesh_path("catmark_cube.obj");
+  const std::string size = " --backend cpu --quiet --level 1 --width 64 --height 64";
+  for (const char* vfov : {"1e-3", "1e-5", "1e-7"}) {
+    auto r = test::run_smoothrt("render " + mesh + " --vfov " + vfov + " -o " + dir.file("n.png") + size);
+    EXPECT_EQ(r.exit_code, 2) << vfov << ": " << r.output;
+    EXPECT_TRUE(contains(r.output, "at 64 rows")) << r.output;
+    EXPECT_TRUE(contains(r.output, "use a vfov of at least 0.0017 degrees")) << r.output;
+  }
+  const std::string scene = dir.write(
+      "s.json", "{\"camera\": {\"eye\": [0, 0, 1e8], \"target\": [0, 0, 0], \"vfov\": 1e-6},"
+                " \"objects\": [{\"mesh\": \"" + mesh + "\"}]}");
+  EXPECT_EQ(test::run_smoothrt("render " + scene + " -o " + dir.file("s.png") + size).exit_code, 2);
+  EXPECT_TRUE(dir.count() == 1u);  // the scene file only
+  // The least that works is a picture: the cube, as at a usual field of view.
+  auto r = test::run_smoothrt("render " + mesh + " --vfov 2e-3 --aov primid -o " +
+                              dir.file("p.pfm") + size);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_GT(hit_fraction(dir.file("p.pfm")), 0.1);
+}
+
 TEST(CameraFlags, LookingStraightDownIsAPictureNotNaN) {
   test::TempDir dir("camera_pole");
   const std::string mesh = test::mesh_path("catmark_cube.obj");
   auto r = test::run_smoothrt("render " + mesh + " --view 0,90 --aov primid -o " +
                               dir.file("p.pfm") + kSmall);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const PfmImage p = decode_pfm(test::read_file(dir.file("p.pfm")));
-  std::size_t hits = 0;
-  for (float v : p.values) hits += v >= 0.0f;
-  EXPECT_GT(hits, p.values.size() / 10);
+  EXPECT_GT(hit_fraction(dir.file("p.pfm")), 0.1);
 }
 
 }  // namespace
