@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "image/image_io.h"
 #include "scene/floor_placement.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_parser.h"
@@ -133,6 +134,21 @@ TEST(FloorPlacement, WithoutObjectsTheFloorIsTenUnitsAtTheOrigin) {
   EXPECT_EQ(square.center, glm::vec2(0.0f));
   EXPECT_FLOAT_EQ(square.half_size, 5.0f);
   EXPECT_FLOAT_EQ(square.y, 0.0f);
+}
+
+// With nothing but the floor, the auto camera frames the floor: the default
+// camera at (0, 0, 5) looked along the plane y = 0, edge on, and every
+// pixel was background.
+TEST(FloorPlacement, AFloorAloneIsFramedAndSeen) {
+  test::TempDir dir("floor_alone");
+  const std::string scene = dir.write("s.json", R"({"objects": [], "floor": {}})");
+  auto r = test::run_smoothrt("render " + scene + " --backend cpu --quiet --width 64 --height 48 "
+                              "--aov objid -o " + dir.file("o.pfm"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const PfmImage ids = decode_pfm(test::read_file(dir.file("o.pfm")));
+  std::size_t floor = 0;
+  for (float id : ids.values) floor += id == 0.0f;  // the floor's objid: the object count
+  EXPECT_GT(floor, ids.values.size() / 20) << floor << " of " << ids.values.size();  // none before
 }
 
 TEST(FloorPlacement, SceneFileCenterIsTwoNumbers) {

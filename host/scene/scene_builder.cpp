@@ -40,6 +40,7 @@ struct WorldTriangles {
   std::vector<gpu::TriShade> shade;
   PatchPieces pieces;
   Aabb object_bounds;  // of the objects only, not the floor
+  Aabb floor_bounds;   // of the floor alone (empty without one)
 
   // Before adding an object's `more` triangles: a million of them make 96 MB
   // of these two arrays, which vector's growth would copy and fault in 4 KiB
@@ -150,6 +151,7 @@ void add_floor(WorldTriangles& world, const FloorDesc& floor, std::uint32_t obje
   const glm::vec2 lo = square.center - square.half_size, hi = square.center + square.half_size;
   const float y = square.y;
   const glm::vec3 c[4] = {{lo.x, y, lo.y}, {lo.x, y, hi.y}, {hi.x, y, hi.y}, {hi.x, y, lo.y}};
+  for (const glm::vec3& corner : c) world.floor_bounds.grow(corner);
   const glm::vec3 up[3] = {{0, 1, 0}, {0, 1, 0}, {0, 1, 0}};
   const glm::vec3 t0[3] = {c[0], c[1], c[2]}, t1[3] = {c[0], c[2], c[3]};
   world.add(t0, up, 0, floor.material, object);
@@ -414,7 +416,10 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
   }
   frame.light_count = static_cast<std::uint32_t>(scene.lights.size());
   const float aspect = float(frame.width) / float(frame.height);
-  set_camera(frame, desc.camera.value_or(auto_frame_camera(world.object_bounds, aspect)));
+  // Framed on the objects; on the floor where it is all there is (the
+  // default camera looks along it, edge on, and saw none of it).
+  const Aabb& framed = world.object_bounds.empty() ? world.floor_bounds : world.object_bounds;
+  set_camera(frame, desc.camera.value_or(auto_frame_camera(framed, aspect)));
   scene.samples = sample_offsets(frame.spp);
   return scene;
 }
