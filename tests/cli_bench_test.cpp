@@ -49,6 +49,19 @@ TEST(CliBench, SeveralInputsGiveOneRunEachAndTheFirstRunsFiguresAtTheTop) {
   EXPECT_EQ(one["runs"][0]["triangles"], one["triangles"]);
 }
 
+// `backends` names what traced, as each run's `backend` does: auto's pick.
+TEST(CliBench, AutoRecordsTheBackendItPicked) {
+  test::TempDir dir("bench_auto");
+  auto r = test::run_smoothrt("bench " + test::mesh_path("catmark_cube.obj") +
+                              " --backend auto --repeat 1 --width 8 --height 8 --level 1 --json " +
+                              dir.file("b.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(test::read_file(dir.file("b.json")));
+  ASSERT_EQ(j["backends"].size(), 1u);
+  EXPECT_NE(j["backends"][0], "auto");
+  EXPECT_EQ(j["backends"][0], j["runs"][0]["backend"]);
+}
+
 TEST(CliBench, PeakMemoryIsMeasuredPerInputNotCarriedOver) {
   // The bunny at level 16 (513 k triangles, well over 100 MB) first, then
   // the 6-quad cube: the cube's peak must not be the bunny's.

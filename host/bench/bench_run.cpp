@@ -66,6 +66,8 @@ std::string bench(const std::vector<std::string>& inputs, const BenchSettings& s
   std::vector<std::unique_ptr<TraceBackend>> backends;
   for (const std::string& name : names)
     backends.push_back(create_backend(name, r.device, true, exact_math));
+  // What `auto` picked, for the JSON and for the later inputs' fresh backends.
+  for (std::size_t b = 0; b < backends.size(); ++b) names[b] = backends[b]->name();
   // --threads 0 means all cores, as in render; the JSON records the count used.
   const unsigned threads = cpu_threads(r.threads);
   int device_width = 6;
