@@ -4,6 +4,7 @@
 // and smoothrt.Error (a RuntimeError) with the CLI's messages.
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -58,12 +59,12 @@ void append_indices(const py::handle& values, std::size_t vertex_count, std::siz
     const Doubles d = Doubles::ensure(given);
     for (py::ssize_t i = 0; i < d.size(); ++i) {
       const double x = d.data()[i];
-      const std::string written = py::str(py::float_(x)).cast<std::string>();
+      auto written = [x] { return py::str(py::float_(x)).cast<std::string>(); };
       if (std::isfinite(x) && x != std::floor(x))
         throw smoothrt::InputError("mesh: face " +
                                    std::to_string(first_face + std::size_t(i) / corners_per_face) +
-                                   ": vertex index " + written + " is not a whole number");
-      if (!(x >= 0.0 && x < double(vertex_count))) refuse(i, written);
+                                   ": vertex index " + written() + " is not a whole number");
+      if (!(x >= 0.0 && x < double(vertex_count))) refuse(i, written());
       corners.push_back(std::uint32_t(x));
     }
     return;
@@ -72,7 +73,9 @@ void append_indices(const py::handle& values, std::size_t vertex_count, std::siz
   auto take = [&](const auto& n) {
     for (py::ssize_t i = 0; i < n.size(); ++i) {
       const auto v = n.data()[i];
-      if (v < 0 || std::uint64_t(v) >= vertex_count) refuse(i, std::to_string(v));
+      bool negative = false;
+      if constexpr (std::is_signed_v<decltype(v)>) negative = v < 0;
+      if (negative || std::uint64_t(v) >= vertex_count) refuse(i, std::to_string(v));
       corners.push_back(std::uint32_t(v));
     }
   };

@@ -313,13 +313,24 @@ TEST(CameraFlags, AFieldOfViewTooNarrowForFloatIsRefusedWithTheLeastThatWorks) {
     auto r = test::run_smoothrt("render " + mesh + " --vfov " + vfov + " -o " + dir.file("n.png") + size);
     EXPECT_EQ(r.exit_code, 2) << vfov << ": " << r.output;
     EXPECT_TRUE(contains(r.output, "at 64 rows")) << r.output;
-    EXPECT_TRUE(contains(r.output, "use a vfov of at least 0.0017 degrees")) << r.output;
+    EXPECT_TRUE(contains(r.output, "use a vfov of at least 0.0018 degrees")) << r.output;
   }
   const std::string scene = dir.write(
       "s.json", "{\"camera\": {\"eye\": [0, 0, 1e8], \"target\": [0, 0, 0], \"vfov\": 1e-6},"
                 " \"objects\": [{\"mesh\": \"" + mesh + "\"}]}");
-  EXPECT_EQ(test::run_smoothrt("render " + scene + " -o " + dir.file("s.png") + size).exit_code, 2);
+  auto from_scene = test::run_smoothrt("render " + scene + " -o " + dir.file("s.png") + size);
+  EXPECT_EQ(from_scene.exit_code, 2) << from_scene.output;
+  EXPECT_TRUE(contains(from_scene.output, scene + ":1: /camera/vfov: vfov 1e-06 degrees"))
+      << from_scene.output;
   EXPECT_TRUE(dir.count() == 1u);  // the scene file only
+  // --vfov replaces the scene's own, so the scene's is not the one judged.
+  EXPECT_EQ(test::run_smoothrt("render " + scene + " --vfov 40 -o " + dir.file("s.png") + size)
+                .exit_code,
+            0);
+  // The least that works, as the message gives it, works.
+  EXPECT_EQ(test::run_smoothrt("render " + mesh + " --vfov 0.0018 -o " + dir.file("l.png") + size)
+                .exit_code,
+            0);
   // The least that works is a picture: the cube, as at a usual field of view.
   auto r = test::run_smoothrt("render " + mesh + " --vfov 2e-3 --aov primid -o " +
                               dir.file("p.pfm") + size);

@@ -14,6 +14,7 @@
 
 #include "bvh/aabb.h"
 #include "mesh/assimp_loader.h"
+#include "mesh/gltf_buffers.h"
 #include "mesh_file_writers.h"
 #include "test_support.h"
 
@@ -320,6 +321,31 @@ TEST(MeshImport, HostileFilesAreRefusedWithExitTwoNamingTheFile) {
     EXPECT_TRUE(contains(r.output, c.says)) << c.name << ": " << r.output;
     EXPECT_FALSE(fs::exists(out)) << c.name;
   }
+}
+
+// What assimp reads fine, the faces check must pass too: a value past a
+// line's properties is ignored by both (an element a line).
+TEST(MeshImport, AsciiPlyLinesWithExtraValuesStillRead) {
+  test::TempDir dir("ply_extra_values");
+  const std::string ply = dir.write(
+      "extra.ply",
+      "ply\nformat ascii 1.0\ncomment values past the properties\nelement vertex 4\n"
+      "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+      "property list uchar int vertex_indices\nend_header\n"
+      "0 0 0 9\n1 0 0 9\n1 1 0 9\n0 1 0 9\n4 0 1 2 3 7\n");
+  const LoadedMesh m = load_mesh(ply);
+  ASSERT_EQ(m.mesh.face_count(), 1u);
+  EXPECT_EQ(m.mesh.face_size(0), 4u);
+}
+
+// A .glb's header may claim a JSON chunk of 4 GiB in 20 bytes: the buffer
+// lister reads nothing it claims past the file's real size.
+TEST(MeshImport, AGlbClaimingMoreThanItHoldsListsNoBuffers) {
+  test::TempDir dir("glb_claims");
+  std::string glb = "glTF";
+  for (std::uint32_t w : {2u, 20u, 0xFFFFFFF0u, 0x4E4F534Au})
+    for (int b = 0; b < 4; ++b) glb += char((w >> (8 * b)) & 0xFF);
+  EXPECT_TRUE(gltf_buffer_files(dir.write("claims.glb", glb)).empty());
 }
 
 // The usual glTF: the JSON in m.gltf, its data in m.bin beside it. The .bin

@@ -217,7 +217,11 @@ TEST(RenderDefects, APointLightOnTheHitPointLightsNothingThere) {
     light.type = LightDesc::Type::Point;
     light.position = at;
     light.intensity = 1e30f;  // 1 / d^2 of the second overflows
-    desc.lights = {light};
+    // Two such lights, two samples and a perfect mirror: each sum of light
+    // would overflow, and inf times the mirror's 1 - m = 0 was NaN.
+    desc.lights = {light, light};
+    desc.image.spp = 2;
+    desc.materials[0].mirror = at.z > 1.0f ? 1.0f : 0.0f;
     SceneOverrides flat;
     flat.smoothing = SmoothingMode::Flat;
     const TraceResult r = trace_on_cpu(desc, flat);

@@ -111,7 +111,9 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   s.backend = create_backend(settings.backend, settings.device, settings.quiet,
                              settings.gpu_math == "exact");
   s.overrides.check_size = scene_size_check(s.backend, settings.backend == "auto", settings.quiet);
-  s.scene = build_scene(scene.desc().scene, s.overrides, s.stats);
+  const SceneDesc& desc = scene.desc().scene;
+  s.views.check_vfov(desc, s.overrides.height.value_or(desc.image.height));
+  s.scene = build_scene(desc, s.overrides, s.stats);
   if (s.tile) s.band = tile_rows(*s.tile, s.scene.frame.height);
   s.backend_name = s.backend->name();
   s.device_name = s.backend->device_name();

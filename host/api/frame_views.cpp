@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "scene/scene_parser.h"
 #include "util/errors.h"
 
 namespace smoothrt::api {
@@ -60,6 +61,16 @@ FrameViews::FrameViews(const CameraSettings& o, const SceneDesc& desc) : orbit_(
                      std::string(o.up ? "--up" : "--view") +
                          " places the camera of a bare mesh (or a scene without \"camera\"); "
                          "this scene has its own camera");
+}
+
+void FrameViews::check_vfov(const SceneDesc& desc, std::uint32_t height) const {
+  const float vfov = vfov_           ? *vfov_
+                     : scene_camera_ ? scene_camera_->vfov_degrees
+                                     : orbit_.vfov_degrees;
+  const std::optional<std::string> problem = vfov_precision_problem(vfov, height);
+  if (!problem) return;
+  if (vfov_ || !scene_camera_) throw InputError((vfov_ ? "--vfov: " : "") + *problem);
+  throw InputError(desc.source, scene_line(desc, "/camera/vfov"), "/camera/vfov: " + *problem);
 }
 
 void FrameViews::apply(std::uint32_t frame, PackedScene& scene, const SceneStats& stats) const {

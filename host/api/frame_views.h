@@ -36,6 +36,10 @@ class FrameViews {
   // (build_scene framed frame 0 of the default view); leaves it untouched
   // when no camera flag was given.
   void apply(std::uint32_t frame, PackedScene& scene, const SceneStats& stats) const;
+  // Throws InputError when the field of view the frames use (--vfov, else
+  // the scene's, else the auto camera's) is too narrow for `height` rows
+  // (vfov_precision_problem): before any work, naming where it came from.
+  void check_vfov(const SceneDesc& desc, std::uint32_t height) const;
 
  private:
   std::optional<CameraDesc> scene_camera_;

@@ -58,10 +58,11 @@ void add_conform_command(CLI::App& app) {
     // The folder is made, and the images written, only once every input has
     // been compared: a bad input later on the line leaves nothing behind.
     // Whether it can be made is known now, before any work.
-    std::filesystem::path existing = std::filesystem::absolute(args->out_dir);
-    while (!std::filesystem::exists(existing) && existing != existing.parent_path())
+    std::error_code ec;
+    std::filesystem::path existing = std::filesystem::absolute(args->out_dir, ec);
+    while (!ec && !std::filesystem::exists(existing, ec) && existing != existing.parent_path())
       existing = existing.parent_path();
-    if (!std::filesystem::is_directory(existing))
+    if (ec || args->out_dir.empty() || !std::filesystem::is_directory(existing, ec))
       throw InputError(args->out_dir, 0, "cannot create the output folder");
     auto wants = [&](const char* aov) {
       if (args->aovs.empty()) return true;
@@ -103,9 +104,8 @@ void add_conform_command(CLI::App& app) {
                   r->passed ? "PASS" : "FAIL", r->passed ? "" : (base + ".diff.png").c_str());
     }
     std::fflush(stdout);
-    std::error_code ec;
     std::filesystem::create_directories(args->out_dir, ec);
-    if (!std::filesystem::is_directory(args->out_dir))
+    if (!std::filesystem::is_directory(args->out_dir, ec))
       throw InputError(args->out_dir, 0, "cannot create the output folder");
     for (const auto& write : writes) write();
     if (const std::uint64_t messages = Conformance::validation_messages())

@@ -160,8 +160,10 @@ void check_ascii_ply(const std::string& bytes, const std::string& name) {
     if (e.name == "vertex") vertices = e.count;
   Words words(bytes, pos, line + 1, false);
   FaceChecker check(name, words);
+  // An element a line, as assimp reads them: what follows its properties
+  // on the line is skipped.
   for (const PlyElement& e : elements) {
-    for (std::uint64_t i = 0; i < e.count; ++i) {
+    for (std::uint64_t i = 0; i < e.count; ++i, words.skip_line()) {
       const std::string item = e.name + " " + std::to_string(i) + " of " + std::to_string(e.count);
       for (const PlyProperty& p : e.properties) {
         const bool indices = e.name == "face" && p.list &&

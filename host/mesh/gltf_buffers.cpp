@@ -45,8 +45,12 @@ std::string gltf_json_text(const std::string& path, bool binary) {
            std::uint32_t(header[at + 2]) << 16 | std::uint32_t(header[at + 3]) << 24;
   };
   constexpr std::uint32_t kMagic = 0x46546C67u, kJsonChunk = 0x4E4F534Au;  // "glTF", "JSON"
-  const std::uint32_t file_length = word(8), chunk_length = word(12);
-  if (word(0) != kMagic || word(16) != kJsonChunk || chunk_length > file_length) return {};
+  // The header's lengths are the file's word: held to its real size before
+  // any allocation (a 20-byte file may claim a 4 GiB chunk).
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  const std::uint32_t chunk_length = word(12);
+  if (ec || word(0) != kMagic || word(16) != kJsonChunk || chunk_length > size) return {};
   std::string text(chunk_length, '\0');
   if (!file.read(text.data(), chunk_length)) return {};
   return text;

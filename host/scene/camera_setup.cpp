@@ -4,8 +4,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "util/errors.h"
-
 namespace smoothrt {
 namespace {
 
@@ -121,18 +119,20 @@ LightDesc orbit_light(const LightDesc& light, const OrbitView& view) {
   return out;
 }
 
-void check_vfov_precision(float vfov_degrees, std::uint32_t height) {
-  const double tan_half = std::tan(glm::radians(double(vfov_degrees)) / 2.0);
-  const double pixel = 2.0 * tan_half / double(std::max<std::uint32_t>(height, 1));
-  if (pixel >= kMinPixelOfDistance) return;
-  const double least = glm::degrees(2.0 * std::atan(kMinPixelOfDistance * height / 2.0));
+std::optional<std::string> vfov_precision_problem(float vfov_degrees, std::uint32_t height) {
+  const double rows = double(std::max<std::uint32_t>(height, 1));
+  const double pixel = 2.0 * std::tan(glm::radians(double(vfov_degrees)) / 2.0) / rows;
+  if (pixel >= kMinPixelOfDistance) return std::nullopt;
+  // The least that works, rounded up in its second digit so that it works.
+  const double least = glm::degrees(2.0 * std::atan(kMinPixelOfDistance * rows / 2.0));
+  const double step = std::pow(10.0, std::floor(std::log10(least)) - 1.0);
   char what[320];
   std::snprintf(what, sizeof what,
                 "vfov %g degrees at %u rows: a pixel spans %.2g of the distance to what it "
                 "shows, finer than single precision places a hit (the image would break up); "
-                "use a vfov of at least %.2g degrees at this height",
-                double(vfov_degrees), height, pixel, least);
-  throw InputError(what);
+                "use a vfov of at least %g degrees at this height",
+                double(vfov_degrees), height, pixel, std::ceil(least / step) * step);
+  return std::string(what);
 }
 
 double turntable_degrees(std::uint32_t frame, std::uint32_t frames) {
@@ -140,7 +140,6 @@ double turntable_degrees(std::uint32_t frame, std::uint32_t frames) {
 }
 
 void set_camera(gpu::FrameParams& frame, const CameraDesc& camera) {
-  check_vfov_precision(camera.vfov_degrees, frame.height);
   const glm::dvec3 eye(camera.eye), target(camera.target), up(camera.up);
   const glm::dvec3 f = glm::normalize(target - eye);
   const glm::dvec3 r = glm::normalize(glm::cross(f, up));

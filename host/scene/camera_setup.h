@@ -67,12 +67,12 @@ LightDesc orbit_light(const LightDesc& light, const OrbitView& view);
 // Frame k of an n-frame turntable: 360 k / n degrees.
 double turntable_degrees(std::uint32_t frame, std::uint32_t frames);
 
-// Throws InputError for a vertical field of view too narrow for `height`
-// rows: a hit's position carries an error of a few 2^-24 of its distance
-// from the eye, so a pixel must span at least kMinPixelOfDistance of it
-// (4 float steps) for the picture to hold together. Refused in set_camera.
+// Why a vertical field of view is too narrow for `height` rows, or nothing:
+// a hit's position carries an error of a few 2^-24 of its distance from the
+// eye, so a pixel must span at least kMinPixelOfDistance of it (4 float
+// steps) for the picture to hold together.
 inline constexpr double kMinPixelOfDistance = 0x1p-21;
-void check_vfov_precision(float vfov_degrees, std::uint32_t height);
+std::optional<std::string> vfov_precision_problem(float vfov_degrees, std::uint32_t height);
 
 // Writes the camera basis f, r, u and tan(vfov/2) into the frame, computed in
 // double on the host once, so both backends read the same float bits.

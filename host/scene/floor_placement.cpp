@@ -48,11 +48,17 @@ std::optional<std::string> floor_reach_problem(const FloorSquare& square, const 
   const double reach = std::max(offset.x, offset.y);
   if (reach <= kMaxFloorReach * extent) return std::nullopt;
   char what[320];
-  std::snprintf(what, sizeof what,
-                "the floor reaches %.3g units from the objects, %.3g times their size (%.3g); "
-                "single precision traces a floor reaching at most %g times it (%.3g units), "
-                "which already looks unbounded from the objects",
-                reach, reach / extent, extent, kMaxFloorReach, kMaxFloorReach * extent);
+  if (objects.empty())
+    std::snprintf(what, sizeof what,
+                  "the floor reaches %.3g units from the origin; without objects to measure it "
+                  "by, single precision traces a floor reaching at most %g units",
+                  reach, kMaxFloorReach);
+  else
+    std::snprintf(what, sizeof what,
+                  "the floor reaches %.3g units from the objects, %.3g times their size (%.3g); "
+                  "single precision traces a floor reaching at most %g times it (%.3g units), "
+                  "which already looks unbounded from the objects",
+                  reach, reach / extent, extent, kMaxFloorReach, kMaxFloorReach * extent);
   return std::string(what);
 }
 

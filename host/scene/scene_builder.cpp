@@ -143,7 +143,12 @@ void add_floor(WorldTriangles& world, const FloorDesc& floor, std::uint32_t obje
                std::vector<std::string>& warnings, const SceneDesc& desc) {
   const FloorSquare square = place_floor(floor, world.object_bounds);
   if (auto problem = floor_reach_problem(square, world.object_bounds)) {
-    const std::string pointer = floor.size > 0.0f || !floor.center ? "/floor/size" : "/floor/center";
+    // The key to change: the centre where it alone is too far, else the size.
+    FloorSquare centred = square;
+    centred.half_size = 0.0f;
+    const bool centre_too_far = floor.center && floor_reach_problem(centred, world.object_bounds);
+    const std::string pointer =
+        centre_too_far || (floor.center && floor.size <= 0.0f) ? "/floor/center" : "/floor/size";
     throw InputError(desc.source, scene_line(desc, pointer), pointer + ": " + *problem);
   }
   if (auto problem = floor_coverage_problem(square, world.object_bounds))

@@ -89,7 +89,7 @@ void start_walk(INOUT(PixelState) st, IN(vec3) origin, IN(vec3) dir, float t_max
 // per depth pixel).
 void finish_sample(KCTX_DECL INOUT(PixelState) st) {
   if (FRAME_MODE == kModeColor) {
-    st.sample_sum = st.sample_sum + st.radiance;
+    st.sample_sum = k_add_finite3(st.sample_sum, st.radiance);
   }
   st.sample_index = st.sample_index + 1u;
   uint samples = samples_per_pixel(FRAME_MODE, FRAME.spp);
@@ -119,7 +119,7 @@ void end_closest_walk(KCTX_DECL INOUT(PixelState) st) {
   Hit h = walk_hit(st.walk);
   if (h.prim == kNoPrim) {
     precise vec3 sky = st.throughput * FRAME.background;
-    st.radiance = st.radiance + sky;
+    st.radiance = k_add_finite3(st.radiance, sky);
     finish_sample(KCTX st);
     return;
   }
@@ -161,7 +161,8 @@ void end_shadow_walk(KCTX_DECL INOUT(PixelState) st) {
     ls.n_dot_l = k_dot(st.surface.shading_normal, ls.to_light);
     Material m = MATERIAL(st.surface.material);
     vec3 albedo = albedo_at(m, st.surface.position);
-    st.light_sum = st.light_sum + light_contribution(ls, st.surface, st.path_dir, m, albedo);
+    vec3 lit = light_contribution(ls, st.surface, st.path_dir, m, albedo);
+    st.light_sum = k_add_finite3(st.light_sum, lit);
   }
   st.light = st.light + 1u;
   st.phase = kPhaseLight;
@@ -173,9 +174,10 @@ void end_shadow_walk(KCTX_DECL INOUT(PixelState) st) {
 void end_shading(KCTX_DECL INOUT(PixelState) st) {
   Material m = MATERIAL(st.surface.material);
   vec3 albedo = albedo_at(m, st.surface.position);
-  precise vec3 local = albedo * FRAME.ambient + st.light_sum;
+  precise vec3 ambient = albedo * FRAME.ambient;
+  vec3 local = k_add_finite3(ambient, st.light_sum);
   precise vec3 weighted = st.throughput * (local * (1.0f - m.mirror));
-  st.radiance = st.radiance + weighted;
+  st.radiance = k_add_finite3(st.radiance, weighted);
   if (m.mirror <= 0.0f || st.bounce >= FRAME.max_bounces) {
     finish_sample(KCTX st);
     return;

@@ -18,6 +18,17 @@ vec3 albedo_at(IN(Material) m, IN(vec3) p) {
   return m.diffuse;
 }
 
+// `c` (non-negative or +inf) with every channel at most kFar. Sums of light
+// are kept so as they grow: an infinite one times a zero factor (a perfect
+// mirror's 1 - m, a path's throughput) would be NaN; kFar times it is 0.
+vec3 k_finite3(IN(vec3) c) {
+  return vec3(k_min(c.x, kFar), k_min(c.y, kFar), k_min(c.z, kFar));
+}
+vec3 k_add_finite3(IN(vec3) a, IN(vec3) b) {
+  precise vec3 sum = a + b;
+  return k_finite3(sum);
+}
+
 // What one light does at a surface point, if nothing is in the way.
 struct LightSample {
   vec3 to_light;   // unit, from the hit point
@@ -39,9 +50,10 @@ LightSample sample_light(IN(Light) light, IN(SurfacePoint) sp) {
   } else {
     precise vec3 d = light.position - sp.position;
     float d2 = k_dot(d, d);
-    if (!(d2 > 0.0f)) {
-      // The light on the point itself (or nearer than float's squares
-      // reach): no direction to it. It lights nothing here; the NaN
+    if (!(d2 >= kMinNormal)) {
+      // The light on the point itself, or so near that d2 is subnormal
+      // (which a device may flush to zero, so it decides nothing): no
+      // direction to it. It lights nothing here; the NaN
       // direction of 0 / 0 made a shadow ray the device walked for ever.
       ls.to_light = sp.shading_normal;
       ls.distance = 0.0f;
@@ -54,8 +66,7 @@ LightSample sample_light(IN(Light) light, IN(SurfacePoint) sp) {
     ls.to_light = k_div3(d, dist);
     // Near enough, 1 / d2 overflows: the brightest finite radiance instead
     // of infinity, which a zero channel of the BRDF would turn into NaN.
-    vec3 r = k_div3(light.radiance, d2);
-    ls.radiance = vec3(k_min(r.x, kFar), k_min(r.y, kFar), k_min(r.z, kFar));
+    ls.radiance = k_finite3(k_div3(light.radiance, d2));
   }
   ls.n_dot_l = k_dot(sp.shading_normal, ls.to_light);
   return ls;
@@ -69,9 +80,7 @@ vec3 light_contribution(IN(LightSample) ls, IN(SurfacePoint) sp, IN(vec3) view_d
   float spec = k_pow_int(n_dot_h, m.specular_exponent);
   precise vec3 brdf = albedo * ls.n_dot_l + m.specular * spec;
   precise vec3 contribution = ls.radiance * brdf;
-  // Finite, so that a path's zero throughput cannot make inf * 0 = NaN of it.
-  return vec3(k_min(contribution.x, kFar), k_min(contribution.y, kFar),
-              k_min(contribution.z, kFar));
+  return k_finite3(contribution);
 }
 
 // The mirror direction of `dir` about the shading normal.

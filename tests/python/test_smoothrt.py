@@ -166,6 +166,8 @@ def test_threads_sharing_a_renderer_take_turns(backend):
     """Each frame sets the one scene's camera on the one backend: threads
     rendering one Renderer at once got other frames' pixels on the CPU and
     crashed the interpreter on Vulkan."""
+    if backend == "vulkan" and not any(d["usable"] for d in smoothrt.devices()):
+        pytest.skip("no usable Vulkan device")
     r = smoothrt.Renderer((V, F), backend=backend, width=32, height=24, level=2, frames=6)
     alone = [r.render(k)[0] for k in range(6)]
     wrong = []
@@ -173,8 +175,11 @@ def test_threads_sharing_a_renderer_take_turns(backend):
     def work(i):
         for k in range(6):
             frame = (k + i) % 6
-            if not np.array_equal(r.render(frame)[0], alone[frame]):
-                wrong.append((i, frame))
+            try:
+                if not np.array_equal(r.render(frame)[0], alone[frame]):
+                    wrong.append((i, frame))
+            except Exception as e:  # a thread's exception would only be a warning
+                wrong.append((i, frame, repr(e)))
 
     threads = [threading.Thread(target=work, args=(i,)) for i in range(4)]
     for t in threads:
