@@ -63,6 +63,13 @@ TEST(CliBench, AutoRecordsTheBackendItPicked) {
 }
 
 TEST(CliBench, PeakMemoryIsMeasuredPerInputNotCarriedOver) {
+#if defined(__SANITIZE_ADDRESS__)
+  // The reset hands freed memory back first (malloc_trim), which ASan's
+  // allocator ignores: it keeps the bunny's freed pages resident in its
+  // quarantine, so the cube's peak starts at them. This passed only while the
+  // bunny's own peak stood 100 MB higher than the pages it left behind.
+  GTEST_SKIP() << "ASan keeps freed memory resident, so no input's peak starts afresh";
+#endif
   // The bunny at level 16 (513 k triangles, well over 100 MB) first, then
   // the 6-quad cube: the cube's peak must not be the bunny's.
   test::TempDir dir("bench_rss");
