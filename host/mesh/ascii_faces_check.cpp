@@ -3,9 +3,8 @@
 #include <cctype>
 #include <cstdint>
 #include <cstdlib>
-#include <sstream>
-#include <vector>
 
+#include "mesh/mesh_header_check.h"
 #include "util/errors.h"
 
 namespace smoothrt {
@@ -111,58 +110,19 @@ class FaceChecker {
   Words& words_;
 };
 
-struct PlyProperty {
-  std::string name;
-  bool list = false;
-};
-struct PlyElement {
-  std::string name;
-  std::uint64_t count = 0;
-  std::vector<PlyProperty> properties;
-};
-
-// check_declared_counts has held the header to PLY's grammar already.
+// The header is read_ply_header's; check_declared_counts has held it to
+// PLY's grammar already.
 void check_ascii_ply(const std::string& bytes, const std::string& name) {
-  std::vector<PlyElement> elements;
-  bool ascii = false;
-  std::size_t pos = 0;
-  int line = 0;
-  while (pos < bytes.size()) {
-    std::size_t eol = bytes.find('\n', pos);
-    if (eol == std::string::npos) eol = bytes.size();
-    std::istringstream words(bytes.substr(pos, eol - pos));
-    pos = eol + 1;
-    ++line;
-    std::string keyword;
-    words >> keyword;
-    if (keyword == "end_header") break;
-    if (keyword == "format") {
-      std::string format;
-      words >> format;
-      ascii = format == "ascii";
-    } else if (keyword == "element") {
-      PlyElement e;
-      words >> e.name >> e.count;
-      elements.push_back(e);
-    } else if (keyword == "property" && !elements.empty()) {
-      PlyProperty p;
-      std::string type;
-      words >> type;
-      p.list = type == "list";
-      if (p.list) words >> type >> type;
-      words >> p.name;
-      elements.back().properties.push_back(p);
-    }
-  }
-  if (!ascii) return;
+  const PlyHeader header = read_ply_header(bytes, name);
+  if (header.binary) return;
   std::uint64_t vertices = 0;
-  for (const PlyElement& e : elements)
+  for (const PlyElement& e : header.elements)
     if (e.name == "vertex") vertices = e.count;
-  Words words(bytes, pos, line + 1, false);
+  Words words(bytes, header.body, header.body_line, false);
   FaceChecker check(name, words);
   // An element a line, as assimp reads them: what follows its properties
   // on the line is skipped.
-  for (const PlyElement& e : elements) {
+  for (const PlyElement& e : header.elements) {
     for (std::uint64_t i = 0; i < e.count; ++i, words.skip_line()) {
       const std::string item = e.name + " " + std::to_string(i) + " of " + std::to_string(e.count);
       for (const PlyProperty& p : e.properties) {
@@ -181,7 +141,7 @@ void check_ascii_ply(const std::string& bytes, const std::string& name) {
   }
 }
 
-void check_off(const std::string& bytes, const std::string& name) {
+void check_off_faces(const std::string& bytes, const std::string& name) {
   Words words(bytes, 0, 1, true);
   FaceChecker check(name, words);
   const std::string keyword = check.next("the OFF keyword");
@@ -203,20 +163,14 @@ void check_off(const std::string& bytes, const std::string& name) {
   }
 }
 
-bool starts_with_ply(const std::string& bytes) {
-  return bytes.size() >= 3 && std::tolower(static_cast<unsigned char>(bytes[0])) == 'p' &&
-         std::tolower(static_cast<unsigned char>(bytes[1])) == 'l' &&
-         std::tolower(static_cast<unsigned char>(bytes[2])) == 'y';
-}
-
 }  // namespace
 
 void check_ascii_faces(const std::string& bytes, const std::string& name,
                        const std::string& extension) {
-  if (starts_with_ply(bytes)) {
+  if (starts_with_any_case(bytes, "ply")) {
     check_ascii_ply(bytes, name);
   } else if (extension == ".off") {
-    check_off(bytes, name);
+    check_off_faces(bytes, name);
   }
 }
 

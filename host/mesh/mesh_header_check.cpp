@@ -1,5 +1,6 @@
 #include "mesh/mesh_header_check.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <sstream>
@@ -46,22 +47,25 @@ void refuse(const std::string& name, std::uint64_t need, std::size_t have) {
                        " bytes of data, the file has " + std::to_string(have) + ")");
 }
 
+}  // namespace
+
 // assimp 5.2.5's PLY reader crashes on a header without end_header or with
 // a property type it does not know, and loops for ever on an element line
 // without a count (found by assimp_import_fuzz), so the header is held to
 // the format's grammar here: ply, format, element NAME COUNT, property TYPE
 // NAME (or list TYPE TYPE NAME), comment, obj_info, end_header.
-void check_ply(const std::string& bytes, const std::string& name) {
+PlyHeader read_ply_header(const std::string& bytes, const std::string& name) {
   auto bad = [&](const std::string& what) { throw InputError(name, 0, "the PLY header " + what); };
-  bool binary = false, ended = false;
-  std::uint64_t need = 0, count = 0, per_element = 0;
-  auto close_element = [&] { need = plus(need, times(count, per_element)); };
+  PlyHeader header;
+  bool ended = false;
   std::size_t pos = bytes.find('\n') + 1;  // after "ply"
+  header.body_line = 2;
   while (pos > 0 && pos < bytes.size() && !ended) {
     std::size_t eol = bytes.find('\n', pos);
     if (eol == std::string::npos) eol = bytes.size();
     const std::string line = bytes.substr(pos, eol - pos);
     pos = eol + 1;
+    ++header.body_line;
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
@@ -77,31 +81,49 @@ void check_ply(const std::string& bytes, const std::string& name) {
       words >> format;
       if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
         bad("names no format PLY has: '" + line + "'");
-      binary = format != "ascii";
+      header.binary = format != "ascii";
     } else if (keyword == "element") {
-      close_element();
-      std::string element, digits;
-      words >> element >> digits;
+      PlyElement element;
+      std::string digits;
+      words >> element.name >> digits;
       std::istringstream count_word(digits);
-      if (element.empty() || digits.find_first_not_of("0123456789") != std::string::npos ||
-          !read_count(count_word, count))
+      if (element.name.empty() || digits.find_first_not_of("0123456789") != std::string::npos ||
+          !read_count(count_word, element.count))
         bad("has an element without a count: '" + line + "'");
-      per_element = 0;
+      header.elements.push_back(element);
     } else if (keyword == "property") {
+      PlyProperty property;
       std::string type, item;
       words >> type;
-      const bool list = type == "list";
-      if (list) words >> type >> item;  // the count's type (a list may be empty), the items'
-      if (ply_type_size(type) == 0 || (list && ply_type_size(item) == 0))
+      property.list = type == "list";
+      if (property.list) words >> type >> item;  // the count's type (a list may be empty), the items'
+      words >> property.name;
+      const std::uint64_t size = ply_type_size(type);
+      if (size == 0 || (property.list && ply_type_size(item) == 0))
         bad("has a property of unknown type: '" + line + "'");
-      per_element += binary ? ply_type_size(type) : 2;
+      property.min_bytes = header.binary ? size : 2;
+      if (!header.elements.empty()) header.elements.back().properties.push_back(property);
     } else if (!keyword.empty()) {
       bad("has a line PLY does not define: '" + line + "'");
     }
   }
   if (!ended) bad("has no end_header line");
-  close_element();
-  const std::size_t have = pos < bytes.size() ? bytes.size() - pos : 0;
+  header.body = std::min(pos, bytes.size());
+  return header;
+}
+
+namespace {
+
+void check_ply(const std::string& bytes, const std::string& name) {
+  const PlyHeader header = read_ply_header(bytes, name);
+  std::uint64_t need = 0;
+  for (const PlyElement& element : header.elements) {
+    std::uint64_t per_element = 0;
+    for (const PlyProperty& property : element.properties)
+      per_element = plus(per_element, property.min_bytes);
+    need = plus(need, times(element.count, per_element));
+  }
+  const std::size_t have = bytes.size() - header.body;
   if (need > have) refuse(name, need, have);
 }
 
@@ -127,16 +149,14 @@ void check_off(const std::string& bytes, const std::string& name) {
   if (need > bytes.size()) refuse(name, need, bytes.size());
 }
 
-// Whether the bytes start with `magic`, in any case: assimp picks its reader
-// by content too ("plY" is a PLY to it, whatever the file's name).
+}  // namespace
+
 bool starts_with_any_case(const std::string& bytes, const char* magic) {
   for (std::size_t i = 0; magic[i]; ++i)
     if (i >= bytes.size() || std::tolower(static_cast<unsigned char>(bytes[i])) != magic[i])
       return false;
   return true;
 }
-
-}  // namespace
 
 void check_declared_counts(const std::string& bytes, const std::string& name,
                            const std::string& extension) {

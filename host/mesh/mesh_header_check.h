@@ -4,7 +4,10 @@
 // best, the machine's memory at worst).
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace smoothrt {
 
@@ -19,5 +22,32 @@ namespace smoothrt {
 // its say).
 void check_declared_counts(const std::string& bytes, const std::string& name,
                            const std::string& extension);
+
+// Whether the bytes start with `magic` (lower case), in any case: assimp
+// picks its reader by content too ("plY" is a PLY to it, whatever the file's
+// name).
+bool starts_with_any_case(const std::string& bytes, const char* magic);
+
+// A PLY header as read_ply_header finds it.
+struct PlyProperty {
+  std::string name;
+  bool list = false;
+  std::uint64_t min_bytes = 0;  // the least one value takes: its size in binary, 2 in ASCII
+};
+struct PlyElement {
+  std::string name;
+  std::uint64_t count = 0;  // saturating at 2^64 - 1
+  std::vector<PlyProperty> properties;
+};
+struct PlyHeader {
+  bool binary = false;
+  std::vector<PlyElement> elements;
+  std::size_t body = 0;  // the offset of the data after end_header
+  int body_line = 0;     // and its line number
+};
+
+// The header of a PLY file, held to the format's grammar; throws InputError
+// naming `name` where it breaks it (see check_declared_counts).
+PlyHeader read_ply_header(const std::string& bytes, const std::string& name);
 
 }  // namespace smoothrt
