@@ -139,7 +139,8 @@ smoothrt::Scene scene_from(const py::object& scene, const std::string& base_dir)
   if (py::isinstance<py::str>(scene)) return smoothrt::Scene::load(scene.cast<std::string>());
   // A pathlib.Path or any other os.PathLike.
   if (py::hasattr(scene, "__fspath__"))
-    return smoothrt::Scene::load(py::module_::import("os").attr("fspath")(scene).cast<std::string>());
+    return smoothrt::Scene::load(
+        py::module_::import("os").attr("fspath")(scene).cast<std::string>());
   if (py::isinstance<py::dict>(scene)) {
     const std::string text = py::module_::import("json").attr("dumps")(scene).cast<std::string>();
     return smoothrt::Scene::parse(text, base_dir, "<scene dict>");

@@ -300,19 +300,20 @@ SurfaceOptions surface_options(const ObjectDesc& object, const SceneOverrides& o
   return options;
 }
 
-// Runs `work` on object i's mesh, its InputError prefixed with the scene's
-// line and pointer of the mesh. A bare mesh has no scene file to point into
+// Runs `work`, its InputError prefixed with the scene's line and `pointer`
+// (the key the error is about). A bare mesh has no scene file to point into
 // (a scene naming itself as its mesh does, and is told where).
 template <typename Work>
-void in_object_mesh(const SceneDesc& desc, std::size_t i, Work&& work) {
+void pointing_into(const SceneDesc& desc, const std::string& pointer, Work&& work) {
   try {
     work();
   } catch (const InputError& e) {
     if (!desc.source_text) throw;
-    const std::string pointer = "/objects/" + std::to_string(i) + "/mesh";
     throw InputError(desc.source, scene_line(desc, pointer), pointer + ": " + e.what());
   }
 }
+
+std::string mesh_pointer(std::size_t i) { return "/objects/" + std::to_string(i) + "/mesh"; }
 
 PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
                         SceneStats& stats) {
@@ -334,11 +335,11 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
   // with where the scene asked for it.
   std::vector<SurfaceOptions> object_options;
   std::vector<SurfaceInput> inputs;
-  std::uint64_t predicted = desc.floor ? 2 : 0;
+  std::uint64_t predicted = desc.floor ? WorldTriangles::kFloorTriangles : 0;
   for (std::size_t i = 0; i < desc.objects.size(); ++i) {
     const ObjectDesc& object = desc.objects[i];
     object_options.push_back(surface_options(object, overrides));
-    in_object_mesh(desc, i, [&] {
+    pointing_into(desc, mesh_pointer(i), [&] {
       inputs.push_back(object.mesh_text.empty()
                            ? read_surface_input(object.mesh_path, object_options.back())
                            : read_surface_input_text(object.mesh_text, object.mesh_path,
@@ -346,15 +347,11 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
     });
     predicted += inputs.back().predicted_triangles;
   }
-  if (desc.objects.size() > 1) {
-    try {
+  if (desc.objects.size() > 1)
+    pointing_into(desc, "/objects", [&] {
       check_memory_budget(predicted,
                           "its " + std::to_string(desc.objects.size()) + " objects together");
-    } catch (const InputError& e) {
-      if (!desc.source_text) throw;
-      throw InputError(desc.source, scene_line(desc, "/objects"), std::string("/objects: ") + e.what());
-    }
-  }
+    });
   if (overrides.check_size) {
     SceneCounts counts;
     counts.triangles = predicted;
@@ -370,7 +367,7 @@ PackedScene build_scene(const SceneDesc& desc, const SceneOverrides& overrides,
     const ObjectDesc& object = desc.objects[i];
     const SurfaceOptions& options = object_options[i];
     SurfaceResult surface;
-    in_object_mesh(desc, i, [&] {
+    pointing_into(desc, mesh_pointer(i), [&] {
       surface = build_surface_from_input(std::move(inputs[i]), options);
     });
     for (const std::string& w : surface.diagnostics.warnings())

@@ -224,8 +224,9 @@ class SceneReader {
                     "is %.3g units from eye, too %s to give the view direction in single "
                     "precision",
                     apart, apart > 1.0 ? "far" : "close");
-      fail(p / "target", camera.target == camera.eye ? std::string("must be a different point from eye")
-                                                     : std::string(what));
+      fail(p / "target", camera.target == camera.eye
+                             ? std::string("must be a different point from eye")
+                             : std::string(what));
     }
     glm::vec3 up;
     if (!normalise(camera.up, up)) fail(p / "up", "must be a non-zero vector");

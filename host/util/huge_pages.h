@@ -55,7 +55,8 @@ void resize_on_huge_pages(std::vector<T>& v, std::size_t n) {
 template <class T>
 void reserve_more_on_huge_pages(std::vector<T>& v, std::size_t more) {
   const std::size_t need = v.size() + more;
-  if (v.capacity() < need) reserve_on_huge_pages(v, std::max(need, v.capacity() + v.capacity() / 2));
+  if (v.capacity() < need)
+    reserve_on_huge_pages(v, std::max(need, v.capacity() + v.capacity() / 2));
 }
 
 }  // namespace smoothrt
